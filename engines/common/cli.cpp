@@ -1,0 +1,199 @@
+// Command-line parsing on top of CLI11 (see cli.hpp).
+#include "cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace granular {
+
+namespace {
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+std::string attr_name(const std::string& flag) {
+  std::string n = flag.substr(flag.find_first_not_of('-'));
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+}
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+  return true;
+}
+
+std::string Range::describe(const std::string& name) const {
+  std::string s;
+  if (std::isfinite(lo)) s += format_number(lo) + (lo_open ? " < " : " <= ");
+  s += name;
+  if (std::isfinite(hi)) s += (hi_open ? " < " : " <= ") + format_number(hi);
+  if (!std::isfinite(lo) && !std::isfinite(hi)) s += " finite";
+  return s;
+}
+
+Range any() { return {}; }
+Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+Range restitution() { return {0.0, 1.0, true, false}; }
+Range packing() { return {0.0, 0.9069, true, true}; }
+
+Cli::Cli(std::string program, std::string description)
+    : program_(std::move(program)), app_(new CLI::App(std::move(description), program_)) {
+  app_->option_defaults()->always_capture_default();
+  app_->get_formatter()->column_width(34);
+}
+
+Cli::~Cli() { delete app_; }
+
+void Cli::fail(const std::string& message) const {
+  std::string line = message;
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  std::cerr << program_ << ": error: " << line << '\n';
+  std::exit(2);
+}
+
+Cli& Cli::real(const std::string& flag, double& value, const std::string& help, Range range) {
+  const std::string name = attr_name(flag);
+  auto check = [range, flag, name](const std::string& text) -> std::string {
+    double v = 0;
+    try {
+      std::size_t used = 0;
+      v = std::stod(text, &used);
+      if (used != text.size()) throw std::invalid_argument(text);
+    } catch (const std::exception&) {
+      return "'" + text + "' is not a number (expected " + range.describe(name) + ")";
+    }
+    if (!range.contains(v)) return "value " + text + " is out of range (expected " + range.describe(name) + ")";
+    return "";
+  };
+  app_->add_option(flag, value, help + " [" + range.describe(name) + "]")->check(CLI::Validator(check, "REAL"));
+  recorders_.push_back([name, &value](Attributes& a) { a.emplace_back(name, value); });
+  return *this;
+}
+
+Cli& Cli::integer(const std::string& flag, long& value, const std::string& help, Range range) {
+  const std::string name = attr_name(flag);
+  auto check = [range, name](const std::string& text) -> std::string {
+    long v = 0;
+    try {
+      std::size_t used = 0;
+      v = std::stol(text, &used);
+      if (used != text.size()) throw std::invalid_argument(text);
+    } catch (const std::exception&) {
+      return "'" + text + "' is not an integer (expected " + range.describe(name) + ")";
+    }
+    if (!range.contains(static_cast<double>(v)))
+      return "value " + text + " is out of range (expected " + range.describe(name) + ")";
+    return "";
+  };
+  app_->add_option(flag, value, help + " [" + range.describe(name) + "]")->check(CLI::Validator(check, "INT"));
+  recorders_.push_back([name, &value](Attributes& a) { a.emplace_back(name, static_cast<std::int64_t>(value)); });
+  return *this;
+}
+
+Cli& Cli::reals(const std::string& flag, std::vector<double>& value, const std::string& help, Range range,
+                std::size_t count) {
+  const std::string name = attr_name(flag);
+  auto* opt = app_->add_option(flag, value, help + " [comma-separated, each " + range.describe(name) + "]");
+  opt->delimiter(',');
+  opt->check(CLI::Validator(
+      [range, name](const std::string& text) -> std::string {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used != text.size()) throw std::invalid_argument(text);
+          if (!range.contains(v)) return "value " + text + " is out of range (expected " + range.describe(name) + ")";
+        } catch (const std::invalid_argument&) {
+          return "'" + text + "' is not a number";
+        } catch (const std::out_of_range&) {
+          return "'" + text + "' is not a finite number";
+        }
+        return "";
+      },
+      "REAL,..."));
+  if (count > 0) {
+    rules_.push_back([&value, count, flag]() -> std::string {
+      if (value.size() != count)
+        return flag + ": expected " + std::to_string(count) + " comma-separated values, got " +
+               std::to_string(value.size());
+      return "";
+    });
+  }
+  recorders_.push_back([name, &value](Attributes& a) { a.emplace_back(name, value); });
+  return *this;
+}
+
+Cli& Cli::word(const std::string& flag, std::string& value, const std::string& help,
+               std::vector<std::string> choices) {
+  const std::string name = attr_name(flag);
+  auto* opt = app_->add_option(flag, value, help);
+  if (!choices.empty()) {
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+    opt->description(help + " [one of: " + list + "]");
+    opt->check(CLI::Validator(
+        [choices, list](const std::string& text) -> std::string {
+          if (std::find(choices.begin(), choices.end(), text) == choices.end())
+            return "'" + text + "' is not one of: " + list;
+          return "";
+        },
+        "WORD"));
+  }
+  recorders_.push_back([name, &value](Attributes& a) { a.emplace_back(name, value); });
+  return *this;
+}
+
+Cli& Cli::output(const std::string& flag, std::string& value, const std::string& help) {
+  word(flag, value, help);
+  rules_.push_back([&value, flag]() -> std::string {
+    namespace fs = std::filesystem;
+    if (value.empty()) return flag + ": empty path";
+    fs::path dir = fs::path(value).parent_path();
+    if (dir.empty()) dir = ".";
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return flag + ": directory '" + dir.string() + "' does not exist";
+    if (fs::is_directory(fs::path(value), ec)) return flag + ": '" + value + "' is a directory";
+    if (access(dir.c_str(), W_OK) != 0) return flag + ": directory '" + dir.string() + "' is not writable";
+    return "";
+  });
+  return *this;
+}
+
+Cli& Cli::rule(std::function<std::string()> check) {
+  rules_.push_back(std::move(check));
+  return *this;
+}
+
+void Cli::parse(int argc, char** argv) {
+  try {
+    app_->parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app_->help();
+    std::exit(0);
+  } catch (const CLI::ParseError& e) {
+    fail(e.what());
+  }
+  for (const auto& r : rules_) {
+    const std::string msg = r();
+    if (!msg.empty()) fail(msg);
+  }
+}
+
+Attributes Cli::parameters() const {
+  Attributes a;
+  for (const auto& r : recorders_) r(a);
+  return a;
+}
+
+}  // namespace granular

@@ -1,0 +1,41 @@
+// Kinetic-theory closures of a gas of smooth hard disks (SPEC section 2).
+//
+// Code units everywhere: lengths in λ1 (initial mean free path), speeds in u_rms1, mass m = 1,
+// so the initial temperature T1 = ½ m u_rms1² = 1/2 and T/T1 = 2 T. Packing fraction η = n π d²/4.
+#pragma once
+
+namespace granular {
+
+inline constexpr double kT1 = 0.5;               // T1 in code units (m = u_rms1 = 1)
+inline constexpr double kCloseHexPacking = 0.9069;  // η of hexagonal close packing; valid η < this
+
+// Pair correlation at contact, Torquato (1995): g2 = (1 - 7η/16) / (1 - η)².
+double g2(double eta);
+
+// Henderson's hard-disk compressibility Z_H = (1 + η²/8) / (1 - η)² = 1 + 2 η g2(η).
+double z_henderson(double eta);
+
+// Granular compressibility Z = 1 + (1 + ε) η g2(η), and dZ/dη.
+double z_granular(double eta, double eps);
+double dz_granular_deta(double eta, double eps);
+
+// Disk diameter d/λ1 and number density n1 λ1² fixed by η1 through λ1 = 1/(√(2π) d g2(η1) n1).
+double diameter(double eta1);
+double number_density(double eta1);
+
+// Fraction of the energy dissipation carried by collisions with g_n > u*, for a 2D Maxwellian at
+// temperature T: F = e^{-s}(1 + s), s = u*²/(4T) (= u*²/(2 u_rms²)).
+double threshold_fraction(double T, double ustar);
+
+// dT/dt = ζ*/ρ of the threshold-corrected cooling of Brilliantov & Pöschel:
+// ζ*/ρ = -(4/(d√π)) (1 - ε²) T^{3/2} η g2(η) F(T, u*). Negative or zero.
+double cooling_rate(double T, double eta, double eps, double ustar, double d);
+
+// Sound speed consistent with p = ρ T Z(η, ε) and e = T: c² = T [Z + η Z'(η) + Z²].
+double sound_speed_eos(double T, double eta, double eps);
+
+// Sound speed as printed in the paper (Sirmas et al. 2012):
+// c/u_rms1 = sqrt( (T/T1) (1 + (1-η)^-2 + 2η (1-η)^-1) ).
+double sound_speed_paper(double T, double eta);
+
+}  // namespace granular

@@ -1,0 +1,7 @@
+add_executable(test_common test_closures.cpp test_cli.cpp test_h5file.cpp)
+target_link_libraries(test_common PRIVATE granular_common GTest::gtest_main)
+gtest_discover_tests(test_common)
+
+# Writes a small labelled file, read back by tests/python/test_h5file.py through xarray.
+add_executable(h5-sample write_sample.cpp)
+target_link_libraries(h5-sample PRIVATE granular_common)
