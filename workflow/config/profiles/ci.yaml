@@ -1,0 +1,51 @@
+# The smallest run that still exercises every rule and figure (CI): tiny systems, short times.
+description: "CI: N = 1,200 on a 2 λ1 strip to t = 2, 2 members per case"
+gas: {eta: 0.012, ustar: 10}
+md:
+  n: 1200
+  ly: 2.0
+  t_therm: 3
+  t_end: 2
+  dt_out: 0.1
+  dx: 0.5
+  walls: reflective
+  snapshots: [0.3, 1.5]
+  members: 2
+  cases: &cases
+    - {up: 20, eps: 0.95}
+    - {up: 15, eps: 0.95}
+    - {up: 10, eps: 0.95}
+    - {up: 20, eps: 0.90}
+    - {up: 20, eps: 0.80}
+  resources: {mem_mb: 500, runtime: 10}
+continuum_1d:
+  length: 30
+  dx: 0.2
+  t_end: 2
+  dt_out: 0.1
+  cases: *cases
+continuum_2d:
+  length: 30
+  height: 4.0
+  dx: 0.5
+  t_end: 2
+  dt_out: 0.1
+  perturb: 0.10
+  perturb_cell: 0.5
+  seed: 1
+  snapshots: [0.3, 1.5]
+  cases:
+    - {up: 20, eps: 0.95}
+    - {up: 10, eps: 0.95}
+inelastic_1d:
+  eta_elastic: 0.5
+  t_end: 2
+  cases:
+    - {up: 20, eps: 0.95}
+analysis:
+  sound_speed: eos
+  xi_paths: [5, 10, 20, 30]
+  xi_relaxation: {start: 2, stop: 30, step: 4}
+  characteristic_interval: 0.25
+  instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0]]
+  instability_threshold: 2.0

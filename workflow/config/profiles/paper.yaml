@@ -1,0 +1,53 @@
+# The paper's parameters (SPEC sections 1, 3, 4 and 6). Every number here reaches the engines as a flag.
+description: "paper scale: N = 30,000 disks and 25 members per case; continuum at the paper's resolution"
+gas: {eta: 0.012, ustar: 10}
+md:
+  n: 30000
+  ly: 17.2
+  t_therm: 20
+  t_end: 6
+  dt_out: 0.05
+  dx: 0.5
+  walls: reflective
+  snapshots: [0.3, 1.5, 2.7, 3.9]
+  members: 25
+  cases: &cases
+    - {up: 20, eps: 0.95}
+    - {up: 15, eps: 0.95}
+    - {up: 10, eps: 0.95}
+    - {up: 20, eps: 0.90}
+    - {up: 20, eps: 0.80}
+  resources: {mem_mb: 3000, runtime: 120}
+continuum_1d:
+  length: 60
+  dx: 0.039
+  t_end: 6
+  dt_out: 0.05
+  cases: *cases
+continuum_2d:
+  length: 60
+  height: 17.2
+  dx: 0.343
+  t_end: 6
+  dt_out: 0.05
+  perturb: 0.10
+  perturb_cell: 0.5
+  seed: 1
+  snapshots: [0.3, 1.5, 2.7, 3.9]
+  cases:
+    - {up: 20, eps: 0.95}
+    - {up: 10, eps: 0.95}
+# Figure 1: the purely inelastic gas (u* = 0) against the viscoelastic one, both continuum 1D.
+# Kamenetsky et al. (2000) make collisions elastic above a packing threshold; this is ours.
+inelastic_1d:
+  eta_elastic: 0.5
+  t_end: 6
+  cases:
+    - {up: 20, eps: 0.95}
+analysis:
+  sound_speed: eos            # eos (SPEC section 2) or paper (the printed formula)
+  xi_paths: [5, 10, 20, 30, 40, 60, 80, 100]   # particle paths drawn on the x-t maps, ξ = x(t=0)
+  xi_relaxation: {start: 2, stop: 110, step: 2}  # particle paths fitted for τ_R
+  characteristic_interval: 0.25                # C+ from the piston and C- from the front, every Δt
+  instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0]]
+  instability_threshold: 2.0  # onset: long/short-mode power ratio (MD) or RMS growth (continuum) above this

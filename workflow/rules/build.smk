@@ -1,0 +1,21 @@
+# Build: the engines, rebuilt when a source of theirs changes (so their runs are redone).
+def engine_sources(engine):
+    part = {"granular-md": "md", "granular-euler": "continuum"}[engine]
+    files = ["CMakeLists.txt"] + glob("cmake/*") + glob("engines/common/*")
+    files += glob(f"engines/{part}/**/*", recursive=True)
+    return sorted(f for f in files if Path(f).is_file())
+
+
+rule build_engine:
+    input:
+        lambda wc: engine_sources(wc.engine),
+    output:
+        "build/bin/{engine}",
+    wildcard_constraints:
+        engine="granular-md|granular-euler",
+    log:
+        "build/logs/{engine}.log",
+    threads: workflow.cores
+    shell:
+        "(cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
+        " cmake --build build --target {wildcards.engine} -j {threads}) > {log} 2>&1 && touch {output}"

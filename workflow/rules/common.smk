@@ -1,0 +1,76 @@
+# Configuration, case lists, seeds and the final targets. Configs are data: workflow/config/.
+import hashlib
+import json
+from glob import glob
+from pathlib import Path
+
+configfile: "workflow/config/default.yaml"
+configfile: f"workflow/config/profiles/{config['profile']}.yaml"
+
+PROFILE = config["profile"]
+R = f"results/{PROFILE}"          # every output of this profile lands here
+PY = "/usr/bin/python3"            # Debian's interpreter (the one on PATH cannot see numpy & co.)
+
+
+def case_name(case):
+    """File-name form of a case, as in SPEC section 7: up20_eps0.95."""
+    return f"up{case['up']:g}_eps{case['eps']:.2f}"
+
+
+MD_CASES = {case_name(c): c for c in config["md"]["cases"]}
+CONT1D_CASES = {case_name(c): c for c in config["continuum_1d"]["cases"]}
+CONT2D_CASES = {case_name(c): c for c in config["continuum_2d"]["cases"]}
+INELASTIC_CASES = {case_name(c): c for c in config["inelastic_1d"]["cases"]}
+MEMBERS = list(range(config["md"]["members"]))
+
+wildcard_constraints:
+    case=r"up[0-9.]+_eps[0-9.]+",
+    member=r"[0-9]+",
+
+
+def member_seed(case, member):
+    """Seed of one MD member: the first 8 hex digits of SHA-256("md/<case>/<member>"), so seeds are
+    deterministic, distinct across cases and members, and independent of the profile."""
+    return int(hashlib.sha256(f"md/{case}/{member}".encode()).hexdigest()[:8], 16)
+
+
+def flags(values):
+    """Engine command-line flags from a dict of {flag_name: value} (lists become comma lists)."""
+    out = []
+    for k, v in values.items():
+        v = ",".join(f"{x:g}" for x in v) if isinstance(v, (list, tuple)) else v
+        out.append(f"--{k.replace('_', '-')} {v}")
+    return " ".join(out)
+
+
+def analysis_code(*modules):
+    """The analysis modules a script imports: inputs, so that editing one reruns what depends on it."""
+    return ["analysis/__init__.py", "analysis/io.py"] + [f"analysis/{m}.py" for m in modules]
+
+
+FIGURES = {
+    1: "fig1_developed_structures",
+    2: "fig2_xt_temperature",
+    3: "fig3_xt_density_pressure",
+    4: "fig4_morphology",
+    5: "fig5_xt_up_ratio",
+    6: "fig6_relaxation_up_ratio",
+    7: "fig7_front_relaxation_eps",
+    8: "fig8_instability",
+}
+EXTRA_FIGURES = ["figS1_sound_speed_characteristics"]
+
+
+def all_figures():
+    names = list(FIGURES.values()) + EXTRA_FIGURES
+    return [f"{R}/figures/{n}.{ext}" for n in names for ext in ("png", "pdf")]
+
+
+rule all:
+    input:
+        all_figures(),
+        f"{R}/claims.json",
+        f"{R}/claims.md",
+        f"{R}/summary.json",
+        f"{R}/manifest.json",
+        f"{R}/manuscript/reproduction.pdf",

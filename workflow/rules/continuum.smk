@@ -1,0 +1,34 @@
+# Continuum model (SPEC section 4): 1D for every case (cont1d), 2D with perturbations (cont2d), and
+# the purely inelastic 1D comparison of figure 1 (inelastic1d, u* = 0).
+C1, C2, CI = config["continuum_1d"], config["continuum_2d"], config["inelastic_1d"]
+CONTINUUM_CASES = {"cont1d": CONT1D_CASES, "cont2d": CONT2D_CASES, "inelastic1d": INELASTIC_CASES}
+
+
+def continuum_flags(wc):
+    case = CONTINUUM_CASES[wc.model][wc.case]
+    values = {"eta": config["gas"]["eta"], "eps": case["eps"], "up": case["up"], "ustar": config["gas"]["ustar"],
+              "length": C1["length"], "dx": C1["dx"], "t_end": C1["t_end"], "dt_out": C1["dt_out"], "dim": 1}
+    if wc.model == "cont2d":
+        values.update({k: C2[k] for k in ("length", "height", "dx", "t_end", "dt_out", "perturb", "perturb_cell",
+                                          "seed", "snapshots")}, dim=2)
+    elif wc.model == "inelastic1d":
+        values.update(ustar=0, eta_elastic=CI["eta_elastic"], t_end=CI["t_end"])
+    return flags(values)
+
+
+rule continuum:
+    input:
+        engine="build/bin/granular-euler",
+    output:
+        f"{R}/runs/{{model}}/{{case}}.h5",
+    wildcard_constraints:
+        model="cont1d|cont2d|inelastic1d",
+    params:
+        flags=continuum_flags,
+    log:
+        f"{R}/logs/{{model}}/{{case}}.log",
+    benchmark:
+        f"{R}/benchmarks/{{model}}/{{case}}.tsv"
+    threads: 1
+    shell:
+        "{input.engine} {params.flags} --out {output} 2> {log}"

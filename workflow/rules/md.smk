@@ -1,0 +1,32 @@
+# Discrete model: one job per ensemble member (SPEC section 3), seeds from member_seed().
+MD = config["md"]
+
+
+def md_flags(wc):
+    case = MD_CASES[wc.case]
+    return flags({
+        "n": MD["n"], "eta": config["gas"]["eta"], "ly": MD["ly"], "eps": case["eps"],
+        "ustar": config["gas"]["ustar"], "up": case["up"], "t_therm": MD["t_therm"],
+        "t_end": MD["t_end"], "dt_out": MD["dt_out"], "dx": MD["dx"],
+        "snapshots": MD["snapshots"], "walls": MD["walls"],
+        "seed": member_seed(wc.case, int(wc.member)),
+    })
+
+
+rule md_member:
+    input:
+        engine="build/bin/granular-md",
+    output:
+        f"{R}/runs/md/{{case}}/member{{member}}.h5",
+    params:
+        flags=md_flags,
+    log:
+        f"{R}/logs/md/{{case}}/member{{member}}.log",
+    benchmark:
+        f"{R}/benchmarks/md/{{case}}/member{{member}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=MD["resources"]["mem_mb"],
+        runtime=MD["resources"]["runtime"],
+    shell:
+        "{input.engine} {params.flags} --out {output} 2> {log}"
