@@ -1,0 +1,184 @@
+"""Characteristics on the x–t plane in the piston frame (SPEC section 5; paper, "Details for characteristics").
+
+    P :  dx/dt = u        started at ξ = x(t = 0)
+    C+:  dx/dt = u + c    started at the piston face at regular times
+    C-:  dx/dt = u - c    started at the shock front at regular times
+
+u(x, t) and c(x, t) are bilinear interpolations (scipy RegularGridInterpolator) of the fields on the
+output grid; c from T/T1 and ρ/ρ1 with either sound speed of SPEC section 2 (``eos``: c² = T[Z + ηZ' + Z²],
+with the elastic Z_H for MD fields, Z(η, ε) for continuum ones; ``paper``: as printed). Because the
+first strip centre is Δx/2 from the piston, a wall row u = 0 at x = 0 is added (the piston face is
+impermeable; other fields are continued with zero gradient), so particle paths near the piston
+approach it without crossing. Integration: scipy solve_ivp, RK45, rtol = atol = 1e-9, steps no longer
+than the output interval. Stopping rules (terminal events): reaching the piston x = 0, for C+
+reaching the shock front x_s(t), and leaving the data (x beyond the last occupied strip, or the end
+of the time grid). Results are sampled on the output times (NaN before the start and after the stop),
+with the stop time, position and reason per curve.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.interpolate
+import xarray as xr
+from scipy.integrate import solve_ivp
+
+from . import closures
+
+RTOL = ATOL = 1e-9
+
+
+class FlowField:
+    """Interpolated u(x, t), c(x, t) (and any other field) of a Dataset on (time, x) in the piston frame."""
+
+    def __init__(self, ds: xr.Dataset, sound_speed: str = "eos", eta1: float | None = None,
+                 eps: float | None = None, piston_wall: bool = True):
+        self.ds = ds.transpose("time", "x", ...)
+        self.kind = sound_speed
+        eta1 = float(ds.attrs["eta"]) if eta1 is None else eta1
+        if eps is None:  # MD fields are measured on the real (elastic-EOS) gas
+            eps = 1.0 if str(ds.attrs.get("model", ds.attrs.get("engine", ""))).startswith(("md", "granular-md")) \
+                else float(ds.attrs.get("eps", 1.0))
+        self.eta1, self.eps = eta1, eps
+        self.t = self.ds.time.values.astype(float)
+        x = self.ds.x.values.astype(float)
+        self._wall = piston_wall and x[0] > 0
+        self.x = np.concatenate([[0.0], x]) if self._wall else x
+        u = self._filled("ux")
+        c = closures.sound_speed(self._filled("T"), self._filled("density"), eta1, eps, sound_speed)
+        self._u = self._interpolator(u, wall_value=0.0)
+        self._c = self._interpolator(c)
+        # Data edge: the last strip with a finite velocity at each time.
+        finite = np.isfinite(self.ds["ux"].values)
+        self._edge = np.array([x[np.flatnonzero(r)[-1]] if r.any() else 0.0 for r in finite])
+        self._cache = {}
+
+    def _filled(self, name):
+        # Interior holes (an empty strip inside the gas) are bridged along x; the tail beyond the far wall stays NaN.
+        return self.ds[name].interpolate_na("x", max_gap=None).values.astype(float)
+
+    def _interpolator(self, values, wall_value=None):
+        if self._wall:
+            row = np.zeros((values.shape[0], 1)) + (wall_value if wall_value is not None else values[:, :1])
+            values = np.concatenate([row, values], axis=1)
+        return scipy.interpolate.RegularGridInterpolator((self.t, self.x), values, bounds_error=False,
+                                                         fill_value=np.nan)
+
+    def u(self, t, x):
+        return self._u(np.column_stack([np.atleast_1d(t), np.atleast_1d(x)]))
+
+    def c(self, t, x):
+        return self._c(np.column_stack([np.atleast_1d(t), np.atleast_1d(x)]))
+
+    def edge(self, t):
+        return np.interp(t, self.t, self._edge)
+
+    def sample(self, name: str, curves: xr.DataArray) -> xr.DataArray:
+        """A field (e.g. ``T``, ``p``) along curves x(…, time) returned by the functions below."""
+        if name not in self._cache:
+            self._cache[name] = self._interpolator(self._filled(name))
+        tt = np.broadcast_to(curves.time.values, curves.shape)
+        xv = curves.values
+        vals = np.full(xv.shape, np.nan)
+        ok = np.isfinite(xv)
+        vals[ok] = self._cache[name](np.column_stack([tt[ok], xv[ok]]))
+        out = curves.copy(data=vals).rename(name)
+        out.attrs = dict(self.ds[name].attrs)
+        return out
+
+
+def _front_function(shock_front: xr.DataArray | None):
+    if shock_front is None:
+        return None
+    s = shock_front.dropna("time")
+    t, xs = s.time.values, s.values
+    if t.size == 0 or t[0] > 0:  # before a front is detected it sits at the piston (t = 0, x = 0)
+        t, xs = np.concatenate([[0.0], t]), np.concatenate([[0.0], xs])
+    return lambda tq: np.interp(tq, t, xs)
+
+
+def _integrate(field: FlowField, t0: float, x0: float, sign: int, front=None, stop_at_front=False,
+               t_eval=None):
+    """One curve dx/dt = u + sign·c from (t0, x0); returns (x on t_eval, t_stop, x_stop, reason)."""
+    t_eval = field.t if t_eval is None else np.asarray(t_eval)
+    t_end = float(field.t[-1])
+
+    def rhs(t, y):
+        v = field.u(t, y[0])[0]
+        if sign:
+            v += sign * field.c(t, y[0])[0]
+        return [v if np.isfinite(v) else 0.0]
+
+    def piston(t, y):
+        return y[0]
+    piston.terminal, piston.direction = True, -1
+
+    def edge(t, y):
+        return y[0] - field.edge(t)
+    edge.terminal, edge.direction = True, 1
+    events = [piston, edge]
+    if stop_at_front and front is not None:
+        def at_front(t, y):
+            return y[0] - front(t)
+        at_front.terminal, at_front.direction = True, 1
+        events.append(at_front)
+
+    out = np.full(t_eval.shape, np.nan)
+    if t0 >= t_end:
+        return out, t0, x0, "end"
+    dt = float(np.min(np.diff(field.t))) if field.t.size > 1 else t_end - t0
+    sol = solve_ivp(rhs, (t0, t_end), [x0], method="RK45", rtol=RTOL, atol=ATOL, max_step=dt,
+                    events=events, dense_output=True)
+    reason = "end"
+    t_stop, x_stop = float(sol.t[-1]), float(sol.y[0, -1])
+    for name, te, ye in zip(("piston", "edge", "front"), sol.t_events, sol.y_events):
+        if len(te):
+            reason, t_stop, x_stop = name, float(te[0]), float(ye[0][0])
+    inside = (t_eval >= t0) & (t_eval <= t_stop)
+    out[inside] = sol.sol(t_eval[inside])[0]
+    return out, t_stop, x_stop, reason
+
+
+def _family(field, starts, dim, sign, t_eval, front=None, stop_at_front=False):
+    t_eval = field.t if t_eval is None else np.asarray(t_eval)
+    rows, stops = [], []
+    for t0, x0 in starts:
+        x, ts, xs, why = _integrate(field, t0, x0, sign, front, stop_at_front, t_eval)
+        rows.append(x)
+        stops.append((t0, x0, ts, xs, why))
+    t0s, x0s, tss, xss, whys = (np.array(v) for v in zip(*stops)) if stops else ([],) * 5
+    return xr.DataArray(np.array(rows).reshape(len(rows), t_eval.size), dims=(dim, "time"),
+                        coords={"time": t_eval, "t_start": (dim, t0s), "x_start": (dim, x0s),
+                                "t_stop": (dim, tss), "x_stop": (dim, xss), "stop_reason": (dim, whys)},
+                        attrs={"units": "lambda1", "sound_speed": field.kind, "eps_in_Z": field.eps})
+
+
+def particle_paths(field: FlowField, xi, t_eval=None) -> xr.DataArray:
+    """Particle paths P, dx/dt = u, from x(0) = ξ: x on (xi, time)."""
+    xi = np.atleast_1d(np.asarray(xi, dtype=float))
+    out = _family(field, [(float(field.t[0]), v) for v in xi], "xi", 0, t_eval)
+    return out.assign_coords(xi=xi).rename("particle_path")
+
+
+def c_plus(field: FlowField, t_start, shock_front: xr.DataArray | None = None, t_eval=None) -> xr.DataArray:
+    """C+ characteristics, dx/dt = u + c, from the piston face at times ``t_start``; stop at the front."""
+    t_start = np.atleast_1d(np.asarray(t_start, dtype=float))
+    out = _family(field, [(t, 0.0) for t in t_start], "start", +1, t_eval, _front_function(shock_front), True)
+    return out.assign_coords(start=t_start).rename("c_plus")
+
+
+def c_minus(field: FlowField, shock_front: xr.DataArray, t_start, t_eval=None) -> xr.DataArray:
+    """C- characteristics, dx/dt = u - c, from the shock front x_s(t) at times ``t_start``; stop at the piston."""
+    t_start = np.atleast_1d(np.asarray(t_start, dtype=float))
+    front = _front_function(shock_front)
+    out = _family(field, [(t, float(front(t))) for t in t_start], "start", -1, t_eval)
+    return out.assign_coords(start=t_start).rename("c_minus")
+
+
+def front_crossing(paths: xr.DataArray, shock_front: xr.DataArray) -> xr.DataArray:
+    """Time each particle path first lies behind the front (x ≤ x_s(t)); NaN if it never does."""
+    front = _front_function(shock_front)(paths.time.values)
+    behind = (paths <= front) & paths.notnull() & (paths.time > paths.time[0])
+    first = behind.argmax("time")
+    t = paths.time.values[first.values]
+    return xr.DataArray(np.where(behind.any("time").values, t, np.nan), dims=paths.dims[0],
+                        coords={paths.dims[0]: paths[paths.dims[0]]}, name="t_cross")

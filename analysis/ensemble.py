@@ -1,0 +1,190 @@
+"""Ensemble reduction of MD members and reduced per-case files (SPEC sections 3, 5 and 7).
+
+Each MD member writes, at every output time t_k, the raw strip moments (count, Σv_x, Σv_y, Σv_x²,
+Σv_y², Σv_xv_y; piston-frame velocities, m = 1). The ensemble fields are derived from the moments
+*summed over members* (an exact union of the members' disks), not from averaged derived fields:
+
+    ρ/ρ1 = Σcount / (M A_strip n1),   u = Σv / Σcount,
+    T_xx = Σv_x²/Σcount - u_x²,  T_yy likewise (code units),  T/T1 = T_xx + T_yy  (T = (T_xx+T_yy)/2, T1 = ½),
+
+with A_strip = Δx L_y. The standard error of every field is the spread of the members' own
+derived fields, std(ddof=1)/√M (members whose strip is empty are left out). The measured pressure
+(kinetic + collisional virial) cannot be rebuilt from the moments, so p and p_xx, and the collision
+statistics, are member means with their standard error. The 2D count field is the member mean.
+The transverse power used by the instability measure (analysis.instability) is computed per member
+and pooled, with a jackknife standard error.
+
+Continuum runs are reduced to the same variable names (no standard errors: they are deterministic).
+Reduced files: ``reduced/md_up20_eps0.95.nc`` etc., written and read with h5netcdf.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+import warnings
+from typing import Iterable, Sequence
+
+import numpy as np
+import xarray as xr
+
+from . import closures, instability
+from .io import open_group, provenance
+
+MOMENTS = ("count", "sum_vx", "sum_vy", "sum_vxx", "sum_vyy", "sum_vxy")
+KINETIC_FIELDS = ("density", "ux", "uy", "T", "Txx", "Tyy")
+MEASURED_FIELDS = ("p", "pxx", "collisions", "inelastic_collisions", "dissipation")
+CONTINUUM_FIELDS = ("density", "ux", "uy", "T", "Txx", "Tyy", "p", "pxx", "density_rms")
+UNITS = {"density": "rho1", "ux": "u_rms1", "uy": "u_rms1", "T": "T1", "Txx": "T1", "Tyy": "T1",
+         "p": "p1", "pxx": "p1", "density_rms": "1"}
+
+
+def strip_area(attrs: dict) -> float:
+    """Area of one strip, Δx L_y, in λ1² (from the run's parameters ``dx`` and ``ly``)."""
+    return float(attrs["dx"]) * float(attrs["ly"])
+
+
+def derive_fields(moments: xr.Dataset, area: float, n1: float) -> xr.Dataset:
+    """ρ/ρ1, u_x, u_y, T/T1, T_xx/T1, T_yy/T1 from raw strip moments (any leading dims).
+
+    ``moments`` holds the raw moments of one member or their sum over M members; pass
+    ``area = M A_strip`` for a sum. Empty strips give density 0 and NaN velocities and temperatures.
+    """
+    n = moments["count"].astype(float)
+    occupied = n > 0
+    nn = n.where(occupied)
+    ux, uy = moments["sum_vx"] / nn, moments["sum_vy"] / nn
+    # Peculiar second moments; clip round-off negatives of a nearly cold strip.
+    txx = (moments["sum_vxx"] / nn - ux**2).clip(min=0.0) / closures.T1
+    tyy = (moments["sum_vyy"] / nn - uy**2).clip(min=0.0) / closures.T1
+    out = xr.Dataset({"density": n / (area * n1), "ux": ux, "uy": uy,
+                      "T": (txx + tyy) / 2.0, "Txx": txx, "Tyy": tyy})
+    for name in out:
+        out[name].attrs["units"] = UNITS[name]
+    return out
+
+
+def standard_error(da: xr.DataArray, dim: str = "member") -> xr.DataArray:
+    """Standard error of the mean over ``dim``: std(ddof=1)/√(number of finite values); NaN below 2."""
+    n = da.notnull().sum(dim)
+    with warnings.catch_warnings():  # fewer than two members in a strip: NaN, said below
+        warnings.simplefilter("ignore", RuntimeWarning)
+        se = da.std(dim, ddof=1, skipna=True) / np.sqrt(n)
+    return se.where(n >= 2)
+
+
+def reduce_members(members: Sequence[xr.Dataset] | xr.Dataset, field2d: Sequence[xr.Dataset] | None = None,
+                   bands=instability.DEFAULT_BANDS) -> xr.Dataset:
+    """Reduce MD members (profiles groups, or one Dataset with a ``member`` dim) to ensemble fields.
+
+    Returns a Dataset on (time, x) with the summed moments, the derived fields and ``<field>_se``,
+    the member-mean measured pressure and collision statistics with their ``_se``; with ``field2d``
+    (one field2d group per member) also ``count2d`` (member mean, dims time, x2d, y) and the
+    instability measure (``instability_ratio`` and ``_se`` on time, band).
+    """
+    if isinstance(members, xr.Dataset):
+        stacked = members
+        attrs = dict(members.attrs)
+    else:
+        attrs = dict(members[0].attrs)
+        keep = [m[[v for v in (*MOMENTS, *MEASURED_FIELDS) if v in m]] for m in members]
+        stacked = xr.concat(keep, dim="member", join="exact", coords="minimal", compat="override")
+    n_members = stacked.sizes["member"]
+    area, n1 = strip_area(attrs), closures.number_density(float(attrs["eta"]))
+
+    summed = stacked[list(MOMENTS)].sum("member")
+    out = derive_fields(summed, n_members * area, n1)
+    per_member = derive_fields(stacked[list(MOMENTS)], area, n1)
+    for name in KINETIC_FIELDS:
+        out[f"{name}_se"] = standard_error(per_member[name])
+    for name in MOMENTS:
+        out[name] = summed[name]
+    for name in MEASURED_FIELDS:
+        if name in stacked:
+            out[name] = stacked[name].mean("member", skipna=True)
+            out[f"{name}_se"] = standard_error(stacked[name])
+    if field2d is not None:
+        out = out.merge(reduce_field2d(field2d, bands=bands, walls=attrs.get("walls", "reflective")))
+    out.attrs = _netcdf_attrs({**attrs, "model": "md", "n_members": n_members,
+                               "reduction": "moments summed over members; se = member std/sqrt(M)"})
+    return out
+
+
+def reduce_field2d(field2d: Iterable[xr.Dataset], bands=instability.DEFAULT_BANDS,
+                   walls: str = "reflective") -> xr.Dataset:
+    """Member-mean 2D counts and the pooled instability ratio, streaming over members (memory of one)."""
+    total, powers = None, []
+    for f in field2d:
+        count = f["count"].astype(float)
+        total = count if total is None else total + count
+        powers.append(instability.band_power(count, bands=bands, walls=walls))
+    m = len(powers)
+    power = xr.concat(powers, dim="member")
+    ratio = instability.pooled_ratio(power)
+    out = xr.Dataset({"count2d": (total / m).rename(x="x2d"),
+                      "instability_ratio": ratio["ratio"], "instability_ratio_se": ratio["ratio_se"],
+                      "power_long": power["power_long"], "power_short": power["power_short"]})
+    out.attrs.update(power.attrs)
+    return out
+
+
+def reduce_md(paths: Sequence[str | Path], bands=instability.DEFAULT_BANDS) -> xr.Dataset:
+    """Reduce the MD output files of one case (one file per seed) with their 2D fields."""
+    members = [open_group(p, "profiles") for p in paths]
+    has_2d = all(_has_group(p, "field2d") for p in paths)
+    field2d = (open_group(p, "field2d") for p in paths) if has_2d else None
+    out = reduce_members(members, field2d=field2d, bands=bands)
+    out.attrs["seeds"] = np.array([int(m.attrs.get("seed", -1)) for m in members])
+    out.attrs["sources"] = ",".join(str(p) for p in paths)
+    return out
+
+
+def reduce_continuum(path: str | Path, bands=instability.DEFAULT_BANDS,
+                     planar_until: float = instability.PLANAR_UNTIL) -> xr.Dataset:
+    """A continuum output reduced to the MD variable names; 2D runs add the density-RMS growth."""
+    prof = open_group(path, "profiles")
+    out = prof[[v for v in CONTINUUM_FIELDS if v in prof]]
+    dim = int(prof.attrs.get("dim", 2 if "density_rms" in prof else 1))
+    if "density_rms" in prof:
+        growth = instability.rms_growth(prof["density_rms"], bands=bands, planar_until=planar_until)
+        out = out.assign(instability_growth=growth)
+    out.attrs = _netcdf_attrs({**prof.attrs, "model": f"cont{dim}d", "n_members": 1})
+    return out
+
+
+def case_name(attrs: dict) -> str:
+    """File stem of a reduced case, e.g. ``md_up20_eps0.95`` (SPEC section 7)."""
+    return f"{attrs['model']}_up{float(attrs['up']):g}_eps{float(attrs['eps']):g}"
+
+
+def write_reduced(ds: xr.Dataset, path: str | Path) -> Path:
+    """Write a reduced case with h5netcdf, through a temporary name renamed when complete."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    ds.to_netcdf(tmp, engine="h5netcdf", invalid_netcdf=True)
+    tmp.replace(path)
+    return path
+
+
+def open_reduced(path: str | Path) -> xr.Dataset:
+    """Read a reduced case file into memory."""
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        return ds.load()
+
+
+def _has_group(path, group: str) -> bool:
+    import h5py
+    with h5py.File(path, "r") as f:
+        return group in f
+
+
+def _netcdf_attrs(attrs: dict) -> dict:
+    """Attributes netCDF can store: booleans as 0/1, None and containers dropped."""
+    out = {}
+    for k, v in attrs.items():
+        if isinstance(v, (bool, np.bool_)):
+            out[k] = int(v)
+        elif isinstance(v, (str, int, float, np.generic, np.ndarray)):
+            out[k] = v
+        elif isinstance(v, (list, tuple)) and all(isinstance(i, (int, float)) for i in v):
+            out[k] = np.asarray(v)
+    return out

@@ -1,0 +1,155 @@
+"""Transverse instability measures near the piston face (SPEC section 5, figure 8).
+
+MD: for each band of x (distance from the piston, default [0, 1.5), [1.5, 3), [3, 5) λ1) the disks
+are counted in fine y bins (the engine's 0.5 λ1 field2d bins at every t_k, or any bin width from the
+particle snapshots), the counts are expanded in transverse modes and the ratio
+
+    R = <|a_k|²>_{λ_k ≥ 4 λ1} / <|a_k|²>_{λ_k ≲ 1 λ1}
+
+of the mean power of the long modes to that of the short modes is formed. The short modes are the
+noise floor: their wavelengths are far above the disk diameter (0.04 λ1), where the structure factor
+of the disk fluid is flat, so R ≈ 1 for a statistically uniform (planar) front whatever the
+compressibility, and R grows with transverse clusters. No Poisson subtraction (SPEC section 5).
+Modes: cosine (DCT-II, orthonormal; wavelength 2L_y/k) for reflective walls, Fourier (wavelength
+L_y/k) for periodic ones; the mean (k = 0) is dropped. With 0.5 λ1 bins no mode is strictly ≤ 1 λ1,
+so the short set is the modes with λ ≤ ``short_wavelength`` or, if fewer than ``min_short_modes``
+qualify, the ``min_short_modes`` shortest ones (the wavelengths used are recorded in attrs).
+For an ensemble the long and short powers are pooled over members before the ratio is formed;
+its standard error is the jackknife over members.
+
+Onset: the first time the ratio reaches ``threshold`` (default 2) and stays there for ``persist``
+(default 3) consecutive samples.
+
+Continuum 2D (no particle noise): growth of the transverse density RMS in the same bands,
+G(t) = rms_band(t) / <rms_band>_{0 < t ≤ planar_until}, with rms_band² the x-mean of density_rms²;
+onset when G ≥ 2 persistently.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.fft
+import xarray as xr
+
+DEFAULT_BANDS = ((0.0, 1.5), (1.5, 3.0), (3.0, 5.0))
+LONG_WAVELENGTH = 4.0
+SHORT_WAVELENGTH = 1.0
+MIN_SHORT_MODES = 4
+THRESHOLD = 2.0
+PERSIST = 3
+PLANAR_UNTIL = 0.5
+
+
+def band_sum(field: xr.DataArray, bands=DEFAULT_BANDS, how: str = "sum") -> xr.DataArray:
+    """Sum (or mean) of a field over x within each band [lo, hi); new dim ``band`` with band_lo/band_hi coords."""
+    parts = []
+    for lo, hi in bands:
+        inside = field.where((field.x >= lo) & (field.x < hi))
+        parts.append(getattr(inside, how)("x", skipna=True))
+    out = xr.concat(parts, dim="band")
+    out = out.transpose(*[d for d in out.dims if d not in ("band", "y")], "band", *(["y"] if "y" in out.dims else []))
+    return out.assign_coords(band=np.arange(len(bands)), band_lo=("band", [b[0] for b in bands]),
+                             band_hi=("band", [b[1] for b in bands]))
+
+
+def transverse_spectrum(profile: xr.DataArray, walls: str = "reflective") -> xr.DataArray:
+    """Power of the transverse modes of ``profile`` along ``y`` (mean removed); dim ``mode`` with ``wavelength``."""
+    y = profile["y"].values
+    ly = len(y) * float(np.mean(np.diff(y)))
+    axis = profile.get_axis_num("y")
+    if walls == "periodic":
+        coef = scipy.fft.rfft(profile.values, axis=axis, norm="ortho")
+        k = np.arange(coef.shape[axis])
+        wavelength = np.divide(ly, k, out=np.full(k.shape, np.inf), where=k > 0)
+    else:
+        coef = scipy.fft.dct(profile.values, type=2, axis=axis, norm="ortho")
+        k = np.arange(coef.shape[axis])
+        wavelength = np.divide(2.0 * ly, k, out=np.full(k.shape, np.inf), where=k > 0)
+    dims = list(profile.dims)
+    dims[axis] = "mode"
+    power = xr.DataArray(np.abs(coef) ** 2, dims=dims,
+                         coords={**{n: c for n, c in profile.coords.items() if "y" not in c.dims},
+                                 "mode": k, "wavelength": ("mode", wavelength)})
+    return power.isel(mode=slice(1, None))
+
+
+def mode_sets(wavelength: np.ndarray, long_wavelength=LONG_WAVELENGTH, short_wavelength=SHORT_WAVELENGTH,
+              min_short_modes=MIN_SHORT_MODES):
+    """Boolean masks of the long and short modes (see the module docstring for the widening rule)."""
+    wavelength = np.asarray(wavelength)
+    long = wavelength >= long_wavelength
+    short = wavelength <= short_wavelength
+    if short.sum() < min_short_modes:
+        short = np.zeros_like(long)
+        short[np.argsort(wavelength)[:min_short_modes]] = True
+    return long, short
+
+
+def band_power(count: xr.DataArray, bands=DEFAULT_BANDS, walls: str = "reflective", **modes) -> xr.Dataset:
+    """Mean long- and short-mode power of the band-summed counts (dims time?, x, y -> time?, band)."""
+    spectrum = transverse_spectrum(band_sum(count, bands), walls=walls)
+    long, short = mode_sets(spectrum["wavelength"].values, **modes)
+    out = xr.Dataset({"power_long": spectrum.isel(mode=long).mean("mode"),
+                      "power_short": spectrum.isel(mode=short).mean("mode")})
+    wl = spectrum["wavelength"].values
+    out.attrs = {"long_wavelengths": wl[long], "short_wavelengths": wl[short], "walls": walls,
+                 "instability_measure": "mean power of long / short transverse modes of band counts"}
+    return out.drop_vars("wavelength", errors="ignore")
+
+
+def power_ratio(count: xr.DataArray, bands=DEFAULT_BANDS, walls: str = "reflective", **modes) -> xr.DataArray:
+    """The ratio R for one realisation (one member or one snapshot histogram)."""
+    p = band_power(count, bands, walls, **modes)
+    return (p["power_long"] / p["power_short"]).rename("instability_ratio")
+
+
+def pooled_ratio(power: xr.Dataset, dim: str = "member") -> xr.Dataset:
+    """Ensemble ratio <P_long>/<P_short> pooled over ``dim`` with its jackknife standard error."""
+    m = power.sizes[dim]
+    sl, ss = power["power_long"].sum(dim), power["power_short"].sum(dim)
+    ratio = sl / ss
+    if m < 2:
+        return xr.Dataset({"ratio": ratio, "ratio_se": xr.full_like(ratio, np.nan)})
+    loo = (sl - power["power_long"]) / (ss - power["power_short"])  # leave-one-out ratios
+    se = np.sqrt((m - 1) / m * ((loo - loo.mean(dim)) ** 2).sum(dim))
+    return xr.Dataset({"ratio": ratio, "ratio_se": se})
+
+
+def snapshot_counts(x, y, ly: float, dy: float = 0.1, bands=DEFAULT_BANDS) -> xr.DataArray:
+    """Disks of a snapshot (piston-frame x, y) counted per band in y bins of width ≈ dy: dims (band, y)."""
+    ny = max(int(round(ly / dy)), 2)
+    edges_y = np.linspace(0.0, ly, ny + 1)
+    rows = [np.histogram(np.asarray(y)[(np.asarray(x) >= lo) & (np.asarray(x) < hi)], bins=edges_y)[0]
+            for lo, hi in bands]
+    return xr.DataArray(np.array(rows, dtype=float), dims=("band", "y"),
+                        coords={"band": np.arange(len(bands)), "band_lo": ("band", [b[0] for b in bands]),
+                                "band_hi": ("band", [b[1] for b in bands]),
+                                "y": 0.5 * (edges_y[1:] + edges_y[:-1])})
+
+
+def snapshot_ratio(x, y, ly: float, dy: float = 0.1, bands=DEFAULT_BANDS, walls="reflective", **modes):
+    """The ratio R per band from a particle snapshot."""
+    spectrum = transverse_spectrum(snapshot_counts(x, y, ly, dy, bands), walls=walls)
+    long, short = mode_sets(spectrum["wavelength"].values, **modes)
+    return (spectrum.isel(mode=long).mean("mode") / spectrum.isel(mode=short).mean("mode")).rename(
+        "instability_ratio")
+
+
+def rms_growth(density_rms: xr.DataArray, bands=DEFAULT_BANDS, planar_until: float = PLANAR_UNTIL) -> xr.DataArray:
+    """Continuum 2D: band RMS of ρ/ρ̄ - 1 relative to its mean over 0 < t ≤ planar_until."""
+    band_rms = np.sqrt(band_sum(density_rms**2, bands, how="mean"))
+    early = band_rms.where((band_rms.time > 0) & (band_rms.time <= planar_until)).mean("time")
+    out = (band_rms / early).rename("instability_growth")
+    out.attrs = {"planar_until": planar_until, "instability_measure": "band density RMS / early planar value"}
+    return out
+
+
+def onset_time(series: xr.DataArray, threshold: float = THRESHOLD, persist: int = PERSIST,
+               after: float = 0.0) -> float:
+    """First time ≥ ``after`` from which ``series`` (on ``time``) stays ≥ threshold for ``persist`` samples; NaN if never."""
+    s = series.where(series.time >= after, drop=True)
+    above = (s >= threshold).values.astype(int)
+    if above.size < persist:
+        return float("nan")
+    run = np.convolve(above, np.ones(persist, dtype=int), mode="valid")
+    hits = np.flatnonzero(run == persist)
+    return float(s.time.values[hits[0]]) if hits.size else float("nan")

@@ -1,0 +1,96 @@
+"""Relaxation time scales τ_R along particle paths (SPEC section 5; paper figures 6 and 7b).
+
+Along each particle path ξ the temperature T/T1(t) is taken from its maximum after the path
+crosses the shock front to the end of the data (or of the path) and fitted by least squares
+(scipy.optimize.curve_fit) with
+
+    T/T1 = A exp(-(t - t_max)/τ_R) + B,
+
+i.e. the paper's A exp(-t/τ_R) + B with the time origin moved to the maximum (τ_R and B are the
+same; the paper's amplitude is A exp(t_max/τ_R)); this keeps A the post-front amplitude and the fit
+well conditioned. Standard errors are the square roots of the covariance diagonal, with the noise
+estimated from the residuals. A path is flagged ``ill_posed`` (its numbers kept, not dropped) when
+it has fewer than ``min_points`` samples, the fit fails or has no finite covariance, the amplitude
+is not significant (A < 3 σ_A: a flat path), τ_R ≤ 0, τ_R is not determined to better than 100 %
+(σ_τ > τ_R), or τ_R exceeds 10 times the fitted time span (no decay seen).
+"""
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from scipy.optimize import curve_fit
+
+MIN_POINTS = 6
+
+
+def decay(t, A, tau, B):
+    return A * np.exp(-t / tau) + B
+
+
+def fit_relaxation(t, T, min_points: int = MIN_POINTS) -> dict:
+    """Fit one decaying series (t ascending, t measured from its first sample) by A exp(-t/τ) + B."""
+    t, T = np.asarray(t, float), np.asarray(T, float)
+    ok = np.isfinite(t) & np.isfinite(T)
+    t, T = t[ok], T[ok]
+    nan = dict(A=np.nan, A_se=np.nan, tau_R=np.nan, tau_R_se=np.nan, B=np.nan, B_se=np.nan,
+               rms_residual=np.nan, r_squared=np.nan, n_points=t.size, ill_posed=True, reason="")
+    if t.size < min_points:
+        return {**nan, "reason": "too few points"}
+    span = t[-1] - t[0]
+    t = t - t[0]
+    B0 = float(np.mean(T[-max(2, t.size // 5):]))
+    A0 = float(T[0] - B0)
+    # Initial τ: time to fall to 1/e of the initial excess (or a third of the span).
+    below = np.flatnonzero(T - B0 <= A0 / np.e) if A0 > 0 else []
+    tau0 = float(t[below[0]]) if len(below) and t[below[0]] > 0 else span / 3.0
+    try:
+        popt, pcov = curve_fit(decay, t, T, p0=[A0, max(tau0, 1e-3 * span), B0], maxfev=20000)
+    except (RuntimeError, ValueError) as err:
+        return {**nan, "reason": f"fit failed: {err}"[:80]}
+    perr = np.sqrt(np.diag(pcov)) if np.all(np.isfinite(pcov)) else np.full(3, np.nan)
+    resid = T - decay(t, *popt)
+    ss_tot = float(np.sum((T - T.mean()) ** 2))
+    r2 = 1.0 - float(np.sum(resid**2)) / ss_tot if ss_tot > 0 else np.nan
+    A, tau, B = popt
+    reasons = []
+    if not np.all(np.isfinite(perr)):
+        reasons.append("no finite covariance")
+    else:
+        if not A > 3.0 * perr[0]:
+            reasons.append("amplitude not significant")
+        if tau > 0 and perr[1] > tau:
+            reasons.append("tau undetermined")
+    if not tau > 0:
+        reasons.append("tau not positive")
+    elif tau > 10.0 * span:
+        reasons.append("no decay within the data")
+    return dict(A=A, A_se=perr[0], tau_R=tau, tau_R_se=perr[1], B=B, B_se=perr[2],
+                rms_residual=float(np.sqrt(np.mean(resid**2))), r_squared=r2, n_points=t.size,
+                ill_posed=bool(reasons), reason="; ".join(reasons))
+
+
+def relaxation_times(T_along: xr.DataArray, t_cross: xr.DataArray | None = None,
+                     min_points: int = MIN_POINTS) -> xr.Dataset:
+    """τ_R(ξ) from T/T1 sampled along particle paths (dims xi, time), fitted from the post-front maximum.
+
+    ``t_cross`` (on xi, from characteristics.front_crossing) restricts the maximum to after the
+    front crossing; without it the maximum of the whole path is used (the upstream gas is at T1).
+    """
+    rows = []
+    for xi in T_along.xi.values:
+        series = T_along.sel(xi=xi).dropna("time")
+        if t_cross is not None and np.isfinite(float(t_cross.sel(xi=xi))):
+            series = series.where(series.time >= float(t_cross.sel(xi=xi)), drop=True)
+        if series.sizes["time"] == 0:
+            rows.append({**fit_relaxation([], [], min_points), "t_max": np.nan, "T_max": np.nan})
+            continue
+        t_max = float(series.idxmax("time"))
+        tail = series.where(series.time >= t_max, drop=True)
+        fit = fit_relaxation(tail.time.values, tail.values, min_points)
+        rows.append({**fit, "t_max": t_max, "T_max": float(series.max())})
+    names = [k for k in rows[0] if k != "reason"] if rows else []
+    out = xr.Dataset({k: ("xi", np.array([r[k] for r in rows])) for k in names},
+                     coords={"xi": T_along.xi.values})
+    out["reason"] = ("xi", np.array([r["reason"] for r in rows], dtype=str))
+    out["tau_R"].attrs = {"units": "lambda1/u_rms1", "model": "T/T1 = A exp(-(t - t_max)/tau_R) + B"}
+    return out

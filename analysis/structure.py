@@ -1,0 +1,136 @@
+"""Structure of the evolving shock (paper section "Results"; SPEC section 6): pullback, stall,
+re-pressurisation at the piston, start of the equilibrium zone, developed front speed.
+
+Criteria (all lengths λ1, times λ1/u_rms1, stated so the claims can quote them):
+
+* pullback: the largest drawdown of x_s(t) (running maximum minus x_s) after a 5-sample running
+  median (removes single-sample jitter) is at least ``min_drop`` (default 0.5 λ1, one strip); it
+  runs from the time of the running maximum (the front stops) to the time of the minimum.
+* stall: after its maximum the front velocity (shock.front_velocity) stays at or below
+  ``fraction`` (default 0.1) of that maximum for at least ``min_duration`` (default 0.2); a pullback is
+  a stall too.
+* re-pressurisation along a particle path: after the post-shock pressure maximum p_peak, the largest
+  rise of p above its running minimum (a 3-sample running mean first) is at least ``rise_fraction``
+  (default 0.1) of p_peak.
+* equilibrium zone at the piston: in the band ``band`` (default [0, 1) λ1) the temperature, after its
+  peak, first comes within ``fraction`` (default 0.1) of the total decay of its late value
+  T_eq (mean over the last 20 % of the times).
+* developed front speed: least-squares slope of x_s over the late times (default the last third,
+  or t ≥ t_from) with its standard error (scipy.stats.linregress).
+"""
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from scipy import stats
+
+from .shock import front_velocity
+
+MIN_DROP = 0.5
+STALL_FRACTION = 0.1
+STALL_DURATION = 0.2
+RISE_FRACTION = 0.1
+EQUILIBRIUM_FRACTION = 0.1
+
+
+def _median5(x_s: xr.DataArray) -> xr.DataArray:
+    return x_s.rolling(time=5, center=True, min_periods=1).median()
+
+
+def pullback(x_s: xr.DataArray, min_drop: float = MIN_DROP) -> dict:
+    """Did the front move back toward the piston: occurred, t_start, t_end, drop, x_peak, x_min."""
+    s = _median5(x_s.dropna("time"))
+    if s.sizes["time"] < 3:
+        return dict(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan)
+    v = s.values
+    runmax = np.maximum.accumulate(v)
+    drawdown = runmax - v
+    i_end = int(np.argmax(drawdown))
+    i_start = int(np.argmax(v[: i_end + 1])) if i_end > 0 else 0
+    drop = float(drawdown[i_end])
+    t = s.time.values
+    return dict(occurred=bool(drop >= min_drop), t_start=float(t[i_start]), t_end=float(t[i_end]),
+                drop=drop, x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=min_drop)
+
+
+def stall(x_s: xr.DataArray, fraction: float = STALL_FRACTION, min_duration: float = STALL_DURATION,
+          window: float = 0.5) -> dict:
+    """Did the front stop (velocity ≤ fraction × its maximum for ≥ min_duration): stalled, t_start, t_end, v_min."""
+    v = front_velocity(x_s, window=window).dropna("time")
+    if v.sizes["time"] < 3:
+        return dict(stalled=None, t_start=np.nan, t_end=np.nan, v_min=np.nan, v_max=np.nan)
+    i_max = int(v.argmax("time"))
+    after = v.isel(time=slice(i_max, None))
+    slow = (after <= fraction * float(v.max())).values
+    t = after.time.values
+    best = (0.0, np.nan, np.nan)
+    i = 0
+    while i < slow.size:  # longest run of slow samples
+        if slow[i]:
+            j = i
+            while j + 1 < slow.size and slow[j + 1]:
+                j += 1
+            if t[j] - t[i] > best[0] or np.isnan(best[1]):
+                best = (t[j] - t[i], t[i], t[j])
+            i = j + 1
+        else:
+            i += 1
+    return dict(stalled=bool(best[0] >= min_duration), t_start=float(best[1]), t_end=float(best[2]),
+                v_min=float(after.min()), v_max=float(v.max()), fraction=fraction, min_duration=min_duration)
+
+
+def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_fraction: float = 1 / 3) -> dict:
+    """Slope of x_s at late times with its standard error: speed, speed_se, t_from, t_to."""
+    s = x_s.dropna("time")
+    if s.sizes["time"] < 3:
+        return dict(speed=np.nan, speed_se=np.nan, t_from=np.nan, t_to=np.nan)
+    t_to = float(s.time[-1])
+    if t_from is None:
+        t_from = t_to - last_fraction * (t_to - float(s.time[0]))
+    late = s.where(s.time >= t_from, drop=True)
+    if late.sizes["time"] < 3:
+        return dict(speed=np.nan, speed_se=np.nan, t_from=t_from, t_to=t_to)
+    fit = stats.linregress(late.time.values, late.values)
+    return dict(speed=float(fit.slope), speed_se=float(fit.stderr), t_from=float(t_from), t_to=t_to,
+                r_squared=float(fit.rvalue**2))
+
+
+def repressurisation(p_along: xr.DataArray, rise_fraction: float = RISE_FRACTION) -> xr.Dataset:
+    """Pressure rising again after its first decay, along each path (dims xi, time)."""
+    rows = []
+    for xi in p_along.xi.values:
+        p = p_along.sel(xi=xi).dropna("time").rolling(time=3, center=True, min_periods=1).mean()
+        if p.sizes["time"] < 3:
+            rows.append((np.nan,) * 5 + (False,))
+            continue
+        v, t = p.values, p.time.values
+        i_peak = int(np.argmax(v))
+        tail = v[i_peak:]
+        runmin = np.minimum.accumulate(tail)
+        rise = tail - runmin
+        j = int(np.argmax(rise))
+        k = int(np.argmin(tail[: j + 1]))
+        rebound = float(rise[j])
+        rows.append((float(v[i_peak]), float(t[i_peak]), float(tail[k]), float(t[i_peak + k]),
+                     rebound / float(v[i_peak]), bool(rebound >= rise_fraction * v[i_peak])))
+    names = ("p_peak", "t_peak", "p_trough", "t_trough", "rebound_fraction", "repressurised")
+    out = xr.Dataset({n: ("xi", np.array([r[i] for r in rows])) for i, n in enumerate(names)},
+                     coords={"xi": p_along.xi.values})
+    out["repressurised"] = out["repressurised"].astype(bool)
+    out.attrs = {"rise_fraction": rise_fraction}
+    return out
+
+
+def equilibrium_zone_start(ds: xr.Dataset, band=(0.0, 1.0), fraction: float = EQUILIBRIUM_FRACTION) -> dict:
+    """Time the equilibrium zone starts at the piston: t_start, T_peak, T_eq (T/T1 in the band)."""
+    T = ds["T"].where((ds.x >= band[0]) & (ds.x < band[1])).mean("x", skipna=True).dropna("time")
+    if T.sizes["time"] < 5:
+        return dict(t_start=np.nan, T_peak=np.nan, T_eq=np.nan)
+    t = T.time.values
+    t_peak = float(T.idxmax("time"))
+    T_eq = float(T.where(T.time >= t[0] + 0.8 * (t[-1] - t[0])).mean())
+    T_peak = float(T.max())
+    level = T_eq + fraction * (T_peak - T_eq)
+    reached = T.where((T.time > t_peak) & (T <= level), drop=True)
+    t_start = float(reached.time[0]) if reached.sizes["time"] else np.nan
+    return dict(t_start=t_start, T_peak=T_peak, T_eq=T_eq, t_peak=t_peak, band=list(band), fraction=fraction)

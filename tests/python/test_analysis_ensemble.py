@@ -1,0 +1,80 @@
+"""Ensemble reduction: summed moments equal the moments of the union; standard errors; file round trip."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from analysis import closures, ensemble
+
+ATTRS = {"eta": 0.012, "dx": 0.5, "ly": 17.2, "eps": 0.95, "up": 20.0, "ustar": 10.0, "walls": "reflective"}
+EDGES = np.arange(0.0, 5.01, 0.5)
+
+
+def _member(x, vx, vy, times=(0.0,)):
+    """Raw strip moments of one member's disks (same disks at every time, for simplicity)."""
+    strip = np.digitize(x, EDGES) - 1
+    mom = {k: np.zeros((len(times), len(EDGES) - 1)) for k in ensemble.MOMENTS}
+    for k, w in (("count", 1.0), ("sum_vx", vx), ("sum_vy", vy), ("sum_vxx", vx * vx),
+                 ("sum_vyy", vy * vy), ("sum_vxy", vx * vy)):
+        mom[k][:] = np.bincount(strip, weights=np.broadcast_to(w, x.shape), minlength=len(EDGES) - 1)
+    centres = 0.5 * (EDGES[1:] + EDGES[:-1])
+    return xr.Dataset({k: (("time", "x"), v) for k, v in mom.items()},
+                      coords={"time": list(times), "x": centres}, attrs=ATTRS)
+
+
+def _disks(rng, n, shift):
+    x = rng.uniform(0.0, 4.5, n)  # the last strip stays empty
+    return x, rng.normal(shift, 1.0, n), rng.normal(0.0, 0.7, n)
+
+
+def test_summed_moments_equal_the_union():
+    rng = np.random.default_rng(1)
+    a, b = _disks(rng, 3000, -2.0), _disks(rng, 2000, 1.0)
+    red = ensemble.reduce_members([_member(*a), _member(*b)])
+    union = [np.concatenate(p) for p in zip(a, b)]
+    direct = ensemble.derive_fields(_member(*union), 1.0, 1.0)  # fields of the union itself
+    strip = np.digitize(union[0], EDGES) - 1
+    for i in range(4):
+        sel = strip == i
+        assert float(red.density.isel(time=0, x=i)) == pytest.approx(
+            sel.sum() / (2 * 0.5 * 17.2 * closures.number_density(0.012)), rel=1e-12)
+        assert float(red.ux.isel(time=0, x=i)) == pytest.approx(union[1][sel].mean(), rel=1e-12)
+        # T/T1 = (var vx + var vy)/(2 T1), population variances of the union's disks.
+        T = (union[1][sel].var() + union[2][sel].var()) / (2 * closures.T1)
+        assert float(red["T"].isel(time=0, x=i)) == pytest.approx(T, rel=1e-10)
+        assert float(red.Txx.isel(time=0, x=i)) == pytest.approx(union[1][sel].var() / closures.T1, rel=1e-10)
+    np.testing.assert_allclose(red.ux.values, direct.ux.values, rtol=1e-12)
+    assert float(red.density.isel(time=0, x=-1)) == 0.0 and np.isnan(float(red["T"].isel(time=0, x=-1)))
+
+
+def test_standard_error_of_a_gaussian_sample():
+    rng = np.random.default_rng(2)
+    sample = rng.normal(5.0, 2.0, size=(400, 3))
+    da = xr.DataArray(sample, dims=("member", "x"))
+    se = ensemble.standard_error(da)
+    np.testing.assert_allclose(se, sample.std(axis=0, ddof=1) / np.sqrt(400), rtol=1e-12)
+    np.testing.assert_allclose(se, 2.0 / np.sqrt(400), rtol=0.12)  # std of a std estimate ≈ 1/√(2·399)
+    # A NaN member is left out of the count.
+    da[0, 0] = np.nan
+    assert float(ensemble.standard_error(da)[0]) == pytest.approx(
+        np.std(sample[1:, 0], ddof=1) / np.sqrt(399), rel=1e-12)
+
+
+def test_measured_pressure_is_member_mean_and_file_round_trip(tmp_path):
+    rng = np.random.default_rng(3)
+    members = []
+    for k in range(5):
+        m = _member(*_disks(rng, 1000, 0.0), times=(0.0, 0.05))
+        m["p"] = (("time", "x"), np.full((2, 10), float(k)))
+        members.append(m)
+    field2d = [xr.Dataset({"count": (("time", "x", "y"), rng.poisson(8.0, (2, 10, 34)))},
+                          coords={"time": [0.0, 0.05], "x": 0.25 + 0.5 * np.arange(10),
+                                  "y": 0.25 + 0.5 * np.arange(34)}) for _ in range(5)]
+    red = ensemble.reduce_members(members, field2d=field2d)
+    np.testing.assert_allclose(red.p, 2.0)
+    np.testing.assert_allclose(red.p_se, np.std(np.arange(5.0), ddof=1) / np.sqrt(5))
+    assert red.instability_ratio.dims == ("time", "band")
+    path = ensemble.write_reduced(red, tmp_path / "reduced" / (ensemble.case_name(red.attrs) + ".nc"))
+    assert path.name == "md_up20_eps0.95.nc"
+    back = ensemble.open_reduced(path)
+    xr.testing.assert_allclose(back.density, red.density)
+    assert back.attrs["n_members"] == 5 and back.density_se.dims == ("time", "x")
