@@ -1,0 +1,8 @@
+# Continuum engine granular-euler (SPEC section 4): the solver as a library (used by the tests)
+# and the command-line program.
+add_library(granular_euler_core STATIC simulation.cpp bvals/boundaries.cpp)
+target_include_directories(granular_euler_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granular_euler_core PUBLIC granular_common)
+
+add_executable(granular-euler main.cpp)
+target_link_libraries(granular-euler PRIVATE granular_euler_core granular_common)

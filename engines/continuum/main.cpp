@@ -1,0 +1,269 @@
+// granular-euler: the continuum engine of the reproduction of Sirmas & Radulescu (piston-driven
+// shocks in granular gases with viscoelastic collisions), SPEC sections 2, 4 and 7.
+//   --problem piston : piston frame, reflective wall (the piston face) at x = 0, gas entering at
+//                      x = L with ρ1, T1, u = -u_p; 2D: seeded density perturbations fixed in the
+//                      gas, top/bottom walls.  Outputs in the units of SPEC section 1.
+//   --problem riemann: a shock-tube problem --left/--right (ρ, u, p) split at --x0, free ends;
+//                      outputs in the units of the given states.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "closures.hpp"
+#include "h5file.hpp"
+#include "perturbation.hpp"
+#include "simulation.hpp"
+
+using namespace granular;
+using namespace granular::euler;
+
+namespace {
+
+struct Flags {
+  long dim = 1;
+  double eps = 0.95, ustar = 10.0, up = 20.0, eta = 0.012, length = 60.0, height = 17.2, dx = 0.039;
+  long cells = 0;
+  double t_end = 6.0, dt_out = 0.05, perturb = 0.10, perturb_cell = 0.5;
+  long seed = 1;
+  std::vector<double> snapshots{0.3, 1.5, 2.7, 3.9};
+  std::string problem = "piston", eos = "granular";
+  double gamma = 1.4;
+  std::vector<double> left{1.0, 0.0, 1.0}, right{0.125, 0.0, 0.1};
+  double x0 = 0.5, cfl = 0.4, eta_elastic = 0.0;
+  std::string limiter = "vanleer", riemann = "hllc", walls = "reflective", out = "run.h5";
+};
+
+// Output series: y-averaged profiles per output time (1D: the cells themselves).
+struct Profiles {
+  std::vector<double> time;
+  std::vector<double> density, ux, uy, T, p, c, density_rms;
+  void sample(const Simulation& s, double t, double rho_unit, double T_unit, double p_unit) {
+    const Grid& g = s.grid();
+    time.push_back(t);
+    for (int i = 0; i < g.nx; ++i) {
+      double m = 0, mu = 0, mv = 0, mT = 0, sp = 0, sc = 0;
+      for (int j = 0; j < g.ny; ++j) {
+        const PrimState w = s.primitive(i, j);
+        m += w.rho;
+        mu += w.rho * w.u;
+        mv += w.rho * w.v;
+        mT += w.rho * s.temperature(i, j);
+        sp += w.p;
+        sc += s.sound_speed(i, j);
+      }
+      const double mean = m / g.ny;
+      double var = 0;
+      for (int j = 0; j < g.ny; ++j) {
+        const double r = s.primitive(i, j).rho / mean - 1.0;
+        var += r * r;
+      }
+      // Mass-weighted (Favre) velocity and temperature, as the MD strip averages are per disk.
+      density.push_back(mean / rho_unit);
+      ux.push_back(mu / m);
+      uy.push_back(mv / m);
+      T.push_back(mT / m / T_unit);
+      p.push_back(sp / g.ny / p_unit);
+      c.push_back(sc / g.ny);
+      density_rms.push_back(std::sqrt(var / g.ny));
+    }
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Flags f;
+  Cli cli("granular-euler", "Second-order Godunov solver of the granular Euler equations (SPEC section 4)");
+  const Range dims{1.0, 2.0, false, false}, cfl_range{0.0, 1.0, true, false};
+  cli.integer("--dim", f.dim, "spatial dimension", dims)
+      .real("--eps", f.eps, "coefficient of restitution", restitution())
+      .real("--ustar", f.ustar, "impact-velocity threshold u*/u_rms1 (0: purely inelastic)", non_negative())
+      .real("--up", f.up, "piston speed u_p/u_rms1", non_negative())
+      .real("--eta", f.eta, "initial packing fraction", packing())
+      .real("--length", f.length, "domain length in x (lambda1)", positive())
+      .real("--height", f.height, "domain height in y (lambda1, 2D)", positive())
+      .real("--dx", f.dx, "cell size (lambda1; rounded so that length/dx is an integer)", positive())
+      .integer("--cells", f.cells, "cells along x (overrides --dx when > 0)", non_negative())
+      .real("--t-end", f.t_end, "final time (lambda1/u_rms1)", non_negative())
+      .real("--dt-out", f.dt_out, "interval of the profile output", positive())
+      .real("--perturb", f.perturb, "standard deviation of the 2D density perturbations", non_negative())
+      .real("--perturb-cell", f.perturb_cell, "side of the perturbation cells (lambda1)", positive())
+      .integer("--seed", f.seed, "seed of the perturbations", non_negative())
+      .reals("--snapshots", f.snapshots, "times of the full 2D fields", non_negative())
+      .word("--problem", f.problem, "problem", {"piston", "riemann"})
+      .word("--eos", f.eos, "equation of state", {"granular", "ideal"})
+      .real("--gamma", f.gamma, "ideal-gas ratio of specific heats", {1.0, 1e300, true, false})
+      .reals("--left", f.left, "Riemann problem: left state rho,u,p", any(), 3)
+      .reals("--right", f.right, "Riemann problem: right state rho,u,p", any(), 3)
+      .real("--x0", f.x0, "Riemann problem: initial discontinuity", any())
+      .real("--cfl", f.cfl, "CFL number (of the sum over directions)", cfl_range)
+      .word("--limiter", f.limiter, "slope limiter", {"none", "minmod", "vanleer", "mc", "superbee"})
+      .word("--riemann", f.riemann, "Riemann solver", {"hllc", "hlle"})
+      .real("--eta-elastic", f.eta_elastic, "no cooling above this packing fraction (0: off)",
+            {0.0, kCloseHexPacking, false, true})
+      .word("--walls", f.walls, "top/bottom boundaries (2D)", {"reflective", "periodic"})
+      .output("--out", f.out, "output HDF5 file");
+  auto state_rule = [&](const char* flag, const std::vector<double>& w) -> std::string {
+    if (w.size() == 3 && !(w[0] > 0.0 && w[2] > 0.0 && std::isfinite(w[1])))
+      return std::string(flag) + ": density and pressure must be > 0 (rho,u,p)";
+    if (w.size() == 3 && f.eos == "granular" && !(w[0] * f.eta < kCloseHexPacking))
+      return std::string(flag) + ": density beyond close packing for --eta (eta * rho < 0.9069)";
+    return "";
+  };
+  cli.rule([&] { return f.problem == "riemann" ? state_rule("--left", f.left) : std::string(); })
+      .rule([&] { return f.problem == "riemann" ? state_rule("--right", f.right) : std::string(); })
+      .rule([&]() -> std::string {
+        if (f.problem == "riemann" && !(f.x0 > 0.0 && f.x0 < f.length)) return "--x0: expected 0 < x0 < length";
+        return "";
+      })
+      .rule([&]() -> std::string {
+        if (f.problem == "piston" && f.eos != "granular") return "--eos: the piston problem needs --eos granular";
+        return "";
+      });
+  cli.parse(argc, argv);
+
+  try {
+    // Grid: nx cells over [0, length), square cells in 2D (ny rounded from height/dx).
+    const long nx = f.cells > 0 ? f.cells : std::max(1L, std::lround(f.length / f.dx));
+    const double dx = f.length / nx;
+    const long ny = f.dim == 2 ? std::max(1L, std::lround(f.height / dx)) : 1;
+    const double dy = f.dim == 2 ? f.height / ny : 1.0;
+    const Grid grid = Grid::make(static_cast<int>(f.dim), static_cast<int>(nx), static_cast<int>(ny), dx, dy);
+
+    Options opt;
+    opt.eos = f.eos;
+    opt.riemann = f.riemann;
+    opt.limiter = f.limiter;
+    opt.cfl = f.cfl;
+    opt.granular = {f.eta, f.eps};
+    opt.ideal = {f.gamma};
+    const double d = diameter(f.eta);
+    const bool piston = f.problem == "piston";
+    opt.cooling = {piston && f.eos == "granular" && f.eps < 1.0, f.eta, f.eps, f.ustar, d, f.eta_elastic};
+
+    Boundaries bc;
+    const Bc walls = f.walls == "periodic" ? Bc::periodic : Bc::reflective;
+    bc.y_lo = bc.y_hi = walls;
+    const Perturbation perturbation(f.dim == 2 ? f.perturb : 0.0, f.perturb_cell, static_cast<std::uint64_t>(f.seed));
+    // Unshocked gas: ρ1 (1 + δ), T1, u = -u_p (code units ρ1 = 1, T1 = 1/2).
+    auto gas = [&](double x, double y, double t) {
+      const double rho = perturbation.factor(x - 0.5 * dx + f.up * t, x + 0.5 * dx + f.up * t, y - 0.5 * dy,
+                                             y + 0.5 * dy);
+      return PrimState{rho, -f.up, 0.0, opt.granular.pressure(rho, kT1)};
+    };
+    if (piston) {
+      bc.x_lo = Bc::reflective;  // the piston face
+      bc.x_hi = Bc::inflow;
+      bc.inflow = gas;
+    } else {
+      bc.x_lo = bc.x_hi = Bc::outflow;
+    }
+    Simulation sim(grid, opt, bc);
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i) {
+        if (piston) {
+          sim.set_primitive(i, j, gas(grid.xc(i), grid.dim == 2 ? grid.yc(j) : 0.5, 0.0));
+        } else {
+          const auto& w = grid.xc(i) < f.x0 ? f.left : f.right;
+          sim.set_primitive(i, j, {w[0], w[1], 0.0, w[2]});
+        }
+      }
+    sim.initialise(0.0);
+
+    // Units of the outputs (SPEC section 1): ρ/ρ1, T/T1, p/p1 with p1 = ρ1 T1 Z_H(η1).
+    const double rho_unit = 1.0, T_unit = piston ? kT1 : 1.0, p_unit = piston ? kT1 * z_henderson(f.eta) : 1.0;
+
+    // Output times t_k = k Δt_out and snapshot times, in order.
+    const long n_out = static_cast<long>(std::floor(f.t_end / f.dt_out + 1e-9));
+    std::vector<double> snaps;
+    for (double t : f.snapshots)
+      if (t <= f.t_end && f.dim == 2) snaps.push_back(t);
+    std::sort(snaps.begin(), snaps.end());
+
+    granular::H5File file(f.out);
+    file.provenance("granular-euler", cli.parameters());
+    H5Group snap_root = file.root().group("snapshots");
+    auto write_snapshot = [&](std::size_t index, double t) {
+      H5Group s = snap_root.group(std::to_string(index));
+      s.attribute("time", t);
+      std::vector<double> xs(grid.nx), ys(grid.ny), rho(grid.cells()), T(grid.cells());
+      for (int i = 0; i < grid.nx; ++i) xs[i] = grid.xc(i);
+      for (int j = 0; j < grid.ny; ++j) ys[j] = grid.yc(j);
+      for (int i = 0; i < grid.nx; ++i)
+        for (int j = 0; j < grid.ny; ++j) {
+          rho[static_cast<std::size_t>(i) * grid.ny + j] = sim.primitive(i, j).rho / rho_unit;
+          T[static_cast<std::size_t>(i) * grid.ny + j] = sim.temperature(i, j) / T_unit;
+        }
+      s.coordinate("x", xs, "lambda1", "distance from the piston face");
+      s.coordinate("y", ys, "lambda1", "transverse position");
+      s.variable("density", {"x", "y"}, rho, "rho1", "density");
+      s.variable("T", {"x", "y"}, T, "T1", "granular temperature");
+    };
+
+    Profiles prof;
+    const auto start = std::chrono::steady_clock::now();
+    prof.sample(sim, 0.0, rho_unit, T_unit, p_unit);
+    std::size_t next_snap = 0;
+    while (next_snap < snaps.size() && snaps[next_snap] <= 0.0) write_snapshot(next_snap++, 0.0);
+    for (long k = 1; k <= n_out; ++k) {
+      const double t_k = k * f.dt_out;
+      while (next_snap < snaps.size() && snaps[next_snap] <= t_k) {
+        sim.advance_to(snaps[next_snap]);
+        write_snapshot(next_snap, snaps[next_snap]);
+        ++next_snap;
+      }
+      sim.advance_to(t_k);
+      prof.sample(sim, t_k, rho_unit, T_unit, p_unit);
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    H5Group g = file.root().group("profiles");
+    std::vector<double> xs(grid.nx);
+    for (int i = 0; i < grid.nx; ++i) xs[i] = grid.xc(i);
+    g.coordinate("time", prof.time, "lambda1/u_rms1", "time since the piston started");
+    g.coordinate("x", xs, "lambda1", "cell centre, distance from the piston face");
+    const std::vector<std::string> tx{"time", "x"};
+    g.variable("density", tx, prof.density, "rho1", "density (y-averaged in 2D)");
+    g.variable("ux", tx, prof.ux, "u_rms1", "velocity along x, piston frame (mass-weighted)");
+    g.variable("uy", tx, prof.uy, "u_rms1", "velocity along y (mass-weighted)");
+    g.variable("T", tx, prof.T, "T1", "granular temperature (mass-weighted)");
+    g.variable("Txx", tx, prof.T, "T1", "continuum: equal to T");
+    g.variable("Tyy", tx, prof.T, "T1", "continuum: equal to T");
+    g.variable("p", tx, prof.p, "p1", "pressure from the EOS");
+    g.variable("pxx", tx, prof.p, "p1", "continuum: equal to p");
+    g.variable("c", tx, prof.c, "u_rms1", "EOS sound speed c^2 = T[Z + eta Z' + Z^2]");
+    if (grid.dim == 2) g.variable("density_rms", tx, prof.density_rms, "1", "RMS over y of rho/mean_y(rho) - 1");
+
+    const double updates = static_cast<double>(sim.cell_updates());
+    file.root().attributes({{"d", d},
+                            {"lx", f.length},
+                            {"ly", grid.dim == 2 ? f.height : 0.0},
+                            {"nx", static_cast<std::int64_t>(grid.nx)},
+                            {"ny", static_cast<std::int64_t>(grid.ny)},
+                            {"dx_cell", grid.dx},
+                            {"dy_cell", grid.dim == 2 ? grid.dy : 0.0},
+                            {"p1_code", kT1 * z_henderson(f.eta)},
+                            {"T1_code", kT1},
+                            {"cooling", std::string(opt.cooling.on ? "on" : "off")},
+                            {"perturbation_statistic", std::string("standard deviation")},
+                            {"steps", static_cast<std::int64_t>(sim.steps())},
+                            {"cell_updates", updates},
+                            {"wall_seconds", wall},
+                            {"cell_updates_per_second", wall > 0 ? updates / wall : 0.0}});
+    file.commit();
+    std::printf("granular-euler: %ld x %ld cells, %ld steps, %.3g s, %.3g cell updates/s -> %s\n", nx, ny,
+                sim.steps(), wall, wall > 0 ? updates / wall : 0.0, f.out.c_str());
+  } catch (const StateError& e) {
+    std::fprintf(stderr, "granular-euler: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "granular-euler: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

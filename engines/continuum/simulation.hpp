@@ -1,0 +1,78 @@
+// The finite-volume driver of granular-euler (SPEC section 4): conserved (ρ, ρu, ρv, E) on a
+// uniform grid, second-order MUSCL-Hancock (muscl_hancock.hpp), Riemann solver, limiter and EOS
+// chosen at run time, CFL time step, and the cooling source by Strang splitting:
+//   U^{n+1} = C(Δt/2) H(Δt) C(Δt/2) U^n   (C: cooling per cell, H: hydrodynamics).
+// A state that becomes non-finite, non-positive or beyond close packing stops the run with a
+// StateError naming the time, the cell and the variable.
+#pragma once
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bvals/boundaries.hpp"
+#include "eos/granular.hpp"
+#include "eos/ideal.hpp"
+#include "grid.hpp"
+#include "rsolvers/state.hpp"
+#include "sources/cooling.hpp"
+
+namespace granular::euler {
+
+struct StateError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string eos = "granular";     // granular | ideal
+  std::string riemann = "hllc";     // hllc | hlle
+  std::string limiter = "vanleer";  // none | minmod | vanleer | mc | superbee
+  double cfl = 0.4;                 // Δt = cfl / max(Σ_d (|u_d| + c)/Δx_d)
+  GranularEos granular;
+  IdealEos ideal;
+  Cooling cooling;                  // only with the granular EOS
+};
+
+class Simulation {
+ public:
+  Simulation(const Grid& grid, const Options& options, Boundaries boundaries);
+
+  const Grid& grid() const { return grid_; }
+  Fields& fields() { return fields_; }
+  const Fields& fields() const { return fields_; }
+  const Options& options() const { return options_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  long cell_updates() const { return steps_ * grid_.cells(); }
+
+  // Initial condition cell by cell (interior indices), then initialise() before stepping.
+  void set_primitive(int i, int j, const PrimState& w);
+  void initialise(double t0 = 0.0);
+
+  // One step of at most dt_max (and the CFL step); returns the step taken.
+  double step(double dt_max);
+  // Steps until time t (landing on it exactly).
+  void advance_to(double t);
+
+  PrimState primitive(int i, int j) const;  // primitive state of an interior cell
+  double temperature(int i, int j) const;   // from the EOS (granular: e; ideal: p/ρ)
+  double sound_speed(int i, int j) const;
+  double total_mass() const;                // Σ ρ ΔV over the interior
+  double total_energy() const;
+
+ private:
+  // Cooling by dt (if dt > 0) fused with the conversion U -> W; returns max Σ_d (|u_d|+c)/Δx_d.
+  double to_primitive(double cool_dt);
+  Grid grid_;
+  Options options_;
+  Boundaries boundaries_;
+  Fields fields_;
+  std::vector<Flux> row_;
+  double time_ = 0.0, signal_ = 0.0;
+  long steps_ = 0;
+  using HydroFn = void (*)(const Options&, const Grid&, Fields&, double, std::vector<Flux>&);
+  using PrimFn = double (*)(const Options&, const Grid&, Fields&, double, double);
+  HydroFn hydro_ = nullptr;
+  PrimFn prim_ = nullptr;
+};
+
+}  // namespace granular::euler

@@ -1,0 +1,53 @@
+// Collisional cooling of the granular gas, the source of the energy equation (SPEC section 2):
+// dT/dt = ζ*/ρ = -K(η) T^{3/2} F(T),  K = (4/(d√π)) (1 - ε²) η g2(η)  (Brilliantov & Pöschel),
+// F = e^{-s}(1 + s), s = u*²/(4T) (the impact-velocity threshold; F = 1 for u* = 0).
+// Applied per cell at fixed ρ and velocity (Strang splitting), energy removed from E only.
+// * u* = 0: exact, T_new = T / (1 + ½ K √T Δt)²  (Haff's law).
+// * u* > 0: integrated in w = T^{-1/2}, for which dw/dt = ½ K F is bounded (0 ≤ F ≤ 1) and w can
+//   only grow, so T = 1/w² stays positive for any step; classical RK4, subcycled so that
+//   K √T h ≤ 1/4 (the stiffness |∂(dw/dt)/∂w| = K s² e^{-s} √T is at most 0.54 K √T).
+// * --eta-elastic: no cooling where η > η_elastic (Kamenetsky et al. 2000); 0 disables the cut-off.
+#pragma once
+#include <cmath>
+#include <numbers>
+
+namespace granular::euler {
+
+struct Cooling {
+  bool on = false;
+  double eta1 = 0.012, eps = 0.95, ustar = 10.0, d = 0.039, eta_elastic = 0.0;
+
+  double coefficient(double rho) const {
+    const double eta = eta1 * rho;
+    if (eta_elastic > 0.0 && eta > eta_elastic) return 0.0;
+    const double g2 = (1.0 - 7.0 / 16.0 * eta) / ((1.0 - eta) * (1.0 - eta));
+    return 4.0 / (d * std::sqrt(std::numbers::pi)) * (1.0 - eps * eps) * eta * g2;
+  }
+
+  // Temperature after a time dt of cooling at density rho.
+  double cool(double T, double rho, double dt) const {
+    const double k = coefficient(rho);
+    if (!(k > 0.0) || !(T > 0.0)) return T;
+    const double sqrtT = std::sqrt(T);
+    if (ustar <= 0.0) {
+      const double a = 1.0 + 0.5 * k * sqrtT * dt;
+      return T / (a * a);
+    }
+    const double u2 = ustar * ustar;
+    if (u2 > 240.0 * T) return T;  // s > 60: F < 1e-24, no dissipating collisions
+    const int n = 1 + static_cast<int>(k * sqrtT * dt * 4.0);
+    const double h = dt / n;
+    auto f = [&](double w) {
+      const double s = 0.25 * u2 * w * w;
+      return 0.5 * k * std::exp(-s) * (1.0 + s);
+    };
+    double w = 1.0 / sqrtT;
+    for (int m = 0; m < n; ++m) {
+      const double k1 = f(w), k2 = f(w + 0.5 * h * k1), k3 = f(w + 0.5 * h * k2), k4 = f(w + h * k3);
+      w += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    return 1.0 / (w * w);
+  }
+};
+
+}  // namespace granular::euler
