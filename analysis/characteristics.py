@@ -108,8 +108,8 @@ def _integrate(field: FlowField, t0: float, x0: float, sign: int, front=None, st
             v += sign * field.c(t, y[0])[0]
         return [v if np.isfinite(v) else 0.0]
 
-    def piston(t, y):
-        return y[0]
+    def piston(t, y):  # offset: a C+ starting on the face (x = 0) must not stop at once
+        return y[0] + 1e-12
     piston.terminal, piston.direction = True, -1
 
     def edge(t, y):

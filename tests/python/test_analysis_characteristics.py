@@ -1,0 +1,76 @@
+"""Characteristics: straight lines in uniform flow; a particle path in a known field; stopping rules."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from analysis import characteristics as ch
+from analysis import closures
+
+
+def _uniform(u=-1.0, T=4.0, rho=2.0, x=np.linspace(0.0, 60.0, 121), t=np.arange(0.0, 3.0001, 0.05)):
+    shape = (t.size, x.size)
+    return xr.Dataset({"ux": (("time", "x"), np.full(shape, u)), "T": (("time", "x"), np.full(shape, T)),
+                       "density": (("time", "x"), np.full(shape, rho))},
+                      coords={"time": t, "x": x}, attrs={"eta": 0.012, "eps": 0.9, "model": "cont1d"})
+
+
+@pytest.mark.parametrize("kind", ["eos", "paper"])
+def test_uniform_flow_characteristics_are_straight(kind):
+    ds = _uniform()
+    field = ch.FlowField(ds, sound_speed=kind)
+    c = float(closures.sound_speed(4.0, 2.0, 0.012, eps=0.9, kind=kind))
+    t = ds.time.values
+    # C+ from the piston face at t0 = 0.5: x = (u + c)(t - t0) (u + c > 0 here; the grid starts at x = 0,
+    # so no wall row is added and the flow is uniform up to the face).
+    cp = ch.c_plus(field, [0.5])
+    inside = cp.notnull().squeeze()
+    np.testing.assert_allclose(cp.squeeze()[inside], (-1.0 + c) * (t[inside.values] - 0.5), atol=1e-6)
+    assert inside.sum() > 40 and str(cp.stop_reason[0].values) == "end"
+    # C- from a front x_s = 5 + 2t: x = x_s(t0) + (u - c)(t - t0), until the piston.
+    x_s = xr.DataArray(5.0 + 2.0 * t, coords={"time": t}, dims="time")
+    cm = ch.c_minus(field, x_s, [0.2])
+    ok = cm.notnull().squeeze().values
+    np.testing.assert_allclose(cm.squeeze()[ok], 5.4 + (-1.0 - c) * (t[ok] - 0.2), atol=1e-6)
+    assert str(cm.stop_reason[0].values) == "piston"
+    assert float(cm.t_stop[0]) == pytest.approx(0.2 + 5.4 / (1.0 + c), abs=1e-6)
+    # Particle paths: slope u, stopped at the piston.
+    p = ch.particle_paths(field, [2.0])
+    ok = p.notnull().squeeze().values
+    np.testing.assert_allclose(p.squeeze()[ok], 2.0 - 1.0 * t[ok], atol=1e-6)
+    assert float(p.t_stop[0]) == pytest.approx(2.0, abs=1e-6) and str(p.stop_reason[0].values) == "piston"
+
+
+def test_c_plus_stops_at_the_shock_front():
+    ds = _uniform(u=0.0, T=1.0, rho=1.0)
+    field = ch.FlowField(ds)
+    t = ds.time.values
+    x_s = xr.DataArray(2.0 + 0.0 * t, coords={"time": t}, dims="time")
+    c = float(closures.sound_speed(1.0, 1.0, 0.012, eps=0.9))
+    cp = ch.c_plus(field, [0.0], shock_front=x_s)
+    assert str(cp.stop_reason[0].values) == "front"
+    assert float(cp.t_stop[0]) == pytest.approx(2.0 / c, abs=1e-6)
+    assert cp.sel(time=slice(2.0 / c + 0.01, None)).isnull().all()
+
+
+def test_particle_path_in_a_compressing_field_matches_closed_form():
+    # u = -a x (linear in x, exact under linear interpolation): x(t) = ξ exp(-a t).
+    a = 0.7
+    t = np.arange(0.0, 3.0001, 0.05)
+    x = 0.25 + 0.5 * np.arange(80)
+    ds = _uniform(t=t, x=x)
+    ds["ux"] = (("time", "x"), np.broadcast_to(-a * x, (t.size, x.size)).copy())
+    field = ch.FlowField(ds)  # adds the wall row u = 0 at x = 0, consistent with u = -a x
+    xi = np.array([3.0, 12.5, 30.0])
+    paths = ch.particle_paths(field, xi)
+    np.testing.assert_allclose(paths, xi[:, None] * np.exp(-a * t[None, :]), rtol=1e-6)
+    # Sampling a field along the paths.
+    ds["T"] = (("time", "x"), np.broadcast_to(2.0 * x, (t.size, x.size)).copy())
+    T_along = ch.FlowField(ds).sample("T", paths)
+    np.testing.assert_allclose(T_along, 2.0 * paths, rtol=1e-9)
+
+
+def test_front_crossing_time():
+    t = np.arange(0.0, 2.0001, 0.05)
+    paths = xr.DataArray([10.0 - 5.0 * t], dims=("xi", "time"), coords={"xi": [10.0], "time": t})
+    x_s = xr.DataArray(5.0 * t, coords={"time": t}, dims="time")
+    assert float(ch.front_crossing(paths, x_s)[0]) == pytest.approx(1.0, abs=1e-9)

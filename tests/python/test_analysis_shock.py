@@ -1,0 +1,63 @@
+"""Shock tracking on an analytic moving front; pullback and stall detection on synthetic trajectories."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from analysis import shock, structure
+
+
+def _moving_step(speed, x0=2.0, noise=0.5, T_peak=50.0, seed=0, width=0.7):
+    rng = np.random.default_rng(seed)
+    t = np.arange(0.0, 4.0001, 0.05)
+    x = 0.25 + 0.5 * np.arange(200)
+    front = x0 + speed * t
+    T = 1.0 + (T_peak - 1.0) * 0.5 * (1 - np.tanh((x[None, :] - front[:, None]) / width))
+    T = T + rng.normal(0.0, noise, T.shape)
+    dens = 1.0 + 3.0 * 0.5 * (1 - np.tanh((x[None, :] - front[:, None]) / width))
+    return xr.Dataset({"T": (("time", "x"), T), "density": (("time", "x"), dens)},
+                      coords={"time": t, "x": x}), front
+
+
+@pytest.mark.parametrize("criterion", ["temperature", "density"])
+def test_moving_step_speed_recovered_to_one_percent(criterion):
+    ds, front = _moving_step(7.3)
+    x_s = shock.shock_front(ds, criterion=criterion)
+    # The half-way level of a symmetric tanh step is its centre.
+    np.testing.assert_allclose(x_s, front, atol=0.25)
+    fit = structure.developed_front_speed(x_s, t_from=0.0)
+    assert fit["speed"] == pytest.approx(7.3, rel=0.01)
+    v = shock.front_velocity(x_s)
+    assert float(v.sel(time=slice(0.5, 3.5)).mean()) == pytest.approx(7.3, rel=0.01)
+
+
+def test_no_shock_gives_nan():
+    ds, _ = _moving_step(5.0, T_peak=1.0, noise=0.05)
+    assert shock.shock_front(ds).isnull().all()
+
+
+def _trajectory(kind, seed=0):
+    t = np.arange(0.0, 6.0001, 0.05)
+    if kind == "pullback":  # out to 6 at t = 1.5, back to 4 at t = 2.5, then constant speed 1.5
+        x = np.interp(t, [0, 1.5, 2.5, 6.0], [0, 6.0, 4.0, 4.0 + 1.5 * 3.5])
+        x = np.where(t < 1.5, 6.0 * (1 - (1 - t / 1.5) ** 2), x)
+    else:  # monotone decay of the front speed
+        x = 8.0 * np.sqrt(t)
+    rng = np.random.default_rng(seed)
+    return xr.DataArray(x + rng.normal(0, 0.05, t.size), coords={"time": t}, dims="time")
+
+
+def test_pullback_detected_with_its_times_and_depth():
+    pb = structure.pullback(_trajectory("pullback"))
+    assert pb["occurred"] is True
+    assert pb["t_start"] == pytest.approx(1.5, abs=0.15)
+    assert pb["t_end"] == pytest.approx(2.5, abs=0.15)
+    assert pb["drop"] == pytest.approx(2.0, abs=0.3)  # the 5-sample median rounds the cusp at the peak
+    assert structure.stall(_trajectory("pullback"))["stalled"] is True
+    late = structure.developed_front_speed(_trajectory("pullback"), t_from=3.0)
+    assert late["speed"] == pytest.approx(1.5, abs=3 * late["speed_se"] + 0.02)
+
+
+def test_monotone_front_has_no_pullback_and_no_stall():
+    pb = structure.pullback(_trajectory("decay"))
+    assert pb["occurred"] is False and pb["drop"] < 0.2
+    assert structure.stall(_trajectory("decay"))["stalled"] is False
