@@ -1,0 +1,60 @@
+// Cell grid of the MD engine: the box cut into nx x ny cells of side >= d (so a disk can only
+// touch disks in its own and the 8 neighbouring cells), each cell a doubly linked list of disks
+// so that a cell crossing costs O(1). Cell size is tuned to the density by the caller.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace granular::md {
+
+class CellGrid {
+ public:
+  CellGrid() = default;
+  CellGrid(double lx, double ly, double size, std::size_t n_disks) { build(lx, ly, size, n_disks); }
+
+  void build(double lx, double ly, double size, std::size_t n_disks) {
+    nx = std::max(1, static_cast<int>(lx / size));
+    ny = std::max(1, static_cast<int>(ly / size));
+    wx = lx / nx;
+    wy = ly / ny;
+    head.assign(static_cast<std::size_t>(nx) * ny, -1);
+    next.assign(n_disks, -1);
+    prev.assign(n_disks, -1);
+    cx.assign(n_disks, 0);
+    cy.assign(n_disks, 0);
+  }
+  int index(int ix, int iy) const { return iy * nx + ix; }
+  int column_of(double x) const { return clamp(static_cast<int>(x / wx), nx); }
+  int row_of(double y) const { return clamp(static_cast<int>(y / wy), ny); }
+
+  void insert(std::int32_t i, int ix, int iy) {
+    cx[i] = ix;
+    cy[i] = iy;
+    const int c = index(ix, iy);
+    prev[i] = -1;
+    next[i] = head[c];
+    if (head[c] >= 0) prev[head[c]] = i;
+    head[c] = i;
+  }
+  void remove(std::int32_t i) {
+    const int c = index(cx[i], cy[i]);
+    if (prev[i] >= 0) next[prev[i]] = next[i];
+    else head[c] = next[i];
+    if (next[i] >= 0) prev[next[i]] = prev[i];
+  }
+  void move(std::int32_t i, int ix, int iy) {
+    remove(i);
+    insert(i, ix, iy);
+  }
+
+  int nx = 1, ny = 1;
+  double wx = 1.0, wy = 1.0;
+  std::vector<std::int32_t> head, next, prev;
+  std::vector<int> cx, cy;
+
+ private:
+  static int clamp(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
+};
+
+}  // namespace granular::md

@@ -1,0 +1,55 @@
+// Event prediction of the MD engine (Pöschel & Schwager ch. 3, with a moving wall): times, relative
+// to "now", until the next contact of a pair, a wall, the piston, or a cell boundary. Every function
+// returns +inf for "never" and never a negative time, so round-off cannot schedule an event in the
+// past; an approaching pair already in (round-off) overlap collides at once, a separating pair never.
+#pragma once
+#include <cmath>
+#include <limits>
+
+namespace granular::md {
+
+inline constexpr double kNever = std::numeric_limits<double>::infinity();
+
+// Pair with separation r = r_j - r_i and relative velocity v = v_j - v_i, diameter² d2:
+// smallest root of |r + v t|² = d², taken only if the pair approaches (r·v < 0).
+inline double pair_time(double rx, double ry, double vx, double vy, double d2) {
+  const double b = rx * vx + ry * vy;
+  if (b >= 0.0) return kNever;  // separating or tangential: never collide
+  const double v2 = vx * vx + vy * vy;
+  const double c = rx * rx + ry * ry - d2;
+  const double disc = b * b - v2 * c;
+  if (disc <= 0.0) return kNever;  // miss
+  // t = (-b - √disc)/v² written without cancellation; c < 0 (round-off overlap) gives t = 0.
+  const double t = c / (-b + std::sqrt(disc));
+  return t > 0.0 ? t : 0.0;
+}
+
+// A wall at coordinate w, approached from below (v > 0) by a disk at s with radius r.
+inline double wall_time_up(double s, double v, double w, double r) {
+  if (v <= 0.0) return kNever;
+  const double t = (w - r - s) / v;
+  return t > 0.0 ? t : 0.0;
+}
+// A wall at coordinate w approached from above (v < 0).
+inline double wall_time_down(double s, double v, double w, double r) {
+  if (v >= 0.0) return kNever;
+  const double t = (s - r - w) / (-v);
+  return t > 0.0 ? t : 0.0;
+}
+
+// The piston face x_p(t) = x_p(now) + u_p (t - now), disk at x with velocity vx: contact when
+// x - r = x_p, approaching in the piston frame (vx < u_p).
+inline double piston_time(double x, double vx, double xp, double up, double r) {
+  const double rel = vx - up;
+  if (rel >= 0.0) return kNever;
+  const double t = (x - r - xp) / (-rel);
+  return t > 0.0 ? t : 0.0;
+}
+
+// Crossing of a cell boundary at b (no radius), moving with v toward it.
+inline double crossing_time(double s, double v, double b) {
+  const double t = (b - s) / v;
+  return t > 0.0 ? t : 0.0;
+}
+
+}  // namespace granular::md

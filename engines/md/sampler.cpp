@@ -1,0 +1,204 @@
+// Sampling and output of the MD engine (SPEC sections 3 and 7); see sampler.hpp.
+#include "sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "closures.hpp"
+
+namespace granular::md {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+std::size_t bins(double length, double width) {
+  return static_cast<std::size_t>(std::ceil(length / width - 1e-9));
+}
+}  // namespace
+
+Sampler::Sampler(const Box& box, const SamplerConfig& config)
+    : box_(box), c_(config), ns_(bins(box.lx, config.dx)), ny2_(bins(box.ly, config.dx)) {
+  tally_.dx = c_.dx;
+  tally_.resize(ns_);
+}
+
+void Sampler::reset(double t) {
+  tally_.clear();
+  interval_start_ = t;
+}
+
+void Sampler::set_origin(const Simulation& sim) {
+  origin_ = sim.counters;
+  origin_work_ = sim.piston_work;
+  origin_dissipated_ = sim.dissipated;
+}
+
+void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
+  const Disks& s = sim.disks();
+  const double xp = sim.piston_position(t);
+  times_.push_back(t);
+  // Raw moments per strip (piston-frame velocities), and the 2D counts.
+  std::vector<double> n(ns_, 0.0), sx(ns_, 0.0), sy(ns_, 0.0), sxx(ns_, 0.0), syy(ns_, 0.0), sxy(ns_, 0.0);
+  const std::size_t f0 = field_.size();
+  field_.resize(f0 + ns_ * ny2_, 0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = s.x_at(i, t) - xp;
+    double y = s.y_at(i, t);
+    if (box_.periodic) y -= box_.ly * std::floor(y / box_.ly);
+    const double vx = s.vx[i] - c_.up, vy = s.vy[i];
+    const std::size_t k = std::min(static_cast<std::size_t>(std::max(x, 0.0) / c_.dx), ns_ - 1);
+    const std::size_t j = std::min(static_cast<std::size_t>(std::max(y, 0.0) / c_.dx), ny2_ - 1);
+    n[k] += 1;
+    sx[k] += vx;
+    sy[k] += vy;
+    sxx[k] += vx * vx;
+    syy[k] += vy * vy;
+    sxy[k] += vx * vy;
+    field_[f0 + k * ny2_ + j] += 1;
+  }
+  const double dt = t - interval_start_;
+  for (std::size_t k = 0; k < ns_; ++k) {
+    count_.push_back(static_cast<std::int32_t>(n[k]));
+    sum_vx_.push_back(sx[k]);
+    sum_vy_.push_back(sy[k]);
+    sum_vxx_.push_back(sxx[k]);
+    sum_vyy_.push_back(syy[k]);
+    sum_vxy_.push_back(sxy[k]);
+    collisions_.push_back(tally_.collisions[k]);
+    inelastic_.push_back(tally_.inelastic[k]);
+    dissipation_.push_back(tally_.dissipation[k]);
+    // Area of the strip inside the box: the far wall is at x' = L_x - x_p.
+    const double width = std::clamp(box_.lx - xp - k * c_.dx, 0.0, c_.dx);
+    const double area = width * box_.ly;
+    if (area <= 0.0) {
+      density_.push_back(0.0);
+      for (auto* v : {&ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_}) v->push_back(kNaN);
+      continue;
+    }
+    density_.push_back(n[k] / area / c_.n1);
+    if (n[k] == 0) {
+      for (auto* v : {&ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_}) v->push_back(kNaN);
+      continue;
+    }
+    const double u = sx[k] / n[k], w = sy[k] / n[k];
+    const double txx = sxx[k] / n[k] - u * u, tyy = syy[k] / n[k] - w * w;  // m <c_x²>, m = 1
+    ux_.push_back(u);
+    uy_.push_back(w);
+    Txx_.push_back(txx / kT1);
+    Tyy_.push_back(tyy / kT1);
+    T_.push_back(0.5 * (txx + tyy) / kT1);
+    // Pressure tensor: kinetic n<c_a c_a> plus collisional Σ J_a r_a / (A Δt).
+    double Pxx = n[k] * txx / area, Pyy = n[k] * tyy / area;
+    if (dt > 0) {
+      Pxx += tally_.jxrx[k] / (area * dt);
+      Pyy += tally_.jyry[k] / (area * dt);
+    }
+    pxx_.push_back(Pxx / c_.p1);
+    p_.push_back(0.5 * (Pxx + Pyy) / c_.p1);
+  }
+  // Global diagnostics (counts cumulative from t = 0).
+  const Counters& k = sim.counters;
+  diag_.time.push_back(t);
+  diag_.kinetic_energy.push_back(sim.kinetic_energy());
+  diag_.piston_work.push_back(sim.piston_work - origin_work_);
+  diag_.dissipated.push_back(sim.dissipated - origin_dissipated_);
+  diag_.collisions.push_back(static_cast<double>(k.collisions - origin_.collisions));
+  diag_.inelastic_collisions.push_back(static_cast<double>(k.inelastic - origin_.inelastic));
+  diag_.events.push_back(static_cast<double>(k.events - origin_.events));
+  diag_.cell_crossings.push_back(static_cast<double>(k.cell_crossings - origin_.cell_crossings));
+  diag_.wall_hits.push_back(static_cast<double>(k.wall_hits - origin_.wall_hits));
+  diag_.piston_hits.push_back(static_cast<double>(k.piston_hits - origin_.piston_hits));
+  diag_.stale_events.push_back(static_cast<double>(k.stale - origin_.stale));
+  diag_.wall_seconds.push_back(wall_seconds);
+  reset(t);
+}
+
+void Sampler::snapshot(const Simulation& sim, double t) {
+  const Disks& s = sim.disks();
+  const double xp = sim.piston_position(t);
+  Snapshot snap{t, {}, {}, {}, {}};
+  snap.x.resize(s.size());
+  snap.y.resize(s.size());
+  snap.vx.resize(s.size());
+  snap.vy.resize(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double y = s.y_at(i, t);
+    if (box_.periodic) y -= box_.ly * std::floor(y / box_.ly);
+    snap.x[i] = s.x_at(i, t) - xp;
+    snap.y[i] = y;
+    snap.vx[i] = s.vx[i] - c_.up;
+    snap.vy[i] = s.vy[i];
+  }
+  snapshots_.push_back(std::move(snap));
+}
+
+void Sampler::write(H5Group& root) const {
+  std::vector<double> x(ns_), y(ny2_);
+  for (std::size_t k = 0; k < ns_; ++k) x[k] = (k + 0.5) * c_.dx;
+  for (std::size_t j = 0; j < ny2_; ++j) y[j] = (j + 0.5) * c_.dx;
+  const std::string L = "lambda1", U = "u_rms1", TU = "lambda1/u_rms1";
+  {
+    auto g = root.group("profiles");
+    g.coordinate("time", times_, TU, "time since the piston started");
+    g.coordinate("x", x, L, "strip centre, distance from the piston face (piston frame)");
+    const std::vector<std::string> tx{"time", "x"};
+    g.variable("count", tx, count_, "1", "disks in the strip");
+    g.variable("sum_vx", tx, sum_vx_, U, "sum of piston-frame v_x");
+    g.variable("sum_vy", tx, sum_vy_, U, "sum of v_y");
+    g.variable("sum_vxx", tx, sum_vxx_, "u_rms1^2", "sum of v_x^2 (piston frame)");
+    g.variable("sum_vyy", tx, sum_vyy_, "u_rms1^2", "sum of v_y^2");
+    g.variable("sum_vxy", tx, sum_vxy_, "u_rms1^2", "sum of v_x v_y (piston frame)");
+    g.variable("density", tx, density_, "rho1", "density rho/rho1");
+    g.variable("ux", tx, ux_, U, "mean x velocity, piston frame");
+    g.variable("uy", tx, uy_, U, "mean y velocity");
+    g.variable("T", tx, T_, "T1", "granular temperature T/T1");
+    g.variable("Txx", tx, Txx_, "T1", "T_xx/T1");
+    g.variable("Tyy", tx, Tyy_, "T1", "T_yy/T1");
+    g.variable("p", tx, p_, "p1", "measured pressure (kinetic + collisional virial), p/p1");
+    g.variable("pxx", tx, pxx_, "p1", "measured P_xx/p1");
+    g.variable("collisions", tx, collisions_, "1", "collisions in (t_{k-1}, t_k], by contact point");
+    g.variable("inelastic_collisions", tx, inelastic_, "1", "inelastic collisions in (t_{k-1}, t_k]");
+    g.variable("dissipation", tx, dissipation_, "m u_rms1^2", "energy dissipated in (t_{k-1}, t_k]");
+  }
+  {
+    auto g = root.group("field2d");
+    g.coordinate("time", times_, TU, "time since the piston started");
+    g.coordinate("x", x, L, "bin centre, distance from the piston face");
+    g.coordinate("y", y, L, "bin centre");
+    g.variable("count", {"time", "x", "y"}, field_, "1", "disks per bin");
+    g.attribute("bin", c_.dx);
+  }
+  {
+    auto g = root.group("snapshots");
+    for (std::size_t i = 0; i < snapshots_.size(); ++i) {
+      const Snapshot& s = snapshots_[i];
+      auto h = g.group(std::to_string(i));
+      std::vector<double> disk(s.x.size());
+      for (std::size_t k = 0; k < disk.size(); ++k) disk[k] = static_cast<double>(k);
+      h.coordinate("disk", disk, "1", "disk index");
+      h.variable("x", {"disk"}, s.x, L, "distance from the piston face");
+      h.variable("y", {"disk"}, s.y, L, "y");
+      h.variable("vx", {"disk"}, s.vx, U, "v_x, piston frame");
+      h.variable("vy", {"disk"}, s.vy, U, "v_y");
+      h.attribute("time", s.time);
+    }
+  }
+  {
+    auto g = root.group("diagnostics");
+    g.coordinate("time", diag_.time, TU, "time since the piston started");
+    const std::vector<std::string> t{"time"};
+    g.variable("kinetic_energy", t, diag_.kinetic_energy, "m u_rms1^2", "total kinetic energy (lab frame)");
+    g.variable("piston_work", t, diag_.piston_work, "m u_rms1^2", "cumulative work of the piston on the gas");
+    g.variable("dissipated", t, diag_.dissipated, "m u_rms1^2", "cumulative energy dissipated");
+    g.variable("collisions", t, diag_.collisions, "1", "cumulative disk-disk collisions");
+    g.variable("inelastic_collisions", t, diag_.inelastic_collisions, "1", "cumulative inelastic collisions");
+    g.variable("events", t, diag_.events, "1", "cumulative events of every type");
+    g.variable("cell_crossings", t, diag_.cell_crossings, "1", "cumulative cell-crossing events");
+    g.variable("wall_hits", t, diag_.wall_hits, "1", "cumulative static-wall events");
+    g.variable("piston_hits", t, diag_.piston_hits, "1", "cumulative piston events");
+    g.variable("stale_events", t, diag_.stale_events, "1", "cumulative invalidated events");
+    g.variable("wall_seconds", t, diag_.wall_seconds, "s", "wall-clock seconds since the start");
+  }
+}
+
+}  // namespace granular::md

@@ -1,0 +1,63 @@
+// Sampling of SPEC section 3 at every output time t_k = k Δt_out: strip moments in the piston
+// frame, derived fields, measured (kinetic + collisional virial) pressure, per-strip collision
+// counts, the 2D density field, disk snapshots and the global diagnostics; written to the HDF5
+// layout of SPEC section 7.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "h5file.hpp"
+#include "simulation.hpp"
+
+namespace granular::md {
+
+struct SamplerConfig {
+  double dx = 0.5;   // strip width and 2D bin side (λ1)
+  double n1 = 1.0;   // initial number density (λ1^-2): density unit
+  double p1 = 1.0;   // n1 T1 Z_H(η1): pressure unit
+  double up = 0.0;   // piston speed: profile velocities are in the piston frame (v_x - u_p)
+};
+
+class Sampler {
+ public:
+  Sampler(const Box& box, const SamplerConfig& config);
+
+  StripTally& tally() { return tally_; }
+  // Starts a new collisional-sum interval at time t (discarding the current one).
+  void reset(double t);
+  // Records the output time t: profiles (with the collisional sums since the last reset/record),
+  // 2D field and diagnostics; then starts the next interval.
+  void record(const Simulation& sim, double t, double wall_seconds);
+  void snapshot(const Simulation& sim, double t);
+  // Counters at t = 0, so that the diagnostics count from the start of the piston.
+  void set_origin(const Simulation& sim);
+
+  void write(H5Group& root) const;
+  std::size_t strips() const { return ns_; }
+
+ private:
+  Box box_;
+  SamplerConfig c_;
+  std::size_t ns_, ny2_;
+  StripTally tally_;
+  double interval_start_ = 0.0;
+  Counters origin_{};
+  double origin_work_ = 0.0, origin_dissipated_ = 0.0;
+
+  std::vector<double> times_;
+  std::vector<std::int32_t> count_, collisions_, inelastic_, field_;
+  std::vector<double> sum_vx_, sum_vy_, sum_vxx_, sum_vyy_, sum_vxy_, dissipation_;
+  std::vector<double> density_, ux_, uy_, T_, Txx_, Tyy_, p_, pxx_;
+  struct Diag {
+    std::vector<double> time, kinetic_energy, piston_work, dissipated, collisions, inelastic_collisions, events,
+        cell_crossings, wall_hits, piston_hits, stale_events, wall_seconds;
+  } diag_;
+  struct Snapshot {
+    double time;
+    std::vector<double> x, y, vx, vy;
+  };
+  std::vector<Snapshot> snapshots_;
+};
+
+}  // namespace granular::md

@@ -1,0 +1,67 @@
+// Random non-overlapping initial disks with equal speeds (SPEC section 3); see setup.hpp.
+#include "setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace granular::md {
+
+Disks random_disks(const Box& box, std::size_t n, std::uint64_t seed) {
+  Random rng(seed);
+  Disks s;
+  s.resize(n);
+  const double r = 0.5 * box.d, d2 = box.d * box.d;
+  // Bins of side >= d: a new disk can only overlap disks in the 3 x 3 bins around it.
+  const int bx = std::max(1, static_cast<int>(box.lx / box.d));
+  const int by = std::max(1, static_cast<int>(box.ly / box.d));
+  const double wx = box.lx / bx, wy = box.ly / by;
+  std::vector<std::vector<std::int32_t>> bins(static_cast<std::size_t>(bx) * by);
+  const double y_lo = box.periodic ? 0.0 : r, y_span = box.periodic ? box.ly : box.ly - 2 * r;
+  const double x_lo = r, x_span = box.lx - 2 * r;
+  if (x_span <= 0 || y_span <= 0) throw std::runtime_error("box smaller than a disk");
+  const std::size_t max_tries = 1000000;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool placed = false;
+    for (std::size_t attempt = 0; attempt < max_tries && !placed; ++attempt) {
+      const double x = x_lo + x_span * rng.uniform();
+      const double y = y_lo + y_span * rng.uniform();
+      const int ix = std::min(static_cast<int>(x / wx), bx - 1), iy = std::min(static_cast<int>(y / wy), by - 1);
+      bool free = true;
+      for (int dy = -1; dy <= 1 && free; ++dy) {
+        int jy = iy + dy;
+        if (jy < 0 || jy >= by) {
+          if (!box.periodic) continue;
+          jy = (jy + by) % by;
+        }
+        for (int jx = std::max(ix - 1, 0); jx <= std::min(ix + 1, bx - 1) && free; ++jx)
+          for (std::int32_t k : bins[static_cast<std::size_t>(jy) * bx + jx]) {
+            const double rx = s.x[k] - x;
+            double ry = s.y[k] - y;
+            if (box.periodic) ry -= box.ly * std::round(ry / box.ly);
+            if (rx * rx + ry * ry < d2) { free = false; break; }
+          }
+      }
+      if (!free) continue;
+      s.x[i] = x;
+      s.y[i] = y;
+      bins[static_cast<std::size_t>(iy) * bx + ix].push_back(static_cast<std::int32_t>(i));
+      placed = true;
+    }
+    if (!placed)
+      throw std::runtime_error("random sequential addition could not place disk " + std::to_string(i) + " of " +
+                               std::to_string(n) + " (packing fraction too high)");
+  }
+  // Equal speeds u_rms1 = 1, uniformly random directions.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2.0 * std::numbers::pi * rng.uniform();
+    s.vx[i] = std::cos(a);
+    s.vy[i] = std::sin(a);
+  }
+  return s;
+}
+
+}  // namespace granular::md

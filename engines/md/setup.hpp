@@ -1,0 +1,25 @@
+// Initial state of SPEC section 3: random non-overlapping positions (random sequential addition on
+// a bin grid), all speeds equal to u_rms1 = 1 with uniformly random directions. Seeded with a
+// portable generator (mt19937_64 and explicit bit-to-double conversion), so a seed gives the same
+// disks on every platform.
+#pragma once
+#include <cstdint>
+#include <random>
+
+#include "disks.hpp"
+
+namespace granular::md {
+
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : g_(seed) {}
+  double uniform() { return static_cast<double>(g_() >> 11) * 0x1.0p-53; }  // [0, 1)
+ private:
+  std::mt19937_64 g_;
+};
+
+// n disks in box; throws std::runtime_error if random addition cannot place them (η too high
+// for random sequential addition, which jams near η = 0.547).
+Disks random_disks(const Box& box, std::size_t n, std::uint64_t seed);
+
+}  // namespace granular::md

@@ -1,0 +1,309 @@
+// The event-driven scheduler (see simulation.hpp): prediction, validation by event counters and
+// dispatch, following Pöschel & Schwager, "Computational Granular Dynamics" (2005), ch. 3.
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "prediction.hpp"
+
+namespace granular::md {
+
+double default_cell_size(double d, double n) { return std::max(d, std::sqrt(1.4 / n)); }
+
+Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double cell_size, Disks disks, double t0)
+    : rule(r), box_(box), up_(up), now_(t0), radius_(0.5 * box.d), d2_(box.d * box.d), s_(std::move(disks)) {
+  const std::size_t n = s_.size();
+  if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
+  cells_.build(box_.lx, box_.ly, cell_size, n);
+  if (box_.periodic && cells_.ny < 3)
+    throw std::invalid_argument("periodic walls need ly >= 3 cells (ly >= 3 d)");
+  for (std::size_t i = 0; i < n; ++i) {
+    s_.t[i] = t0;
+    cells_.insert(static_cast<std::int32_t>(i), cells_.column_of(s_.x[i]), cells_.row_of(s_.y[i]));
+  }
+  queue_.reset(n);
+  ev_.assign(n, Event{kNever, -1, 0, EventKind::None});
+  cand_.assign(n, Candidate{kNever, -1, 0});
+  for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
+  started_ = last_report_ = std::chrono::steady_clock::now();
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < s_.size(); ++i) e += s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i];
+  return 0.5 * e;
+}
+
+void Simulation::start_piston() {
+  moving_ = true;
+  t_start_ = now_;
+  rule.elastic_only = false;
+  // Only the piston events change: the candidates stay valid lower bounds.
+  for (std::size_t i = 0; i < s_.size(); ++i) finish(static_cast<std::int32_t>(i));
+}
+
+void Simulation::advance_to(double t) {
+  while (queue_.top_time() <= t) {
+    const std::int32_t i = queue_.top();
+    const double te = queue_.top_time();
+    // Guard against a zero-time loop: time must advance within a bounded number of events.
+    if (te == last_event_time_) {
+      if (++same_time_events_ > 100000000ULL)
+        throw std::runtime_error("event loop stuck at t = " + std::to_string(te));
+    } else {
+      same_time_events_ = 0;
+      last_event_time_ = te;
+    }
+    now_ = te;
+    process(i);
+    if ((++counters.events & 0xFFFF) == 0 && progress) report_progress();
+  }
+  now_ = t;
+}
+
+void Simulation::report_progress() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_report_ < std::chrono::seconds(5)) return;
+  last_report_ = now;
+  const double wall = std::chrono::duration<double>(now - started_).count();
+  std::fprintf(stderr, "granular-md: t = %.4f  events = %llu  collisions = %llu  events/s = %.3g\n", now_,
+               static_cast<unsigned long long>(counters.events), static_cast<unsigned long long>(counters.collisions),
+               counters.events / wall);
+}
+
+void Simulation::process(std::int32_t i) {
+  const Event e = ev_[i];
+  switch (e.kind) {
+    case EventKind::Collision:
+      if (s_.count[e.partner] != e.partner_count) {  // partner changed since prediction: stale
+        ++counters.stale;
+        predict(i);
+      } else {
+        collide(i, e.partner);
+      }
+      return;
+    case EventKind::CellLeft:
+    case EventKind::CellRight:
+    case EventKind::CellDown:
+    case EventKind::CellUp: {
+      ++counters.cell_crossings;
+      s_.advance(i, now_);
+      int ix = cells_.cx[i], iy = cells_.cy[i];
+      if (e.kind == EventKind::CellLeft) --ix;
+      else if (e.kind == EventKind::CellRight) ++ix;
+      else if (e.kind == EventKind::CellDown) {
+        if (--iy < 0) { iy = cells_.ny - 1; s_.y[i] += box_.ly; }  // periodic wrap
+      } else {
+        if (++iy >= cells_.ny) { iy = 0; s_.y[i] -= box_.ly; }
+      }
+      cells_.move(i, ix, iy);
+      predict_after_crossing(i, e.kind);
+      return;
+    }
+    case EventKind::FarWall:
+      ++counters.wall_hits;
+      s_.advance(i, now_);
+      s_.vx[i] = -s_.vx[i];
+      ++s_.count[i];
+      predict(i);
+      return;
+    case EventKind::BottomWall:
+    case EventKind::TopWall:
+      ++counters.wall_hits;
+      s_.advance(i, now_);
+      s_.vy[i] = -s_.vy[i];
+      ++s_.count[i];
+      predict(i);
+      return;
+    case EventKind::Piston: {
+      ++counters.piston_hits;
+      s_.advance(i, now_);
+      const double u = piston_velocity();
+      const double v0 = s_.vx[i];
+      const double v1 = piston_reflect(v0, u);
+      s_.vx[i] = v1;
+      piston_work += 0.5 * (v1 * v1 - v0 * v0);  // work of the piston on the gas (m = 1)
+      ++s_.count[i];
+      predict(i);
+      return;
+    }
+    case EventKind::None:
+      predict(i);
+      return;
+  }
+}
+
+void Simulation::collide(std::int32_t i, std::int32_t j) {
+  s_.advance(i, now_);
+  s_.advance(j, now_);
+  double rx = s_.x[j] - s_.x[i], ry = s_.y[j] - s_.y[i];
+  if (box_.periodic) ry -= box_.ly * std::round(ry / box_.ly);
+  const double dist = std::sqrt(rx * rx + ry * ry);
+  const double nx = rx / dist, ny = ry / dist;
+  const double g_n = (s_.vx[i] - s_.vx[j]) * nx + (s_.vy[i] - s_.vy[j]) * ny;
+  if (!(g_n > 0.0)) {  // separating after all (round-off): never collide, just re-predict
+    ++counters.stale;
+    predict(i);
+    return;
+  }
+  // SPEC section 1: e = ε above the threshold u*, else 1 (and the TC model).
+  const double e = rule.restitution(g_n, now_, s_.last_collision[i], s_.last_collision[j]);
+  const CollisionOutcome out = collision_outcome(g_n, e);
+  s_.vx[i] -= out.impulse * nx;
+  s_.vy[i] -= out.impulse * ny;
+  s_.vx[j] += out.impulse * nx;
+  s_.vy[j] += out.impulse * ny;
+  dissipated += out.dissipated;
+  ++counters.collisions;
+  if (out.inelastic) ++counters.inelastic;
+  if (tally) {
+    // Virial: impulse J = impulse·n on j, r = r_j - r_i, at the contact point's strip.
+    const double xc = 0.5 * (s_.x[i] + s_.x[j]) - piston_position(now_);
+    tally->add(xc, out.impulse * nx * rx, out.impulse * ny * ry, out.dissipated, out.inelastic);
+  }
+  s_.last_collision[i] = s_.last_collision[j] = now_;
+  ++s_.count[i];
+  ++s_.count[j];
+  predict(i);
+  predict(j);
+}
+
+void Simulation::scan_cell(std::int32_t i, int ix, int iy, double xi, double yi, Candidate& best) {
+  const double vxi = s_.vx[i], vyi = s_.vy[i];
+  const double ly = box_.ly;
+  for (std::int32_t k = cells_.head[cells_.index(ix, iy)]; k >= 0; k = cells_.next[k]) {
+    if (k == i) continue;
+    const double dtk = now_ - s_.t[k];
+    const double rx = s_.x[k] + s_.vx[k] * dtk - xi;
+    double ry = s_.y[k] + s_.vy[k] * dtk - yi;
+    if (box_.periodic) {
+      if (ry > 0.5 * ly) ry -= ly;
+      else if (ry < -0.5 * ly) ry += ly;
+    }
+    const double dt = pair_time(rx, ry, s_.vx[k] - vxi, s_.vy[k] - vyi, d2_);
+    if (dt == kNever) continue;
+    const double t = now_ + dt;
+    if (t < best.t) best = {t, k, s_.count[k]};
+    // The same event is also the partner's, if it is earlier than what the partner has.
+    if (t < queue_.time(k)) {
+      ev_[k] = {t, i, s_.count[i], EventKind::Collision};
+      cand_[k] = {t, i, s_.count[i]};
+      queue_.set(k, t);
+    }
+  }
+}
+
+void Simulation::predict(std::int32_t i) {
+  s_.advance(i, now_);
+  Candidate best{kNever, -1, 0};
+  const int cx = cells_.cx[i], cy = cells_.cy[i];
+  const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, cells_.nx - 1);
+  for (int dy = -1; dy <= 1; ++dy) {
+    int iy = cy + dy;
+    if (iy < 0 || iy >= cells_.ny) {
+      if (!box_.periodic) continue;
+      iy = (iy + cells_.ny) % cells_.ny;
+    }
+    for (int ix = x0; ix <= x1; ++ix) scan_cell(i, ix, iy, s_.x[i], s_.y[i], best);
+  }
+  cand_[i] = best;
+  finish(i);
+}
+
+void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
+  // Disk i is at now_ on the boundary of its new cell; its trajectory is unchanged, so its old
+  // candidate bounds every collision with the old neighbours: only the new row/column is scanned.
+  Candidate best = cand_[i];
+  const int cx = cells_.cx[i], cy = cells_.cy[i];
+  if (dir == EventKind::CellLeft || dir == EventKind::CellRight) {
+    const int ix = dir == EventKind::CellRight ? cx + 1 : cx - 1;
+    if (ix >= 0 && ix < cells_.nx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        int iy = cy + dy;
+        if (iy < 0 || iy >= cells_.ny) {
+          if (!box_.periodic) continue;
+          iy = (iy + cells_.ny) % cells_.ny;
+        }
+        scan_cell(i, ix, iy, s_.x[i], s_.y[i], best);
+      }
+    }
+  } else {
+    int iy = dir == EventKind::CellUp ? cy + 1 : cy - 1;
+    bool ok = iy >= 0 && iy < cells_.ny;
+    if (!ok && box_.periodic) {
+      iy = (iy + cells_.ny) % cells_.ny;
+      ok = true;
+    }
+    if (ok) {
+      const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, cells_.nx - 1);
+      for (int ix = x0; ix <= x1; ++ix) scan_cell(i, ix, iy, s_.x[i], s_.y[i], best);
+    }
+  }
+  cand_[i] = best;
+  finish(i);
+}
+
+void Simulation::finish(std::int32_t i) {
+  const double x = s_.x_at(i, now_), y = s_.y_at(i, now_);
+  const double vx = s_.vx[i], vy = s_.vy[i];
+  const int cx = cells_.cx[i], cy = cells_.cy[i];
+  Event best{cand_[i].t, cand_[i].partner, cand_[i].partner_count, EventKind::Collision};
+  auto consider = [&](double dt, EventKind kind) {
+    const double t = now_ + dt;
+    if (t < best.t) best = {t, -1, 0, kind};
+  };
+  // x: cell boundary or far wall
+  if (vx > 0.0) {
+    if (cx < cells_.nx - 1) consider(crossing_time(x, vx, (cx + 1) * cells_.wx), EventKind::CellRight);
+    else consider(wall_time_up(x, vx, box_.lx, radius_), EventKind::FarWall);
+  } else if (vx < 0.0 && cx > 0) {
+    consider(crossing_time(x, vx, cx * cells_.wx), EventKind::CellLeft);
+  }
+  // the piston (the left wall, at rest at x = 0 until it starts)
+  consider(piston_time(x, vx, piston_position(now_), piston_velocity(), radius_), EventKind::Piston);
+  // y: cell boundary, reflective wall, or periodic wrap
+  if (vy > 0.0) {
+    if (cy < cells_.ny - 1) consider(crossing_time(y, vy, (cy + 1) * cells_.wy), EventKind::CellUp);
+    else if (box_.periodic) consider(crossing_time(y, vy, box_.ly), EventKind::CellUp);
+    else consider(wall_time_up(y, vy, box_.ly, radius_), EventKind::TopWall);
+  } else if (vy < 0.0) {
+    if (cy > 0) consider(crossing_time(y, vy, cy * cells_.wy), EventKind::CellDown);
+    else if (box_.periodic) consider(crossing_time(y, vy, 0.0), EventKind::CellDown);
+    else consider(wall_time_down(y, vy, 0.0, radius_), EventKind::BottomWall);
+  }
+  ev_[i] = best;
+  queue_.set(i, best.t);
+}
+
+double Simulation::max_overlap() const {
+  double worst = -kNever;
+  for (std::size_t i = 0; i < s_.size(); ++i) {
+    const double xi = s_.x_at(i, now_), yi = s_.y_at(i, now_);
+    const int cx = cells_.cx[i], cy = cells_.cy[i];
+    for (int dy = -1; dy <= 1; ++dy) {
+      int iy = cy + dy;
+      if (iy < 0 || iy >= cells_.ny) {
+        if (!box_.periodic) continue;
+        iy = (iy + cells_.ny) % cells_.ny;
+      }
+      for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, cells_.nx - 1); ++ix)
+        for (std::int32_t k = cells_.head[cells_.index(ix, iy)]; k >= 0; k = cells_.next[k]) {
+          if (static_cast<std::size_t>(k) == i) continue;
+          const double rx = s_.x_at(k, now_) - xi;
+          double ry = s_.y_at(k, now_) - yi;
+          if (box_.periodic) ry -= box_.ly * std::round(ry / box_.ly);
+          worst = std::max(worst, box_.d - std::sqrt(rx * rx + ry * ry));
+        }
+    }
+    // walls and piston
+    worst = std::max(worst, piston_position(now_) + radius_ - xi);
+    worst = std::max(worst, xi + radius_ - box_.lx);
+    if (!box_.periodic) worst = std::max({worst, radius_ - yi, yi + radius_ - box_.ly});
+  }
+  return worst;
+}
+
+}  // namespace granular::md

@@ -1,0 +1,126 @@
+// The scheduler of the event-driven MD engine (SPEC section 3; Pöschel & Schwager, "Computational
+// Granular Dynamics", ch. 3, extended with a moving piston): exact free flight between events,
+// one pending event per disk in the event queue, stale events discarded by per-disk event counters.
+//
+// Events of a disk: a disk-disk collision, a cell crossing, the far wall (x = L_x), the bottom and
+// top walls (reflective y), the piston (x = 0 while at rest, then x_p = u_p t). Each disk also keeps
+// its earliest predicted collision ("candidate") as a lower bound, so that a cell crossing only
+// needs to look at the newly adjacent cells.
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "cell_grid.hpp"
+#include "collision_rule.hpp"
+#include "disks.hpp"
+#include "event_queue.hpp"
+
+namespace granular::md {
+
+enum class EventKind : std::uint8_t {
+  None, Collision, CellLeft, CellRight, CellDown, CellUp, FarWall, BottomWall, TopWall, Piston
+};
+
+struct Event {
+  double t;
+  std::int32_t partner;         // collisions: the other disk
+  std::uint32_t partner_count;  // its event counter when predicted
+  EventKind kind;
+};
+
+// Per-strip collision tallies of one output interval, strips of width dx in the piston frame
+// (SPEC section 3): virial sums Σ J_a r_a, collisions, inelastic collisions, energy dissipated.
+struct StripTally {
+  double dx = 0.5;
+  std::vector<double> jxrx, jyry, dissipation;
+  std::vector<std::int32_t> collisions, inelastic;
+
+  void resize(std::size_t n) {
+    jxrx.assign(n, 0.0); jyry.assign(n, 0.0); dissipation.assign(n, 0.0);
+    collisions.assign(n, 0); inelastic.assign(n, 0);
+  }
+  void clear() { resize(jxrx.size()); }
+  void add(double xprime, double jx_rx, double jy_ry, double q, bool is_inelastic) {
+    if (jxrx.empty()) return;
+    long s = static_cast<long>(xprime / dx);
+    if (s < 0) s = 0;
+    if (s >= static_cast<long>(jxrx.size())) s = static_cast<long>(jxrx.size()) - 1;
+    jxrx[s] += jx_rx;
+    jyry[s] += jy_ry;
+    dissipation[s] += q;
+    collisions[s] += 1;
+    inelastic[s] += is_inelastic ? 1 : 0;
+  }
+};
+
+struct Counters {
+  std::uint64_t events = 0, collisions = 0, inelastic = 0, cell_crossings = 0, wall_hits = 0,
+                piston_hits = 0, stale = 0;
+};
+
+class Simulation {
+ public:
+  // disks: initial state, all at local time t0, inside the box, not overlapping.
+  Simulation(const Box& box, const CollisionRule& rule, double up, double cell_size, Disks disks, double t0);
+
+  // Processes every event with time <= t, then sets the clock to t.
+  void advance_to(double t);
+  // The piston starts moving at u_p at the current time (t = 0 of SPEC section 3); collisions
+  // follow the threshold rule from now on (thermalisation is elastic).
+  void start_piston();
+
+  double now() const { return now_; }
+  bool piston_moving() const { return moving_; }
+  double piston_position(double t) const { return moving_ ? up_ * (t - t_start_) : 0.0; }
+  double piston_velocity() const { return moving_ ? up_ : 0.0; }
+  const Disks& disks() const { return s_; }
+  const Box& box() const { return box_; }
+  const CellGrid& cells() const { return cells_; }
+  double cell_size() const { return std::min(cells_.wx, cells_.wy); }
+  double kinetic_energy() const;
+  // Largest overlap d - |r_ij| over all pairs at the current time (<= 0: none), for tests.
+  double max_overlap() const;
+
+  Counters counters;
+  double piston_work = 0.0;  // cumulative work done by the piston on the gas
+  double dissipated = 0.0;   // cumulative energy lost in inelastic collisions
+  StripTally* tally = nullptr;  // collisional sums of the current output interval, if sampling
+  CollisionRule rule;
+  bool progress = false;        // progress line on stderr, at most every 5 s of wall time
+
+ private:
+  struct Candidate {
+    double t;
+    std::int32_t partner;
+    std::uint32_t partner_count;
+  };
+  void process(std::int32_t i);
+  void collide(std::int32_t i, std::int32_t j);
+  void predict(std::int32_t i);                        // full: 3 x 3 cells
+  void predict_after_crossing(std::int32_t i, EventKind dir);  // newly adjacent cells only
+  void scan_cell(std::int32_t i, int ix, int iy, double xi, double yi, Candidate& best);
+  void finish(std::int32_t i);  // slot = min(candidate, crossing, walls, piston)
+  void report_progress();
+
+  Box box_;
+  double up_;
+  bool moving_ = false;
+  double t_start_ = 0.0;
+  double now_;
+  double radius_, d2_;
+  Disks s_;
+  CellGrid cells_;
+  EventQueue queue_;
+  std::vector<Event> ev_;
+  std::vector<Candidate> cand_;
+  std::uint64_t same_time_events_ = 0;
+  double last_event_time_ = -1e300;
+  std::chrono::steady_clock::time_point started_, last_report_;
+};
+
+// Cell size used when none is given: the side that balances cell crossings against pair checks,
+// about 1.4 disks per cell at the mean density n, never below d.
+double default_cell_size(double d, double n);
+
+}  // namespace granular::md
