@@ -16,9 +16,11 @@ is not significant (A < 3 σ_A: a flat path), τ_R ≤ 0, τ_R is not determined
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import xarray as xr
-from scipy.optimize import curve_fit
+from scipy.optimize import OptimizeWarning, curve_fit
 
 MIN_POINTS = 6
 
@@ -44,7 +46,9 @@ def fit_relaxation(t, T, min_points: int = MIN_POINTS) -> dict:
     below = np.flatnonzero(T - B0 <= A0 / np.e) if A0 > 0 else []
     tau0 = float(t[below[0]]) if len(below) and t[below[0]] > 0 else span / 3.0
     try:
-        popt, pcov = curve_fit(decay, t, T, p0=[A0, max(tau0, 1e-3 * span), B0], maxfev=20000)
+        with warnings.catch_warnings():  # an infinite covariance is reported through ill_posed
+            warnings.simplefilter("ignore", OptimizeWarning)
+            popt, pcov = curve_fit(decay, t, T, p0=[A0, max(tau0, 1e-3 * span), B0], maxfev=20000)
     except (RuntimeError, ValueError) as err:
         return {**nan, "reason": f"fit failed: {err}"[:80]}
     perr = np.sqrt(np.diag(pcov)) if np.all(np.isfinite(pcov)) else np.full(3, np.nan)

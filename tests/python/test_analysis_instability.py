@@ -1,0 +1,69 @@
+"""Instability measure: ≈ 1 for Poisson-random disks, large for an imposed transverse mode; onset times."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from analysis import instability
+
+LY = 17.2
+
+
+def _field2d(rng, n_times=40, amplitude=0.0, mode_wavelength=8.6, n_per_bin=8.0):
+    """Disk counts in 0.5 λ1 bins (time, x, y): Poisson around 1 + a cos(2π y/λ)."""
+    x = 0.25 + 0.5 * np.arange(12)
+    y = (np.arange(34) + 0.5) * LY / 34
+    mean = n_per_bin * (1.0 + amplitude * np.cos(2 * np.pi * y / mode_wavelength))
+    counts = rng.poisson(np.broadcast_to(mean, (n_times, x.size, y.size)))
+    return xr.DataArray(counts.astype(float), dims=("time", "x", "y"),
+                        coords={"time": 0.05 * np.arange(n_times), "x": x, "y": y})
+
+
+def test_poisson_disks_give_a_ratio_near_one():
+    rng = np.random.default_rng(7)
+    members = [instability.band_power(_field2d(rng)) for _ in range(10)]
+    pooled = instability.pooled_ratio(xr.concat(members, dim="member"))
+    ratio = pooled["ratio"]
+    assert ratio.dims == ("time", "band")
+    # Pooled over 10 members × 40 times the mean is ≈ 1 to a few per cent.
+    np.testing.assert_allclose(ratio.mean("time"), 1.0, atol=0.15)
+    assert float((ratio >= instability.THRESHOLD).mean()) < 0.02  # rarely reaches the onset threshold
+    assert np.isnan(instability.onset_time(ratio.isel(band=0)))
+
+
+def test_snapshot_of_uniform_disks_gives_a_ratio_near_one():
+    rng = np.random.default_rng(8)
+    ratios = [instability.snapshot_ratio(rng.uniform(0, 5, 800), rng.uniform(0, LY, 800), LY, dy=0.1)
+              for _ in range(100)]
+    np.testing.assert_allclose(xr.concat(ratios, "k").mean("k"), 1.0, atol=0.15)
+
+
+def test_imposed_transverse_mode_is_detected_with_its_onset():
+    rng = np.random.default_rng(9)
+    members = []
+    for _ in range(5):
+        planar = _field2d(rng, n_times=30)
+        mode = _field2d(rng, n_times=30, amplitude=0.3)
+        field = xr.concat([planar, mode.assign_coords(time=mode.time + 1.5)], "time")
+        members.append(instability.band_power(field))
+    pooled = instability.pooled_ratio(xr.concat(members, dim="member"))
+    ratio = pooled["ratio"]
+    # Expected: one mode of power ≈ (0.3·24)²·34/2 ≈ 880 among 8 long modes over a floor of 24: R ≈ 5.6.
+    assert float(ratio.sel(time=slice(1.5, None)).mean()) == pytest.approx(5.6, rel=0.25)
+    assert float(ratio.sel(time=slice(None, 1.45)).mean()) == pytest.approx(1.0, abs=0.2)
+    # Jackknife error of the pooled ratio is finite and small next to the signal.
+    assert float(pooled["ratio_se"].sel(time=slice(1.5, None)).mean()) < 0.3 * float(ratio.sel(time=slice(1.5, None)).mean())
+    assert float(instability.power_ratio(mode).mean()) > 4.0  # one realisation suffices for so strong a mode
+    onset = instability.onset_time(ratio.isel(band=0))
+    assert onset == pytest.approx(1.5, abs=0.101)
+    # A cosine wave in a walled box and a Fourier one in a periodic box both stand out.
+    assert float(instability.power_ratio(mode, walls="periodic").mean()) > 4.0
+
+
+def test_continuum_rms_growth_relative_to_planar_value():
+    t = np.arange(0.0, 4.0001, 0.05)
+    x = 0.17 + 0.343 * np.arange(30)
+    rms = 0.02 * np.exp(np.clip(t - 2.0, 0, None))[:, None] * np.ones(x.size)
+    da = xr.DataArray(rms, dims=("time", "x"), coords={"time": t, "x": x})
+    growth = instability.rms_growth(da)
+    np.testing.assert_allclose(growth.sel(time=slice(0.05, 2.0)), 1.0, rtol=1e-12)
+    assert instability.onset_time(growth.isel(band=0)) == pytest.approx(2.0 + np.log(2.0), abs=0.051)

@@ -1,0 +1,41 @@
+"""Relaxation fits: a noisy exponential is recovered within its own error; a flat path is flagged."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from analysis import relaxation
+
+
+def test_noisy_exponential_recovered_within_stated_error():
+    rng = np.random.default_rng(4)
+    t = np.arange(0.0, 4.0001, 0.05)
+    A, tau, B = 40.0, 0.8, 12.0
+    for seed in range(3):
+        T = A * np.exp(-t / tau) + B + np.random.default_rng(seed).normal(0.0, 1.0, t.size)
+        fit = relaxation.fit_relaxation(t, T)
+        assert not fit["ill_posed"], fit["reason"]
+        for name, true in (("A", A), ("tau_R", tau), ("B", B)):
+            assert abs(fit[name] - true) < 3.0 * fit[f"{name}_se"], (name, fit)
+        assert fit["tau_R_se"] < 0.1 * tau and fit["r_squared"] > 0.95
+    assert rng is not None
+
+
+def test_flat_path_is_flagged_not_dropped():
+    t = np.arange(0.0, 3.0001, 0.05)
+    T = 15.0 + np.random.default_rng(5).normal(0.0, 0.5, t.size)
+    fit = relaxation.fit_relaxation(t, T)
+    assert fit["ill_posed"] and fit["reason"]
+
+
+def test_relaxation_times_along_paths_start_at_the_post_front_maximum():
+    # Path 0: upstream T1 until it is shocked at t = 1, then decays; path 1 is flat (never shocked).
+    t = np.arange(0.0, 5.0001, 0.05)
+    rng = np.random.default_rng(6)
+    shocked = np.where(t < 1.0, 1.0, 30.0 * np.exp(-(t - 1.0) / 0.6) + 8.0) + rng.normal(0, 0.3, t.size)
+    flat = 1.0 + rng.normal(0, 0.05, t.size)
+    T_along = xr.DataArray([shocked, flat], dims=("xi", "time"), coords={"xi": [5.0, 200.0], "time": t})
+    res = relaxation.relaxation_times(T_along)
+    assert res.tau_R.dims == ("xi",) and res.sizes["xi"] == 2
+    assert res.t_max.sel(xi=5.0) == pytest.approx(1.0, abs=0.051)
+    assert abs(float(res.tau_R.sel(xi=5.0)) - 0.6) < 3 * float(res.tau_R_se.sel(xi=5.0))
+    assert not bool(res.ill_posed.sel(xi=5.0)) and bool(res.ill_posed.sel(xi=200.0))
