@@ -1,0 +1,330 @@
+"""The claims of SPEC section 6 evaluated from the data into ``{id, statement, holds, evidence}`` records.
+
+Input: the reduced Datasets of the cases (analysis.ensemble; attrs model, up, eps, ustar), any
+subset. Every verdict is computed from diagnostics of the data (analysis.diagnostics), never from
+constants; ``holds`` is None when a case the claim needs is missing or its diagnostic is undefined.
+The tolerances on the paper's times are stated in each record's evidence (``criterion``):
+times quoted as "t ≈ a" are taken to hold within ±0.5 λ1/u_rms1 (10 output intervals).
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Iterable, Mapping
+
+import numpy as np
+import xarray as xr
+
+from . import instability
+from .diagnostics import case_diagnostics, tau_summary
+
+TIME_TOLERANCE = 0.5
+SPEED_TOLERANCE = 0.10  # relative spread allowed for "the same developed speed"
+PLATEAU_TOLERANCE = 0.25  # relative change of τ_R over the late half of ξ allowed for "constant"
+
+
+class Cases:
+    """Diagnostics of the reduced cases, computed on first use and looked up by (model, u_p, ε)."""
+
+    def __init__(self, datasets: Iterable[xr.Dataset] | Mapping[str, xr.Dataset]):
+        values = datasets.values() if isinstance(datasets, Mapping) else datasets
+        self.datasets = list(values)
+        self._diag = {}
+
+    def get(self, model: str, up: float, eps: float) -> dict | None:
+        for i, ds in enumerate(self.datasets):
+            a = ds.attrs
+            if str(a.get("model")) == model and math.isclose(float(a["up"]), up) and \
+                    math.isclose(float(a["eps"]), eps):
+                if i not in self._diag:
+                    self._diag[i] = case_diagnostics(ds)
+                return self._diag[i]
+        return None
+
+    def ratio(self, model: str, up_over_ustar: float, eps: float) -> dict | None:
+        for ds in self.datasets:
+            a = ds.attrs
+            if str(a.get("model")) == model and math.isclose(float(a["up"]) / float(a["ustar"]), up_over_ustar) \
+                    and math.isclose(float(a["eps"]), eps):
+                return self.get(model, float(a["up"]), eps)
+        return None
+
+
+def _record(cid, statement, holds, **evidence):
+    return {"id": cid, "statement": statement, "holds": None if holds is None else bool(holds),
+            "evidence": _plain(evidence)}
+
+
+def _plain(v):
+    if isinstance(v, dict):
+        return {str(k): _plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return [_plain(x) for x in v]
+    if isinstance(v, (np.bool_, bool)):
+        return bool(v)
+    if isinstance(v, (np.integer,)):
+        return int(v)
+    if isinstance(v, (float, np.floating)):
+        return None if not np.isfinite(v) else round(float(v), 4)
+    return v
+
+
+def _near(t, target, tol=TIME_TOLERANCE):
+    return bool(np.isfinite(t) and abs(t - target) <= tol)
+
+
+def _front_summary(d):
+    return dict(pullback=d["pullback"], stall=d["stall"], developed_speed=d["developed_speed"],
+                x_s_max=d["x_s_max"], t_x_s_max=d["t_x_s_max"])
+
+
+def claim_strong_pullback(cases: Cases) -> dict:
+    st = ("u_p/u* = 2, ε = 0.95: the front decelerates, stops (t ≈ 1.5) and pulls back toward the piston, "
+          "then re-accelerates to a constant speed; the equilibrium zone begins at the piston near t ≈ 2.")
+    d = cases.ratio("md", 2.0, 0.95)
+    if d is None:
+        return _record("strong_pullback", st, None, reason="no MD case u_p/u* = 2, eps = 0.95")
+    pb, dev, eq = d["pullback"], d["developed_speed"], d["equilibrium"]
+    checks = dict(pullback=pb["occurred"], stops_near_1_5=_near(pb["t_start"], 1.5),
+                  reaccelerates=bool(dev["speed"] > 3 * dev["speed_se"] and dev["speed"] > 0),
+                  constant_late_speed=bool(dev.get("r_squared", 0) > 0.95),
+                  equilibrium_near_2=_near(eq["t_start"], 2.0))
+    return _record("strong_pullback", st, all(checks.values()), checks=checks, **_front_summary(d),
+                   equilibrium=eq, criterion=f"times within ±{TIME_TOLERANCE}; late speed > 3 se, r² > 0.95")
+
+
+def _repress_any(d):
+    r = d.get("repressurisation")
+    return None if r is None else bool(r.repressurised.any())
+
+
+def _repress_evidence(d):
+    r = d.get("repressurisation")
+    if r is None:
+        return None
+    return dict(xi=r.xi.values, rebound_fraction=r.rebound_fraction.values, repressurised=r.repressurised.values,
+                rise_fraction=r.attrs.get("rise_fraction"))
+
+
+def claim_weak_no_pullback(cases: Cases) -> dict:
+    st = "u_p/u* = 1: no pullback, a gradual decay of the front speed, no re-pressurisation at the piston."
+    d = cases.ratio("md", 1.0, 0.95)
+    if d is None:
+        return _record("weak_no_pullback", st, None, reason="no MD case u_p/u* = 1, eps = 0.95")
+    v = d["front_velocity"].dropna("time")
+    n = v.sizes["time"]
+    early, late = float(v.isel(time=slice(0, max(n // 4, 1))).mean()), float(v.isel(time=slice(-max(n // 4, 1), None)).mean())
+    rep = _repress_any(d)
+    checks = dict(no_pullback=d["pullback"]["occurred"] is False, no_stall=d["stall"]["stalled"] is False,
+                  speed_decays=bool(late < early), no_repressurisation=None if rep is None else not rep)
+    holds = None if None in checks.values() else all(checks.values())
+    return _record("weak_no_pullback", st, holds, checks=checks, early_speed=early, late_speed=late,
+                   **_front_summary(d), repressurisation=_repress_evidence(d))
+
+
+def claim_intermediate_stall(cases: Cases) -> dict:
+    st = "u_p/u* = 1.5: a stall of the front, with re-pressurisation."
+    d = cases.ratio("md", 1.5, 0.95)
+    if d is None:
+        return _record("intermediate_stall", st, None, reason="no MD case u_p/u* = 1.5, eps = 0.95")
+    rep = _repress_any(d)
+    checks = dict(stall=d["stall"]["stalled"], repressurisation=rep)
+    holds = None if None in checks.values() else all(checks.values())
+    return _record("intermediate_stall", st, holds, checks=checks, **_front_summary(d),
+                   repressurisation=_repress_evidence(d))
+
+
+def claim_continuum_front_closer(cases: Cases) -> dict:
+    st = "The continuum front does not get as far from the piston as the MD front."
+    pairs = []
+    for ds in cases.datasets:
+        a = ds.attrs
+        if a.get("model") != "md":
+            continue
+        md, cont = cases.get("md", float(a["up"]), float(a["eps"])), cases.get("cont1d", float(a["up"]), float(a["eps"]))
+        if cont is not None:
+            pairs.append(dict(up=float(a["up"]), eps=float(a["eps"]), md_x_s_max=md["x_s_max"],
+                              cont_x_s_max=cont["x_s_max"], holds=bool(cont["x_s_max"] < md["x_s_max"])))
+    holds = all(p["holds"] for p in pairs) if pairs else None
+    return _record("continuum_front_closer", st, holds, cases=pairs, criterion="max over t of x_s, per case")
+
+
+def _tau_by(cases: Cases, model: str, key: str, values, fixed: dict, part="all"):
+    rows = []
+    for v in values:
+        d = cases.ratio(model, v, fixed["eps"]) if key == "up_over_ustar" else cases.get(model, fixed["up"], v)
+        if d is not None and "relaxation" in d:
+            rows.append({key: v, **tau_summary(d["relaxation"], part)})
+    return rows
+
+
+def _monotone(rows, key, decreasing_in="value"):
+    tau = [r["tau_R"] for r in rows]
+    if len(rows) < 2 or not np.all(np.isfinite(tau)):
+        return None
+    return bool(np.all(np.diff(tau) < 0))
+
+
+def claim_tau_vs_up(cases: Cases) -> dict:
+    st = "τ_R decreases with increasing u_p/u* (ε = 0.95)."
+    per_model = {m: _tau_by(cases, m, "up_over_ustar", [1.0, 1.5, 2.0], {"eps": 0.95}) for m in ("md", "cont1d")}
+    verdicts = {m: _monotone(rows, "up_over_ustar") for m, rows in per_model.items()}
+    known = [v for v in verdicts.values() if v is not None]
+    return _record("tau_decreases_with_up", st, all(known) if known else None, verdicts=verdicts,
+                   median_tau=per_model, criterion="median τ_R of well-posed paths strictly decreasing")
+
+
+def claim_tau_vs_eps(cases: Cases) -> dict:
+    st = "τ_R decreases with decreasing ε (u_p = 20)."
+    per_model = {m: _tau_by(cases, m, "eps", [0.95, 0.90, 0.80], {"up": 20.0}) for m in ("md", "cont1d")}
+    verdicts = {m: _monotone(rows, "eps") for m, rows in per_model.items()}
+    known = [v for v in verdicts.values() if v is not None]
+    return _record("tau_decreases_with_lower_eps", st, all(known) if known else None, verdicts=verdicts,
+                   median_tau=per_model, criterion="median τ_R of well-posed paths strictly decreasing")
+
+
+def claim_tau_plateau(cases: Cases) -> dict:
+    st = "τ_R tends to a constant at large ξ."
+    rows = []
+    for ds in cases.datasets:
+        a = ds.attrs
+        d = cases.get(str(a["model"]), float(a["up"]), float(a["eps"]))
+        r = d.get("relaxation")
+        if r is None:
+            continue
+        good = r.where(~r.ill_posed.astype(bool), drop=True)
+        late = good.isel(xi=slice(good.sizes["xi"] // 2, None))
+        if late.sizes["xi"] < 3:
+            continue
+        slope, _ = np.polyfit(late.xi.values, late.tau_R.values, 1)
+        change = abs(slope) * float(late.xi.max() - late.xi.min()) / float(late.tau_R.mean())
+        rows.append(dict(case=f"{a['model']}_up{float(a['up']):g}_eps{float(a['eps']):g}",
+                         relative_change=change, holds=bool(change <= PLATEAU_TOLERANCE)))
+    holds = all(r["holds"] for r in rows) if rows else None
+    return _record("tau_plateau", st, holds, cases=rows,
+                   criterion=f"|linear trend| over the late half of ξ ≤ {PLATEAU_TOLERANCE} of the mean τ_R")
+
+
+def claim_continuum_tau_lower_early(cases: Cases) -> dict:
+    st = "Continuum τ_R is lower than MD τ_R at early ξ."
+    rows = []
+    for ds in cases.datasets:
+        a = ds.attrs
+        if a.get("model") != "md":
+            continue
+        md, cont = cases.get("md", float(a["up"]), float(a["eps"])), cases.get("cont1d", float(a["up"]), float(a["eps"]))
+        if cont is None or "relaxation" not in md or "relaxation" not in cont:
+            continue
+        tm, tc = tau_summary(md["relaxation"], "early"), tau_summary(cont["relaxation"], "early")
+        if np.isfinite(tm["tau_R"]) and np.isfinite(tc["tau_R"]):
+            rows.append(dict(up=float(a["up"]), eps=float(a["eps"]), md=tm, cont=tc, holds=bool(tc["tau_R"] < tm["tau_R"])))
+    holds = all(r["holds"] for r in rows) if rows else None
+    return _record("continuum_tau_lower_early", st, holds, cases=rows,
+                   criterion="median τ_R of the earliest third of well-posed paths")
+
+
+def claim_lower_eps_earlier_pullback(cases: Cases) -> dict:
+    st = "Lower ε: earlier pullback, closer to the piston."
+    verdicts, rows = {}, {}
+    for m in ("md", "cont1d"):
+        r = []
+        for eps in (0.95, 0.90, 0.80):
+            d = cases.get(m, 20.0, eps)
+            if d is not None:
+                r.append(dict(eps=eps, **d["pullback"]))
+        rows[m] = r
+        if len(r) >= 2 and all(x["occurred"] for x in r):
+            verdicts[m] = bool(np.all(np.diff([x["t_start"] for x in r]) < 0)
+                               and np.all(np.diff([x["x_peak"] for x in r]) < 0))
+        elif len(r) >= 2:
+            verdicts[m] = False
+    known = list(verdicts.values())
+    return _record("lower_eps_earlier_pullback", st, all(known) if known else None, verdicts=verdicts, pullbacks=rows,
+                   criterion="pullback start time and front position at the start both decrease with ε")
+
+
+def claim_same_developed_speed(cases: Cases) -> dict:
+    st = "All ε reach the same developed front speed (u_p = 20)."
+    verdicts, rows = {}, {}
+    for m in ("md", "cont1d"):
+        r = [dict(eps=eps, **cases.get(m, 20.0, eps)["developed_speed"])
+             for eps in (0.95, 0.90, 0.80) if cases.get(m, 20.0, eps) is not None]
+        rows[m] = r
+        if len(r) >= 2:
+            s = np.array([x["speed"] for x in r])
+            se = np.array([x["speed_se"] for x in r])
+            allowed = max(SPEED_TOLERANCE * abs(s.mean()), 3 * float(np.sqrt(2 * np.max(se) ** 2)))
+            verdicts[m] = bool(np.all(np.isfinite(s)) and s.max() - s.min() <= allowed)
+    known = list(verdicts.values())
+    return _record("same_developed_speed", st, all(known) if known else None, verdicts=verdicts, speeds=rows,
+                   criterion=f"spread ≤ max({SPEED_TOLERANCE:.0%} of the mean, 3 √2 max se)")
+
+
+def _onset(d, band=0):
+    ins = d.get("instability")
+    return None if ins is None else ins["onset"].get(band, np.nan)
+
+
+def claim_instability_window(cases: Cases) -> dict:
+    st = ("u_p = 20, ε = 0.95: the shock is planar up to t ≈ 1.5; density non-uniformities appear at the piston "
+          "face between t = 1.5 and t = 2.7 and grow from there.")
+    rows, verdicts = {}, {}
+    for m in ("md", "cont2d"):
+        d = cases.get(m, 20.0, 0.95)
+        if d is None or d.get("instability") is None:
+            continue
+        series = d["instability"]["series"].sel(band=0)
+        onset = _onset(d)
+        late = series.where(series.time >= onset, drop=True) if np.isfinite(onset) else None
+        grows = None if late is None or late.sizes["time"] < 2 else bool(float(late.isel(time=-1)) > float(late.isel(time=0)))
+        ok = bool(np.isfinite(onset) and 1.5 - TIME_TOLERANCE <= onset <= 2.7 and grows)
+        rows[m] = dict(onset=onset, grows=grows, measure=d["instability"]["measure"],
+                       threshold=d["instability"]["threshold"], persist=d["instability"]["persist"])
+        verdicts[m] = ok
+    known = list(verdicts.values())
+    return _record("instability_window", st, all(known) if known else None, verdicts=verdicts, cases=rows,
+                   criterion=f"onset (band [0, 1.5) λ1) in [1.5 - {TIME_TOLERANCE}, 2.7] and the measure larger at the end")
+
+
+def claim_weak_stable(cases: Cases) -> dict:
+    st = "u_p/u* ≤ 1 stays stable (no onset of transverse non-uniformity at the piston)."
+    rows = {}
+    for m in ("md", "cont2d"):
+        d = cases.ratio(m, 1.0, 0.95)
+        if d is not None and d.get("instability") is not None:
+            rows[m] = dict(onset=d["instability"]["onset"], threshold=d["instability"]["threshold"])
+    holds = all(all(not np.isfinite(t) for t in r["onset"].values()) for r in rows.values()) if rows else None
+    return _record("weak_stable", st, holds, cases=rows, criterion="no onset in any band")
+
+
+CLAIMS = (claim_strong_pullback, claim_weak_no_pullback, claim_intermediate_stall, claim_continuum_front_closer,
+          claim_tau_vs_up, claim_tau_vs_eps, claim_tau_plateau, claim_continuum_tau_lower_early,
+          claim_lower_eps_earlier_pullback, claim_same_developed_speed, claim_instability_window,
+          claim_weak_stable)
+
+
+def evaluate_claims(datasets: Iterable[xr.Dataset] | Mapping[str, xr.Dataset]) -> list[dict]:
+    """Every claim of SPEC section 6 as {id, statement, holds, evidence}."""
+    cases = datasets if isinstance(datasets, Cases) else Cases(datasets)
+    return [claim(cases) for claim in CLAIMS]
+
+
+def claims_markdown(claims: list[dict]) -> str:
+    """A readable table of the verdicts with their evidence."""
+    mark = {True: "holds", False: "does not hold", None: "not evaluated"}
+    lines = ["# Claims of the paper, evaluated from the data", "",
+             "| id | statement | verdict |", "| --- | --- | --- |"]
+    lines += [f"| {c['id']} | {c['statement']} | {mark[c['holds']]} |" for c in claims]
+    lines.append("")
+    for c in claims:
+        lines += [f"## {c['id']}: {mark[c['holds']]}", "", c["statement"], "", "```json",
+                  json.dumps(c["evidence"], indent=1, ensure_ascii=False), "```", ""]
+    return "\n".join(lines)
+
+
+def write_claims(claims: list[dict], json_path: str | Path, md_path: str | Path | None = None) -> None:
+    json_path = Path(json_path)
+    json_path.write_text(json.dumps(claims, indent=1, ensure_ascii=False))
+    if md_path is not None:
+        Path(md_path).write_text(claims_markdown(claims))

@@ -1,0 +1,83 @@
+"""Claims evaluator end to end on synthetic reduced cases: verdicts follow the data, None when a case is missing."""
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from analysis import claims, diagnostics, ensemble
+
+T = np.arange(0.0, 6.0001, 0.05)
+X = 0.25 + 0.5 * np.arange(120)
+
+
+def _front(kind):
+    if kind == "pullback":  # stops at t = 1.5, back to 4 by 2.3, then 1.5 λ1 per unit time
+        return np.where(T < 1.5, 6.0 * (1 - (1 - T / 1.5) ** 2),
+                        np.interp(T, [1.5, 2.3, 6.0], [6.0, 4.0, 4.0 + 1.5 * 3.7]))
+    return 10.0 * np.sqrt(T + 0.01) - 1.0
+
+
+def _case(kind, up, repress, tau=0.85, model="md", eps=0.95, unstable_at=None, seed=0):
+    rng = np.random.default_rng(seed)
+    x_s = _front(kind)
+    behind = X[None, :] < x_s[:, None]
+    t_arrive = np.array([T[np.argmax(X[i] < x_s)] if (X[i] < x_s).any() else np.inf for i in range(X.size)])
+    age = np.clip(T[:, None] - t_arrive[None, :], 0, None)
+    temp = np.where(behind, 8.0 + 42.0 * np.exp(-age / tau), 1.0) + rng.normal(0, 0.2, (T.size, X.size))
+    dens = np.where(behind, 4.0, 1.0)
+    ux = np.where(behind, 0.0, -up)
+    p = dens * temp / 2
+    if repress:  # pressure rising again near the piston around t = 2
+        p = p + np.where(X[None, :] < 8, 60.0 * np.exp(-((T[:, None] - 2.0) / 0.3) ** 2), 0.0)
+    ds = xr.Dataset({"T": (("time", "x"), temp), "density": (("time", "x"), dens), "ux": (("time", "x"), ux),
+                     "p": (("time", "x"), p)}, coords={"time": T, "x": X},
+                    attrs={"model": model, "up": up, "eps": eps, "ustar": 10.0, "eta": 0.012})
+    if unstable_at is not None:
+        ratio = 1.0 + np.where(T[:, None] > unstable_at, 3.0 * (T[:, None] - unstable_at), 0.0) * np.ones(3)
+        ds["instability_ratio"] = xr.DataArray(ratio, dims=("time", "band"),
+                                               coords={"time": T, "band": [0, 1, 2], "band_lo": ("band", [0, 1.5, 3]),
+                                                       "band_hi": ("band", [1.5, 3, 5])})
+    return ds
+
+
+def _by_id(records):
+    return {r["id"]: r for r in records}
+
+
+def test_diagnostics_of_a_synthetic_pullback_case():
+    d = diagnostics.case_diagnostics(_case("pullback", 20.0, True))
+    assert d["pullback"]["occurred"] and d["pullback"]["t_start"] == pytest.approx(1.5, abs=0.15)
+    assert d["equilibrium"]["t_start"] == pytest.approx(0.85 * np.log(10), abs=0.3)
+    good = d["relaxation"].where(~d["relaxation"].ill_posed, drop=True)
+    assert good.sizes["xi"] >= 5
+    np.testing.assert_allclose(good.tau_R.median(), 0.85, rtol=0.15)
+    assert bool(d["repressurisation"].repressurised.any())
+
+
+def test_claims_follow_the_data(tmp_path):
+    cases = [_case("pullback", 20.0, True, unstable_at=2.0),
+             _case("monotone", 10.0, False, tau=1.5, unstable_at=None),
+             _case("pullback", 15.0, True, tau=1.2)]
+    cases[1]["instability_ratio"] = xr.ones_like(_case("pullback", 20.0, True, unstable_at=2.0)["instability_ratio"])
+    out = _by_id(claims.evaluate_claims(cases))
+    assert out["strong_pullback"]["holds"] is True, out["strong_pullback"]["evidence"]
+    assert out["weak_no_pullback"]["holds"] is True, out["weak_no_pullback"]["evidence"]
+    assert out["intermediate_stall"]["holds"] is True
+    assert out["tau_decreases_with_up"]["holds"] is True
+    assert out["instability_window"]["holds"] is True and out["weak_stable"]["holds"] is True
+    assert out["continuum_front_closer"]["holds"] is None  # no continuum case given
+    claims.write_claims(list(out.values()), tmp_path / "claims.json", tmp_path / "claims.md")
+    back = json.loads((tmp_path / "claims.json").read_text())
+    assert {r["id"] for r in back} == set(out) and "strong_pullback" in (tmp_path / "claims.md").read_text()
+
+
+def test_a_claim_fails_when_the_data_contradict_it():
+    # The strong case without pullback and with no re-pressurisation: the claim must not hold.
+    out = _by_id(claims.evaluate_claims([_case("monotone", 20.0, False)]))
+    assert out["strong_pullback"]["holds"] is False
+    assert out["weak_no_pullback"]["holds"] is None
+
+
+def test_reduced_case_file_name():
+    assert ensemble.case_name({"model": "cont1d", "up": 20.0, "eps": 0.9}) == "cont1d_up20_eps0.9"
