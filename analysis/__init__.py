@@ -3,6 +3,12 @@ shock tracking, characteristics, relaxation fits, instability measures and the p
 
 Every function works on xarray objects with named dimensions (``time``, ``x``, ``y``, ``member``)
 in the units of SPEC section 1 (lengths in λ1, speeds in u_rms1, T/T1, ρ/ρ1, p/p1).
+
+Modules (one concept each): ``io`` (engine outputs), ``closures`` (SPEC section 2), ``ensemble``
+(member reduction, reduced files), ``shock`` (front x_s(t), dx_s/dt), ``characteristics`` (P, C+, C-),
+``relaxation`` (τ_R fits), ``structure`` (pullback, stall, re-pressurisation, equilibrium zone,
+developed speed), ``instability`` (transverse power ratio, density-RMS growth, onset),
+``diagnostics`` (all of these for one case) and ``claims`` (SPEC section 6).
 """
 from .io import open_group, provenance
 

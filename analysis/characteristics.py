@@ -47,6 +47,11 @@ class FlowField:
         c = closures.sound_speed(self._filled("T"), self._filled("density"), eta1, eps, sound_speed)
         self._u = self._interpolator(u, wall_value=0.0)
         self._c = self._interpolator(c)
+        # The integrator calls u + c at one point at a time: a scalar bilinear lookup on the same grid
+        # and values as the RegularGridInterpolators (identical results, ~20x less call overhead).
+        self._u_point = _PointBilinear(self._u)
+        self._uc_point = {+1: _PointBilinear(self._u, self._c, +1), -1: _PointBilinear(self._u, self._c, -1),
+                          0: self._u_point}
         # Data edge: the last strip with a finite velocity at each time.
         finite = np.isfinite(self.ds["ux"].values)
         self._edge = np.array([x[np.flatnonzero(r)[-1]] if r.any() else 0.0 for r in finite])
@@ -86,6 +91,26 @@ class FlowField:
         return out
 
 
+class _PointBilinear:
+    """Scalar bilinear evaluation of u (+ sign·c) on the grid of RegularGridInterpolator(s); NaN outside."""
+
+    def __init__(self, u, c=None, sign=0):
+        self.t, self.x = (np.asarray(g, float) for g in u.grid)
+        self.v = u.values if c is None else u.values + sign * c.values
+
+    def __call__(self, t, x):
+        tg, xg = self.t, self.x
+        if not (tg[0] <= t <= tg[-1] and xg[0] <= x <= xg[-1]):
+            return np.nan
+        i = min(int(np.searchsorted(tg, t, side="right")) - 1, tg.size - 2)
+        j = min(int(np.searchsorted(xg, x, side="right")) - 1, xg.size - 2)
+        a = (t - tg[i]) / (tg[i + 1] - tg[i])
+        b = (x - xg[j]) / (xg[j + 1] - xg[j])
+        v = self.v
+        return ((1 - a) * ((1 - b) * v[i, j] + b * v[i, j + 1])
+                + a * ((1 - b) * v[i + 1, j] + b * v[i + 1, j + 1]))
+
+
 def _front_function(shock_front: xr.DataArray | None):
     if shock_front is None:
         return None
@@ -102,10 +127,10 @@ def _integrate(field: FlowField, t0: float, x0: float, sign: int, front=None, st
     t_eval = field.t if t_eval is None else np.asarray(t_eval)
     t_end = float(field.t[-1])
 
+    velocity = field._uc_point[sign]
+
     def rhs(t, y):
-        v = field.u(t, y[0])[0]
-        if sign:
-            v += sign * field.c(t, y[0])[0]
+        v = velocity(t, y[0])
         return [v if np.isfinite(v) else 0.0]
 
     def piston(t, y):  # offset: a C+ starting on the face (x = 0) must not stop at once

@@ -1,0 +1,73 @@
+"""Reduction from engine-shaped HDF5 files (SPEC section 7 layout) for MD members and a continuum 2D run."""
+import h5py
+import numpy as np
+import pytest
+import xarray as xr
+
+from analysis import closures, ensemble
+
+TIMES = np.array([0.0, 0.05, 0.1])
+X = 0.25 + 0.5 * np.arange(10)
+Y = 0.25 + 0.5 * np.arange(34)
+
+
+def _write(path, groups, attrs):
+    mode = "w"
+    for name, ds in groups.items():
+        ds.to_netcdf(path, engine="h5netcdf", group=name, mode=mode)
+        mode = "a"
+    with h5py.File(path, "a") as f:
+        for k, v in attrs.items():
+            f.attrs[k] = v
+
+
+def _md_member(path, seed):
+    rng = np.random.default_rng(seed)
+    count = rng.poisson(40, (3, 10)).astype(float)
+    vx = rng.normal(-1.0, 1.0, (3, 10))
+    prof = xr.Dataset({"count": (("time", "x"), count), "sum_vx": (("time", "x"), count * vx),
+                       "sum_vy": (("time", "x"), 0 * count), "sum_vxx": (("time", "x"), count * (vx**2 + 0.5)),
+                       "sum_vyy": (("time", "x"), count * 0.5), "sum_vxy": (("time", "x"), 0 * count),
+                       "p": (("time", "x"), rng.normal(1.0, 0.1, (3, 10)))}, coords={"time": TIMES, "x": X})
+    f2d = xr.Dataset({"count": (("time", "x", "y"), rng.poisson(8, (3, 10, 34)).astype(np.int32))},
+                     coords={"time": TIMES, "x": X, "y": Y})
+    _write(path, {"profiles": prof, "field2d": f2d},
+           {"engine": "granular-md", "eta": 0.012, "ly": 17.2, "dx": 0.5, "eps": 0.95, "up": 20.0,
+            "ustar": 10.0, "seed": seed, "walls": "reflective"})
+    return prof
+
+
+def test_reduce_md_files(tmp_path):
+    paths = [tmp_path / f"seed{s}.h5" for s in (1, 2)]
+    members = [_md_member(p, s) for p, s in zip(paths, (1, 2))]
+    red = ensemble.reduce_md(paths)
+    total = members[0]["count"] + members[1]["count"]
+    np.testing.assert_allclose(red.density, total / (2 * 0.5 * 17.2 * closures.number_density(0.012)))
+    np.testing.assert_allclose(red.ux, (members[0].sum_vx + members[1].sum_vx) / total)
+    # T/T1 = (<c_x²> + <c_y²>)/(2 T1): each member has <c_x²> = <c_y²> = 0.5 about its own mean u_k,
+    # so the union adds the spread of the member means, Σ n_k (u_k - u)²/n.
+    u = red.ux
+    spread = sum(m["count"] * (m.sum_vx / m["count"] - u) ** 2 for m in members) / total
+    np.testing.assert_allclose(red["T"], 1.0 + spread, rtol=1e-12)
+    assert list(red.attrs["seeds"]) == [1, 2] and red.attrs["model"] == "md"
+    assert red.count2d.dims == ("time", "x2d", "y") and red.instability_ratio.sizes["band"] == 3
+    out = ensemble.write_reduced(red, tmp_path / "reduced" / f"{ensemble.case_name(red.attrs)}.nc")
+    assert out.name == "md_up20_eps0.95.nc" and not out.with_name(out.name + ".tmp").exists()
+    back = ensemble.open_reduced(out)
+    xr.testing.assert_allclose(back["T"], red["T"])
+
+
+def test_reduce_continuum_2d(tmp_path):
+    t = np.arange(0.0, 2.0001, 0.05)
+    x = 0.17 + 0.343 * np.arange(20)
+    rms = 0.05 * np.where(t[:, None] > 1.0, 4.0, 1.0) * np.ones(x.size)
+    prof = xr.Dataset({v: (("time", "x"), np.ones((t.size, x.size))) for v in ("density", "ux", "T", "p")},
+                      coords={"time": t, "x": x})
+    prof["density_rms"] = (("time", "x"), rms)
+    path = tmp_path / "cont2d.h5"
+    _write(path, {"profiles": prof}, {"engine": "granular-euler", "dim": 2, "eta": 0.012, "eps": 0.95,
+                                      "up": 20.0, "ustar": 10.0})
+    red = ensemble.reduce_continuum(path)
+    assert red.attrs["model"] == "cont2d" and ensemble.case_name(red.attrs) == "cont2d_up20_eps0.95"
+    np.testing.assert_allclose(red.instability_growth.sel(time=1.5), 4.0)
+    assert set(red.data_vars) >= {"density", "ux", "T", "p", "density_rms"}
