@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       .reals("--right", f.right, "Riemann problem: right state rho,u,p", any(), 3)
       .real("--x0", f.x0, "Riemann problem: initial discontinuity", any())
       .real("--cfl", f.cfl, "CFL number (of the sum over directions)", cfl_range)
-      .word("--limiter", f.limiter, "slope limiter", {"none", "minmod", "vanleer", "mc", "superbee"})
+      .word("--limiter", f.limiter, "slope limiter", {"none", "central", "minmod", "vanleer", "mc", "superbee"})
       .word("--riemann", f.riemann, "Riemann solver", {"hllc", "hlle"})
       .real("--eta-elastic", f.eta_elastic, "no cooling above this packing fraction (0: off)",
             {0.0, kCloseHexPacking, false, true})

@@ -82,6 +82,7 @@ template <class Eos, class Solver>
 auto pick_limiter_fn(const std::string& name) -> void (*)(const Options&, const Grid&, Fields&, double,
                                                           std::vector<Flux>&) {
   if (name == "none") return hydro<Eos, Solver, LimiterNone>;
+  if (name == "central") return hydro<Eos, Solver, LimiterCentral>;
   if (name == "minmod") return hydro<Eos, Solver, LimiterMinmod>;
   if (name == "vanleer") return hydro<Eos, Solver, LimiterVanLeer>;
   if (name == "mc") return hydro<Eos, Solver, LimiterMC>;

@@ -25,7 +25,7 @@ struct StateError : std::runtime_error {
 struct Options {
   std::string eos = "granular";     // granular | ideal
   std::string riemann = "hllc";     // hllc | hlle
-  std::string limiter = "vanleer";  // none | minmod | vanleer | mc | superbee
+  std::string limiter = "vanleer";  // none | central | minmod | vanleer | mc | superbee
   double cfl = 0.4;                 // Δt = cfl / max(Σ_d (|u_d| + c)/Δx_d)
   GranularEos granular;
   IdealEos ideal;

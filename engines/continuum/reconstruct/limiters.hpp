@@ -1,7 +1,8 @@
 // Slope limiters for piecewise-linear (MUSCL) reconstruction: given the backward and forward
 // differences a = W_i - W_{i-1}, b = W_{i+1} - W_i, return the limited slope Δ_i (per cell).
 // Toro, "Riemann Solvers and Numerical Methods for Fluid Dynamics", 3rd ed., section 13.4 / 14.2;
-// van Leer (1977), MC: van Leer (1977) monotonised central. "none" gives first-order Godunov.
+// van Leer (1977), MC: van Leer (1977) monotonised central. "none" gives first-order Godunov;
+// "central" is the unlimited Fromm slope (a + b)/2, for smooth problems and order-of-accuracy checks.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,9 @@ namespace granular::euler {
 
 struct LimiterNone {
   static double slope(double, double) { return 0.0; }
+};
+struct LimiterCentral {
+  static double slope(double a, double b) { return 0.5 * (a + b); }
 };
 struct LimiterMinmod {
   static double slope(double a, double b) {

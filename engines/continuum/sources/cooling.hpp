@@ -5,7 +5,7 @@
 // * u* = 0: exact, T_new = T / (1 + ½ K √T Δt)²  (Haff's law).
 // * u* > 0: integrated in w = T^{-1/2}, for which dw/dt = ½ K F is bounded (0 ≤ F ≤ 1) and w can
 //   only grow, so T = 1/w² stays positive for any step; classical RK4, subcycled so that
-//   K √T h ≤ 1/4 (the stiffness |∂(dw/dt)/∂w| = K s² e^{-s} √T is at most 0.54 K √T).
+//   K √T (F + s² e^{-s}) h ≤ 1/4 (the stiffness |∂(dw/dt)/∂w| is K s² e^{-s} √T).
 // * --eta-elastic: no cooling where η > η_elastic (Kamenetsky et al. 2000); 0 disables the cut-off.
 #pragma once
 #include <cmath>
@@ -35,16 +35,21 @@ struct Cooling {
     }
     const double u2 = ustar * ustar;
     if (u2 > 240.0 * T) return T;  // s > 60: F < 1e-24, no dissipating collisions
-    const int n = 1 + static_cast<int>(k * sqrtT * dt * 4.0);
-    const double h = dt / n;
     auto f = [&](double w) {
       const double s = 0.25 * u2 * w * w;
       return 0.5 * k * std::exp(-s) * (1.0 + s);
     };
-    double w = 1.0 / sqrtT;
-    for (int m = 0; m < n; ++m) {
-      const double k1 = f(w), k2 = f(w + 0.5 * h * k1), k3 = f(w + 0.5 * h * k2), k4 = f(w + h * k3);
+    // Substeps h ≤ 1/(4 r), r = K √T (F + s² e^{-s}) bounding both the relative growth of w and
+    // the stiffness; r collapses once the gas is below the threshold, so huge dt stay cheap.
+    double w = 1.0 / sqrtT, remaining = dt;
+    for (int m = 0; m < 100000 && remaining > 0.0; ++m) {
+      const double s = 0.25 * u2 * w * w;
+      if (s > 60.0) break;
+      const double es = std::exp(-s), r = k / w * (es * (1.0 + s) + s * s * es);
+      const double h = std::min(remaining, 0.25 / r);
+      const double k1 = 0.5 * k * es * (1.0 + s), k2 = f(w + 0.5 * h * k1), k3 = f(w + 0.5 * h * k2), k4 = f(w + h * k3);
       w += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      remaining -= h;
     }
     return 1.0 / (w * w);
   }
