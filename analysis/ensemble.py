@@ -178,9 +178,11 @@ def _has_group(path, group: str) -> bool:
 
 
 def _netcdf_attrs(attrs: dict) -> dict:
-    """Attributes netCDF can store: booleans as 0/1, None and containers dropped."""
+    """Attributes netCDF can store: booleans as 0/1; None, containers and reserved names dropped."""
     out = {}
     for k, v in attrs.items():
+        if k.startswith("_"):  # reserved netCDF/HDF5 bookkeeping (_NCProperties, ...)
+            continue
         if isinstance(v, (bool, np.bool_)):
             out[k] = int(v)
         elif isinstance(v, (str, int, float, np.generic, np.ndarray)):
