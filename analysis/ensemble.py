@@ -7,7 +7,7 @@ Each MD member writes, at every output time t_k, the raw strip moments (count, �
     ρ/ρ1 = Σcount / (M A_strip n1),   u = Σv / Σcount,
     T_xx = Σv_x²/Σcount - u_x²,  T_yy likewise (code units),  T/T1 = T_xx + T_yy  (T = (T_xx+T_yy)/2, T1 = ½),
 
-with A_strip = Δx L_y. The standard error of every field is the spread of the members' own
+with A_strip = Δx L_y (less the part beyond the far wall, which the piston approaches). The standard error of every field is the spread of the members' own
 derived fields, std(ddof=1)/√M (members whose strip is empty are left out). The measured pressure
 (kinetic + collisional virial) cannot be rebuilt from the moments, so p and p_xx, and the collision
 statistics, are member means with their standard error. The 2D count field is the member mean.
@@ -37,16 +37,26 @@ UNITS = {"density": "rho1", "ux": "u_rms1", "uy": "u_rms1", "T": "T1", "Txx": "T
          "p": "p1", "pxx": "p1", "density_rms": "1"}
 
 
-def strip_area(attrs: dict) -> float:
-    """Area of one strip, Δx L_y, in λ1² (from the run's parameters ``dx`` and ``ly``)."""
-    return float(attrs["dx"]) * float(attrs["ly"])
+def strip_areas(moments: xr.Dataset, attrs: dict) -> xr.DataArray | float:
+    """Area of each strip on (time, x): Δx L_y, less the part beyond the far wall.
+
+    The far wall is at x = L_x - u_p t in the piston frame, so the strip that contains it is only
+    partly inside the box (the engine normalises its density by that inside area, and so do we).
+    """
+    dx, ly = float(attrs["dx"]), float(attrs["ly"])
+    if "lx" not in attrs:
+        return dx * ly
+    wall = float(attrs["lx"]) - float(attrs.get("up", 0.0)) * moments.time
+    width = (wall - (moments.x - 0.5 * dx)).clip(0.0, dx)
+    return width * ly
 
 
-def derive_fields(moments: xr.Dataset, area: float, n1: float) -> xr.Dataset:
+def derive_fields(moments: xr.Dataset, area, n1: float) -> xr.Dataset:
     """ρ/ρ1, u_x, u_y, T/T1, T_xx/T1, T_yy/T1 from raw strip moments (any leading dims).
 
     ``moments`` holds the raw moments of one member or their sum over M members; pass
-    ``area = M A_strip`` for a sum. Empty strips give density 0 and NaN velocities and temperatures.
+    ``area = M A_strip`` for a sum (a number, or a DataArray from strip_areas). Empty strips give
+    density 0 and NaN velocities and temperatures.
     """
     n = moments["count"].astype(float)
     occupied = n > 0
@@ -55,7 +65,8 @@ def derive_fields(moments: xr.Dataset, area: float, n1: float) -> xr.Dataset:
     # Peculiar second moments; clip round-off negatives of a nearly cold strip.
     txx = (moments["sum_vxx"] / nn - ux**2).clip(min=0.0) / closures.T1
     tyy = (moments["sum_vyy"] / nn - uy**2).clip(min=0.0) / closures.T1
-    out = xr.Dataset({"density": n / (area * n1), "ux": ux, "uy": uy,
+    density = (n / (area * n1)).where(n > 0, 0.0)  # 0 also in strips wholly beyond the far wall
+    out = xr.Dataset({"density": density, "ux": ux, "uy": uy,
                       "T": (txx + tyy) / 2.0, "Txx": txx, "Tyy": tyy})
     for name in out:
         out[name].attrs["units"] = UNITS[name]
@@ -88,7 +99,7 @@ def reduce_members(members: Sequence[xr.Dataset] | xr.Dataset, field2d: Sequence
         keep = [m[[v for v in (*MOMENTS, *MEASURED_FIELDS) if v in m]] for m in members]
         stacked = xr.concat(keep, dim="member", join="exact", coords="minimal", compat="override")
     n_members = stacked.sizes["member"]
-    area, n1 = strip_area(attrs), closures.number_density(float(attrs["eta"]))
+    area, n1 = strip_areas(stacked, attrs), closures.number_density(float(attrs["eta"]))
 
     summed = stacked[list(MOMENTS)].sum("member")
     out = derive_fields(summed, n_members * area, n1)
@@ -102,27 +113,29 @@ def reduce_members(members: Sequence[xr.Dataset] | xr.Dataset, field2d: Sequence
             out[name] = stacked[name].mean("member", skipna=True)
             out[f"{name}_se"] = standard_error(stacked[name])
     if field2d is not None:
-        out = out.merge(reduce_field2d(field2d, bands=bands, walls=attrs.get("walls", "reflective")))
+        out = out.merge(reduce_field2d(field2d, bands=bands, walls=attrs.get("walls", "reflective"),
+                                       ly=float(attrs["ly"])))
     out.attrs = _netcdf_attrs({**attrs, "model": "md", "n_members": n_members,
                                "reduction": "moments summed over members; se = member std/sqrt(M)"})
     return out
 
 
 def reduce_field2d(field2d: Iterable[xr.Dataset], bands=instability.DEFAULT_BANDS,
-                   walls: str = "reflective") -> xr.Dataset:
+                   walls: str = "reflective", ly: float | None = None) -> xr.Dataset:
     """Member-mean 2D counts and the pooled instability ratio, streaming over members (memory of one)."""
     total, powers = None, []
     for f in field2d:
         count = f["count"].astype(float)
         total = count if total is None else total + count
-        powers.append(instability.band_power(count, bands=bands, walls=walls))
+        powers.append(instability.band_power(count, bands=bands, walls=walls, ly=ly))
     m = len(powers)
     power = xr.concat(powers, dim="member")
     ratio = instability.pooled_ratio(power)
     out = xr.Dataset({"count2d": (total / m).rename(x="x2d"),
                       "instability_ratio": ratio["ratio"], "instability_ratio_se": ratio["ratio_se"],
                       "power_long": power["power_long"], "power_short": power["power_short"]})
-    out.attrs.update(power.attrs)
+    for name in ("instability_ratio", "instability_ratio_se"):
+        out[name].attrs = {**powers[0].attrs, "threshold": instability.THRESHOLD, "persist": instability.PERSIST}
     return out
 
 

@@ -84,9 +84,22 @@ def mode_sets(wavelength: np.ndarray, long_wavelength=LONG_WAVELENGTH, short_wav
     return long, short
 
 
-def band_power(count: xr.DataArray, bands=DEFAULT_BANDS, walls: str = "reflective", **modes) -> xr.Dataset:
-    """Mean long- and short-mode power of the band-summed counts (dims time?, x, y -> time?, band)."""
-    spectrum = transverse_spectrum(band_sum(count, bands), walls=walls)
+def full_bins(field: xr.DataArray, ly: float | None) -> xr.DataArray:
+    """Only the y bins lying wholly inside [0, L_y]: the engine's last 0.5 λ1 bin overhangs the wall when
+    L_y is not a multiple of it (L_y = 17.2: 34 full bins and one of 0.2 λ1), and its small count would
+    read as transverse structure."""
+    if ly is None:
+        return field
+    half = 0.5 * float(np.mean(np.diff(field.y.values)))
+    return field.where(field.y + half <= ly + 1e-9 * max(ly, 1.0), drop=True)
+
+
+def band_power(count: xr.DataArray, bands=DEFAULT_BANDS, walls: str = "reflective", ly: float | None = None,
+               **modes) -> xr.Dataset:
+    """Mean long- and short-mode power of the band-summed counts (dims time?, x, y -> time?, band).
+
+    ``ly`` (the box height) drops y bins that overhang the wall (see full_bins)."""
+    spectrum = transverse_spectrum(band_sum(full_bins(count, ly), bands), walls=walls)
     long, short = mode_sets(spectrum["wavelength"].values, **modes)
     out = xr.Dataset({"power_long": spectrum.isel(mode=long).mean("mode"),
                       "power_short": spectrum.isel(mode=short).mean("mode")})
@@ -96,9 +109,10 @@ def band_power(count: xr.DataArray, bands=DEFAULT_BANDS, walls: str = "reflectiv
     return out.drop_vars("wavelength", errors="ignore")
 
 
-def power_ratio(count: xr.DataArray, bands=DEFAULT_BANDS, walls: str = "reflective", **modes) -> xr.DataArray:
+def power_ratio(count: xr.DataArray, bands=DEFAULT_BANDS, walls: str = "reflective", ly: float | None = None,
+                **modes) -> xr.DataArray:
     """The ratio R for one realisation (one member or one snapshot histogram)."""
-    p = band_power(count, bands, walls, **modes)
+    p = band_power(count, bands, walls, ly, **modes)
     return (p["power_long"] / p["power_short"]).rename("instability_ratio")
 
 

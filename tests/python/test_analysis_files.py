@@ -71,3 +71,34 @@ def test_reduce_continuum_2d(tmp_path):
     assert red.attrs["model"] == "cont2d" and ensemble.case_name(red.attrs) == "cont2d_up20_eps0.95"
     np.testing.assert_allclose(red.instability_growth.sel(time=1.5), 4.0)
     assert set(red.data_vars) >= {"density", "ux", "T", "p", "density_rms"}
+
+
+def test_strip_beyond_the_far_wall_uses_its_inside_area():
+    # L_x = 4.8, u_p = 2: at t = 0.1 the far wall is at x = 4.6, inside the strip [4.5, 5.0): width 0.1.
+    attrs = {"eta": 0.012, "dx": 0.5, "ly": 17.2, "lx": 4.8, "up": 2.0}
+    mom = xr.Dataset({k: (("time", "x"), np.ones((1, 10))) for k in ensemble.MOMENTS},
+                     coords={"time": [0.1], "x": X}, attrs=attrs)
+    area = ensemble.strip_areas(mom, attrs)
+    np.testing.assert_allclose(area.sel(x=4.75), 0.1 * 17.2)
+    np.testing.assert_allclose(area.sel(x=4.25), 0.5 * 17.2)
+
+
+def test_overhanging_y_bin_is_left_out():
+    from analysis import instability
+    y = 0.25 + 0.5 * np.arange(35)  # L_y = 17.2: the 35th bin [17.0, 17.5) overhangs the wall
+    count = xr.DataArray(np.ones((2, 35)), dims=("x", "y"), coords={"x": [0.25, 0.75], "y": y})
+    assert instability.full_bins(count, 17.2).sizes["y"] == 34
+    assert instability.full_bins(count, 17.5).sizes["y"] == 35
+
+
+def test_one_member_reproduces_the_engine_fields(bin_dir, tmp_path):
+    """The reduction's derivation matches granular-md's own derived profiles (same conventions)."""
+    from conftest import run
+    out = tmp_path / "md.h5"
+    r = run([bin_dir / "granular-md", "--n", 1500, "--ly", 4.3, "--up", 20, "--t-end", 1.0, "--seed", 3,
+             "--out", out])
+    assert r.returncode == 0, r.stderr
+    engine = ensemble.open_group(out, "profiles")
+    red = ensemble.reduce_md([out])
+    for name in ("density", "ux", "uy", "T", "Txx", "Tyy", "p", "pxx"):
+        xr.testing.assert_allclose(red[name], engine[name], rtol=1e-10, atol=1e-12)
