@@ -12,6 +12,7 @@
 // Templates are instantiated per (EOS, solver, limiter) and chosen once per run, so there is no
 // run-time dispatch inside the loops.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -46,8 +47,8 @@ void predict(const Eos& eos, const Grid& g, Fields& f, double dt) {
       wh[PV] = v - hx * (u * sx[PV]) - hy * (v * sy[PV] + sy[PP] * irho);
       wh[PP] = p - hx * (u * sx[PP] + rc2 * sx[PU]) - hy * (v * sy[PP] + rc2 * sy[PV]);
       // Every face value of this cell must be a physical state, else first order here.
-      const double dr = 0.5 * std::fmax(std::fabs(sx[PRHO]), std::fabs(sy[PRHO]));
-      const double dp = 0.5 * std::fmax(std::fabs(sx[PP]), std::fabs(sy[PP]));
+      const double dr = 0.5 * std::max(std::fabs(sx[PRHO]), std::fabs(sy[PRHO]));
+      const double dp = 0.5 * std::max(std::fabs(sx[PP]), std::fabs(sy[PP]));
       const bool ok = wh[PRHO] - dr > 0.0 && wh[PP] - dp > 0.0 && eos.admissible(wh[PRHO] + dr);
       for (int q = 0; q < 4; ++q) {
         Wh[q][k] = ok ? wh[q] : W[q][k];

@@ -34,7 +34,8 @@ struct Cooling {
       return T / (a * a);
     }
     const double u2 = ustar * ustar;
-    if (u2 > 240.0 * T) return T;  // s > 60: F < 1e-24, no dissipating collisions
+    // s > 40: F < 2e-16, so the relative change K √T F Δt is below round-off (cold upstream gas).
+    if (u2 > 160.0 * T && k * sqrtT * dt < 1.0) return T;
     auto f = [&](double w) {
       const double s = 0.25 * u2 * w * w;
       return 0.5 * k * std::exp(-s) * (1.0 + s);
