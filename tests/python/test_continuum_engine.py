@@ -1,0 +1,119 @@
+"""granular-euler at the HDF5 level (SPEC sections 4 and 7): layout and provenance, flag errors,
+the non-physical-state stop, and homogeneous cooling with the threshold against scipy's solve_ivp."""
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from analysis import open_group, provenance
+from conftest import run
+
+
+def euler(bin_dir):
+    return bin_dir / "granular-euler"
+
+
+def test_riemann_output_layout_and_provenance(bin_dir, tmp_path):
+    out = tmp_path / "sod.h5"
+    r = run([euler(bin_dir), "--problem", "riemann", "--eos", "ideal", "--gamma", "1.4", "--left", "1,0,1",
+             "--right", "0.125,0,0.1", "--x0", "0.5", "--length", "1", "--cells", "400", "--t-end", "0.25",
+             "--dt-out", "0.05", "--out", out])
+    assert r.returncode == 0, r.stderr
+    ds = open_group(out, "profiles")
+    for v in ("density", "ux", "uy", "T", "Txx", "Tyy", "p", "pxx"):
+        assert ds[v].dims == ("time", "x"), v
+    np.testing.assert_allclose(ds["time"], [0, 0.05, 0.1, 0.15, 0.2, 0.25], atol=1e-12)
+    assert ds.sizes["x"] == 400
+    np.testing.assert_allclose(ds["pxx"], ds["p"])
+    # Sod at t = 0.25: star-region plateau p* = 0.30313, u* = 0.92745 (Toro table 4.2).
+    final = ds.sel(time=0.25)
+    plateau = final.where((final.x > 0.55) & (final.x < 0.65), drop=True)
+    np.testing.assert_allclose(plateau["p"], 0.30313, rtol=2e-3)
+    np.testing.assert_allclose(plateau["ux"], 0.92745, rtol=2e-3)
+    a = provenance(out)
+    assert a["engine"] == "granular-euler" and a["problem"] == "riemann" and a["eos"] == "ideal"
+    assert a["cells"] == 400 and a["cell_updates_per_second"] > 0 and a["wall_seconds"] >= 0
+    assert set(a) >= {"version", "git_commit", "d", "riemann", "limiter", "cfl"}
+
+
+def test_piston_2d_profiles_and_snapshots(bin_dir, tmp_path):
+    out = tmp_path / "p2.h5"
+    r = run([euler(bin_dir), "--dim", "2", "--length", "12", "--height", "4", "--dx", "0.25", "--t-end", "0.6",
+             "--dt-out", "0.1", "--snapshots", "0.3,0.5", "--perturb", "0.1", "--seed", "3", "--out", out])
+    assert r.returncode == 0, r.stderr
+    ds = open_group(out, "profiles")
+    assert ds["density_rms"].dims == ("time", "x")
+    # Initial state: ρ/ρ1 = 1 ± the perturbations (σ = 0.1 of 0.5 λ1 cells, averaged over 0.25 λ1 cells),
+    # T = T1, u = -u_p, p = p1.
+    first = ds.isel(time=0)
+    np.testing.assert_allclose(first["T"], 1.0, rtol=1e-12)
+    np.testing.assert_allclose(first["ux"], -20.0, rtol=1e-12)
+    assert 0.02 < float(first["density_rms"].mean()) < 0.2
+    a = provenance(out)
+    assert a["ny"] == 16 and a["nx"] == 48 and abs(a["d"] - 0.039028) < 1e-5
+    for i, t in enumerate((0.3, 0.5)):
+        snap = open_group(out, f"snapshots/{i}")
+        assert snap["density"].dims == ("x", "y") and snap["T"].shape == (48, 16)
+        assert snap.attrs["time"] == pytest.approx(t)
+    # The shocked gas near the piston is hot and at rest; the upstream gas still at T1.
+    last = ds.isel(time=-1)
+    assert float(last["T"].isel(x=2)) > 50 and abs(float(last["ux"].isel(x=2))) < 2
+    assert float(last["T"].isel(x=-1)) == pytest.approx(1.0, rel=1e-3)  # perturbations are not isobaric
+    # Same seed, same field; another seed, another field.
+    out2 = tmp_path / "p2b.h5"
+    run([euler(bin_dir), "--dim", "2", "--length", "12", "--height", "4", "--dx", "0.25", "--t-end", "0",
+         "--seed", "4", "--out", out2])
+    d2 = open_group(out2, "profiles").isel(time=0)["density_rms"]
+    assert not np.allclose(d2, first["density_rms"])
+
+
+@pytest.mark.parametrize("args, pattern", [
+    (["--eps", "1.5"], "--eps"),
+    (["--eta", "0.95"], "--eta"),
+    (["--dim", "3"], "--dim"),
+    (["--dx", "-1"], "--dx"),
+    (["--limiter", "fancy"], "--limiter"),
+    (["--problem", "riemann", "--left", "1,0"], "--left"),
+    (["--problem", "riemann", "--right", "1,0,-1"], "--right"),
+    (["--out", "/nonexistent/x.h5"], "--out"),
+])
+def test_bad_flags_stop_with_one_line(bin_dir, tmp_path, args, pattern):
+    r = run([euler(bin_dir), *args], cwd=tmp_path)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("granular-euler: error:") and pattern in lines[0], r.stderr
+    assert not list(tmp_path.iterdir())
+
+
+def test_non_physical_state_stops_without_output(bin_dir, tmp_path):
+    # Purely inelastic, strongly dissipative: the gas at the piston compacts beyond close packing.
+    out = tmp_path / "inelastic.h5"
+    r = run([euler(bin_dir), "--ustar", "0", "--eps", "0.5", "--dx", "0.1", "--t-end", "3", "--out", out])
+    assert r.returncode == 1
+    assert "t = " in r.stderr and "cell i = " in r.stderr and "packing fraction" in r.stderr
+    assert not list(tmp_path.iterdir())
+
+
+def test_homogeneous_cooling_with_threshold_against_solve_ivp(bin_dir, tmp_path):
+    # Piston at rest: a uniform gas at rest that cools; far from the inflow end (x = 60) it is
+    # homogeneous for t < 20. dT/dt = -(4/(d√π))(1-ε²) η g2 T^{3/2} e^{-s}(1+s), s = u*²/(4T).
+    out = tmp_path / "hcs.h5"
+    eps, ustar, eta = 0.8, 1.0, 0.012
+    r = run([euler(bin_dir), "--up", "0", "--eps", str(eps), "--ustar", str(ustar), "--eta", str(eta),
+             "--dx", "0.5", "--t-end", "20", "--dt-out", "1", "--out", out])
+    assert r.returncode == 0, r.stderr
+    ds = open_group(out, "profiles")
+    d = ds.attrs["d"]
+    g2 = (1 - 7 * eta / 16) / (1 - eta) ** 2
+    k = 4 / (d * math.sqrt(math.pi)) * (1 - eps ** 2) * eta * g2
+
+    def rhs(t, y):
+        T = y[0]
+        s = ustar ** 2 / (4 * T)
+        return [-k * T ** 1.5 * math.exp(-s) * (1 + s)]
+
+    sol = solve_ivp(rhs, (0, 20), [0.5], t_eval=ds["time"].values, rtol=1e-11, atol=1e-14, method="RK45")
+    T_engine = ds["T"].sel(x=slice(0, 10)).mean("x").values * 0.5  # T/T1 -> code units
+    np.testing.assert_allclose(T_engine, sol.y[0], rtol=1e-5)
+    assert T_engine[-1] < 0.5 * T_engine[0]
