@@ -63,7 +63,8 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos") -> dict:
         out["relaxation"] = relaxation.relaxation_times(T_along, t_cross)
         if "p" in ds:
             early = paths.isel(xi=slice(0, N_EARLY_PATHS))
-            out["repressurisation"] = structure.repressurisation(field.sample("p", early))
+            out["repressurisation"] = structure.repressurisation(field.sample("p", early),
+                                                                 t_cross=t_cross.isel(xi=slice(0, N_EARLY_PATHS)))
     for name in ("instability_ratio", "instability_growth"):
         if name in ds:
             series = ds[name]

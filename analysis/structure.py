@@ -9,9 +9,9 @@ Criteria (all lengths λ1, times λ1/u_rms1, stated so the claims can quote them
 * stall: after its maximum the front velocity (shock.front_velocity) stays at or below
   ``fraction`` (default 0.1) of that maximum for at least ``min_duration`` (default 0.2); a pullback is
   a stall too.
-* re-pressurisation along a particle path: after the post-shock pressure maximum p_peak, the largest
-  rise of p above its running minimum (a 3-sample running mean first) is at least ``rise_fraction``
-  (default 0.1) of p_peak.
+* re-pressurisation along a particle path: after its first decay (p falls ``decay_fraction``, default
+  0.1, below its running maximum p_peak), the largest rise of p above its running minimum (a 3-sample
+  running mean first) is at least ``rise_fraction`` (default 0.1) of p_peak.
 * equilibrium zone at the piston: in the band ``band`` (default [0, 1) λ1) the temperature, after its
   peak, first comes within ``fraction`` (default 0.1) of the total decay of its late value
   T_eq (mean over the last 20 % of the times).
@@ -30,6 +30,7 @@ MIN_DROP = 0.5
 STALL_FRACTION = 0.1
 STALL_DURATION = 0.2
 RISE_FRACTION = 0.1
+DECAY_FRACTION = 0.1
 EQUILIBRIUM_FRACTION = 0.1
 
 
@@ -95,29 +96,44 @@ def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_f
                 r_squared=float(fit.rvalue**2))
 
 
-def repressurisation(p_along: xr.DataArray, rise_fraction: float = RISE_FRACTION) -> xr.Dataset:
-    """Pressure rising again after its first decay, along each path (dims xi, time)."""
+def repressurisation(p_along: xr.DataArray, rise_fraction: float = RISE_FRACTION,
+                     decay_fraction: float = DECAY_FRACTION, t_cross: xr.DataArray | None = None) -> xr.Dataset:
+    """Pressure rising again after its first decay, along each path (dims xi, time).
+
+    The path's record starts at the shock: at ``t_cross`` (characteristics.front_crossing) when given,
+    and in any case at the first sample with p ≥ ½ max p (so upstream jitter is no "decay").
+    The first decay is the first time p falls ``decay_fraction`` below its running maximum; that
+    maximum is the post-shock peak p_peak. After it, the largest rise of p above its running minimum
+    is the rebound; the path is re-pressurised when rebound ≥ ``rise_fraction`` · p_peak. A path whose
+    pressure never decays (or only rises) is not re-pressurised. A 3-sample running mean first.
+    """
     rows = []
     for xi in p_along.xi.values:
         p = p_along.sel(xi=xi).dropna("time").rolling(time=3, center=True, min_periods=1).mean()
-        if p.sizes["time"] < 3:
-            rows.append((np.nan,) * 5 + (False,))
-            continue
+        if t_cross is not None and np.isfinite(float(t_cross.sel(xi=xi))):
+            p = p.where(p.time >= float(t_cross.sel(xi=xi)) - 1e-9, drop=True)
+        if p.sizes["time"]:
+            p = p.isel(time=slice(int(np.argmax((p >= 0.5 * float(p.max())).values)), None))
         v, t = p.values, p.time.values
-        i_peak = int(np.argmax(v))
-        tail = v[i_peak:]
-        runmin = np.minimum.accumulate(tail)
-        rise = tail - runmin
+        runmax = np.maximum.accumulate(v) if v.size else v
+        decayed = np.flatnonzero(v <= (1.0 - decay_fraction) * runmax)
+        if v.size < 3 or decayed.size == 0:
+            rows.append((float(np.max(v)) if v.size else np.nan, np.nan, np.nan, np.nan, 0.0, False))
+            continue
+        i_decay = int(decayed[0])
+        i_peak = int(np.argmax(v[: i_decay + 1]))
+        tail = v[i_decay:]
+        rise = tail - np.minimum.accumulate(tail)
         j = int(np.argmax(rise))
         k = int(np.argmin(tail[: j + 1]))
-        rebound = float(rise[j])
-        rows.append((float(v[i_peak]), float(t[i_peak]), float(tail[k]), float(t[i_peak + k]),
-                     rebound / float(v[i_peak]), bool(rebound >= rise_fraction * v[i_peak])))
+        p_peak = float(v[i_peak])
+        rows.append((p_peak, float(t[i_peak]), float(tail[k]), float(t[i_decay + k]),
+                     float(rise[j]) / p_peak, bool(rise[j] >= rise_fraction * p_peak)))
     names = ("p_peak", "t_peak", "p_trough", "t_trough", "rebound_fraction", "repressurised")
     out = xr.Dataset({n: ("xi", np.array([r[i] for r in rows])) for i, n in enumerate(names)},
                      coords={"xi": p_along.xi.values})
     out["repressurised"] = out["repressurised"].astype(bool)
-    out.attrs = {"rise_fraction": rise_fraction}
+    out.attrs = {"rise_fraction": rise_fraction, "decay_fraction": decay_fraction}
     return out
 
 

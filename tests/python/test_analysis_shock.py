@@ -61,3 +61,16 @@ def test_monotone_front_has_no_pullback_and_no_stall():
     pb = structure.pullback(_trajectory("decay"))
     assert pb["occurred"] is False and pb["drop"] < 0.2
     assert structure.stall(_trajectory("decay"))["stalled"] is False
+
+
+def test_repressurisation_after_the_first_decay_even_above_the_first_peak():
+    t = np.arange(0.0, 4.0001, 0.05)
+    decay = 900.0 * np.exp(-t / 0.5) + 600.0
+    rises_above = np.where(t < 1.5, decay, decay + 400.0 * (1 - np.exp(-(t - 1.5) / 0.4)))
+    monotone = 600.0 + 300.0 * (1 - np.exp(-t))
+    p = xr.DataArray([decay, rises_above, monotone], dims=("xi", "time"), coords={"xi": [1.0, 2.0, 3.0], "time": t})
+    r = structure.repressurisation(p)
+    assert r.repressurised.values.tolist() == [False, True, False]
+    assert float(r.t_trough.sel(xi=2.0)) == pytest.approx(1.5, abs=0.1)
+    assert float(r.rebound_fraction.sel(xi=2.0)) == pytest.approx(
+        (float(rises_above[t > 1.5].max()) - float(rises_above[t <= 1.5].min())) / 1500.0, rel=0.05)
