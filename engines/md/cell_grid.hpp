@@ -1,26 +1,24 @@
 // Cell grid of the MD engine: the box cut into nx x ny cells of side >= d (so a disk can only
-// touch disks in its own and the 8 neighbouring cells), each cell a doubly linked list of disks
-// so that a cell crossing costs O(1). Cell size is tuned to the density by the caller.
+// touch disks in its own and the 8 neighbouring cells), each cell a doubly linked list threaded
+// through the disks (Disk::next/prev), so that a cell crossing costs O(1). Cell size is tuned to
+// the density by the caller.
 #pragma once
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "disks.hpp"
+
 namespace granular::md {
 
 class CellGrid {
  public:
-  CellGrid() = default;
-  CellGrid(double lx, double ly, double size, std::size_t n_disks) { build(lx, ly, size, n_disks); }
-
   void build(double lx, double ly, double size, std::size_t n_disks) {
     nx = std::max(1, static_cast<int>(lx / size));
     ny = std::max(1, static_cast<int>(ly / size));
     wx = lx / nx;
     wy = ly / ny;
     head.assign(static_cast<std::size_t>(nx) * ny, -1);
-    next.assign(n_disks, -1);
-    prev.assign(n_disks, -1);
     cx.assign(n_disks, 0);
     cy.assign(n_disks, 0);
   }
@@ -28,29 +26,29 @@ class CellGrid {
   int column_of(double x) const { return clamp(static_cast<int>(x / wx), nx); }
   int row_of(double y) const { return clamp(static_cast<int>(y / wy), ny); }
 
-  void insert(std::int32_t i, int ix, int iy) {
+  void insert(std::vector<Disk>& s, std::int32_t i, int ix, int iy) {
     cx[i] = ix;
     cy[i] = iy;
     const int c = index(ix, iy);
-    prev[i] = -1;
-    next[i] = head[c];
-    if (head[c] >= 0) prev[head[c]] = i;
+    s[i].cell = c;
+    s[i].prev = -1;
+    s[i].next = head[c];
+    if (head[c] >= 0) s[head[c]].prev = i;
     head[c] = i;
   }
-  void remove(std::int32_t i) {
-    const int c = index(cx[i], cy[i]);
-    if (prev[i] >= 0) next[prev[i]] = next[i];
-    else head[c] = next[i];
-    if (next[i] >= 0) prev[next[i]] = prev[i];
+  void remove(std::vector<Disk>& s, std::int32_t i) {
+    if (s[i].prev >= 0) s[s[i].prev].next = s[i].next;
+    else head[s[i].cell] = s[i].next;
+    if (s[i].next >= 0) s[s[i].next].prev = s[i].prev;
   }
-  void move(std::int32_t i, int ix, int iy) {
-    remove(i);
-    insert(i, ix, iy);
+  void move(std::vector<Disk>& s, std::int32_t i, int ix, int iy) {
+    remove(s, i);
+    insert(s, i, ix, iy);
   }
 
   int nx = 1, ny = 1;
   double wx = 1.0, wy = 1.0;
-  std::vector<std::int32_t> head, next, prev;
+  std::vector<std::int32_t> head;
   std::vector<int> cx, cy;
 
  private:

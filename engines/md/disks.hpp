@@ -1,32 +1,46 @@
-// Disk state of the event-driven MD engine (SPEC section 3): structure-of-arrays, each disk with
-// its own local time (lazy update, Pöschel & Schwager, "Computational Granular Dynamics", ch. 3)
-// and an event counter that invalidates events predicted with an older trajectory.
+// Disk state of the event-driven MD engine (SPEC section 3): each disk with its own local time (lazy
+// update, Pöschel & Schwager, "Computational Granular Dynamics", ch. 3) and an event counter that
+// invalidates events predicted with an older trajectory. The data touched when a neighbour is
+// examined (position, velocity, local time, pending event time, counter, cell-list link) sit in one
+// 64-byte cache line per disk: a neighbour check costs one memory access.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 namespace granular::md {
 
-struct Disks {
-  std::vector<double> x, y, vx, vy;  // position at the disk's local time t, velocity (lab frame)
-  std::vector<double> t;             // local time of (x, y)
-  std::vector<double> last_collision;  // time of the disk's previous disk-disk collision (TC model)
-  std::vector<std::uint32_t> count;    // incremented whenever the velocity changes
+struct alignas(64) Disk {
+  double x = 0, y = 0;    // position at the local time t
+  double vx = 0, vy = 0;  // velocity (lab frame)
+  double t = 0;           // local time
+  double te = 0;          // time of the disk's pending event (mirror of the event queue key)
+  std::uint32_t count = 0;  // incremented whenever the velocity changes
+  std::int32_t next = -1, prev = -1;  // cell list links
+  std::int32_t cell = 0;
 
-  std::size_t size() const { return x.size(); }
+  double x_at(double now) const { return x + vx * (now - t); }
+  double y_at(double now) const { return y + vy * (now - t); }
+  // Lazy update: free flight to time now.
+  void advance(double now) {
+    const double dt = now - t;
+    x += vx * dt;
+    y += vy * dt;
+    t = now;
+  }
+};
+static_assert(sizeof(Disk) == 64);
+
+struct Disks {
+  std::vector<Disk> disk;
+  std::vector<double> last_collision;  // time of each disk's previous disk-disk collision (TC model)
+
+  std::size_t size() const { return disk.size(); }
   void resize(std::size_t n) {
-    x.assign(n, 0.0); y.assign(n, 0.0); vx.assign(n, 0.0); vy.assign(n, 0.0);
-    t.assign(n, 0.0); last_collision.assign(n, -1e300); count.assign(n, 0);
+    disk.assign(n, Disk{});
+    last_collision.assign(n, -1e300);
   }
-  // Lazy update: free flight of disk i to time now.
-  void advance(std::size_t i, double now) {
-    const double dt = now - t[i];
-    x[i] += vx[i] * dt;
-    y[i] += vy[i] * dt;
-    t[i] = now;
-  }
-  double x_at(std::size_t i, double now) const { return x[i] + vx[i] * (now - t[i]); }
-  double y_at(std::size_t i, double now) const { return y[i] + vy[i] * (now - t[i]); }
+  Disk& operator[](std::size_t i) { return disk[i]; }
+  const Disk& operator[](std::size_t i) const { return disk[i]; }
 };
 
 // The box [0, lx] x [0, ly]; the piston is the left wall (x = 0 until t = 0, then x_p = u_p t).

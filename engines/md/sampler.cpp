@@ -42,10 +42,10 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
   const std::size_t f0 = field_.size();
   field_.resize(f0 + ns_ * ny2_, 0);
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const double x = s.x_at(i, t) - xp;
-    double y = s.y_at(i, t);
+    const double x = s[i].x_at(t) - xp;
+    double y = s[i].y_at(t);
     if (box_.periodic) y -= box_.ly * std::floor(y / box_.ly);
-    const double vx = s.vx[i] - c_.up, vy = s.vy[i];
+    const double vx = s[i].vx - c_.up, vy = s[i].vy;
     const std::size_t k = std::min(static_cast<std::size_t>(std::max(x, 0.0) / c_.dx), ns_ - 1);
     const std::size_t j = std::min(static_cast<std::size_t>(std::max(y, 0.0) / c_.dx), ny2_ - 1);
     n[k] += 1;
@@ -122,12 +122,12 @@ void Sampler::snapshot(const Simulation& sim, double t) {
   snap.vx.resize(s.size());
   snap.vy.resize(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
-    double y = s.y_at(i, t);
+    double y = s[i].y_at(t);
     if (box_.periodic) y -= box_.ly * std::floor(y / box_.ly);
-    snap.x[i] = s.x_at(i, t) - xp;
+    snap.x[i] = s[i].x_at(t) - xp;
     snap.y[i] = y;
-    snap.vx[i] = s.vx[i] - c_.up;
-    snap.vy[i] = s.vy[i];
+    snap.vx[i] = s[i].vx - c_.up;
+    snap.vy[i] = s[i].vy;
   }
   snapshots_.push_back(std::move(snap));
 }

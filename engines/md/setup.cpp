@@ -39,15 +39,15 @@ Disks random_disks(const Box& box, std::size_t n, std::uint64_t seed) {
         }
         for (int jx = std::max(ix - 1, 0); jx <= std::min(ix + 1, bx - 1) && free; ++jx)
           for (std::int32_t k : bins[static_cast<std::size_t>(jy) * bx + jx]) {
-            const double rx = s.x[k] - x;
-            double ry = s.y[k] - y;
+            const double rx = s[k].x - x;
+            double ry = s[k].y - y;
             if (box.periodic) ry -= box.ly * std::round(ry / box.ly);
             if (rx * rx + ry * ry < d2) { free = false; break; }
           }
       }
       if (!free) continue;
-      s.x[i] = x;
-      s.y[i] = y;
+      s[i].x = x;
+      s[i].y = y;
       bins[static_cast<std::size_t>(iy) * bx + ix].push_back(static_cast<std::int32_t>(i));
       placed = true;
     }
@@ -55,11 +55,30 @@ Disks random_disks(const Box& box, std::size_t n, std::uint64_t seed) {
       throw std::runtime_error("random sequential addition could not place disk " + std::to_string(i) + " of " +
                                std::to_string(n) + " (packing fraction too high)");
   }
+  // Store the disks in spatial order (x columns of bins, then y), so that neighbours are close in
+  // memory: the neighbour checks of the event loop then hit the cache.
+  {
+    std::vector<std::int32_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::int32_t>(i);
+    auto key = [&](std::int32_t i) {
+      const long ix = std::min(static_cast<long>(s[i].x / wx), static_cast<long>(bx - 1));
+      const long iy = std::min(static_cast<long>(s[i].y / wy), static_cast<long>(by - 1));
+      return ix * by + iy;
+    };
+    std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); });
+    Disks sorted;
+    sorted.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      sorted[i].x = s[order[i]].x;
+      sorted[i].y = s[order[i]].y;
+    }
+    s = std::move(sorted);
+  }
   // Equal speeds u_rms1 = 1, uniformly random directions.
   for (std::size_t i = 0; i < n; ++i) {
     const double a = 2.0 * std::numbers::pi * rng.uniform();
-    s.vx[i] = std::cos(a);
-    s.vy[i] = std::sin(a);
+    s[i].vx = std::cos(a);
+    s[i].vy = std::sin(a);
   }
   return s;
 }

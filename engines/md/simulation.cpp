@@ -21,10 +21,11 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   if (box_.periodic && cells_.ny < 3)
     throw std::invalid_argument("periodic walls need ly >= 3 cells (ly >= 3 d)");
   for (std::size_t i = 0; i < n; ++i) {
-    s_.t[i] = t0;
-    cells_.insert(static_cast<std::int32_t>(i), cells_.column_of(s_.x[i]), cells_.row_of(s_.y[i]));
+    s_[i].t = t0;
+    cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(s_[i].x), cells_.row_of(s_[i].y));
   }
-  queue_.reset(n);
+  // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
+  queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
   ev_.assign(n, Event{kNever, -1, 0, EventKind::None});
   cand_.assign(n, Candidate{kNever, -1, 0});
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
@@ -33,7 +34,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
 
 double Simulation::kinetic_energy() const {
   double e = 0.0;
-  for (std::size_t i = 0; i < s_.size(); ++i) e += s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i];
+  for (std::size_t i = 0; i < s_.size(); ++i) e += s_[i].vx * s_[i].vx + s_[i].vy * s_[i].vy;
   return 0.5 * e;
 }
 
@@ -78,7 +79,7 @@ void Simulation::process(std::int32_t i) {
   const Event e = ev_[i];
   switch (e.kind) {
     case EventKind::Collision:
-      if (s_.count[e.partner] != e.partner_count) {  // partner changed since prediction: stale
+      if (s_[e.partner].count != e.partner_count) {  // partner changed since prediction: stale
         ++counters.stale;
         predict(i);
       } else {
@@ -90,43 +91,43 @@ void Simulation::process(std::int32_t i) {
     case EventKind::CellDown:
     case EventKind::CellUp: {
       ++counters.cell_crossings;
-      s_.advance(i, now_);
+      s_[i].advance(now_);
       int ix = cells_.cx[i], iy = cells_.cy[i];
       if (e.kind == EventKind::CellLeft) --ix;
       else if (e.kind == EventKind::CellRight) ++ix;
       else if (e.kind == EventKind::CellDown) {
-        if (--iy < 0) { iy = cells_.ny - 1; s_.y[i] += box_.ly; }  // periodic wrap
+        if (--iy < 0) { iy = cells_.ny - 1; s_[i].y += box_.ly; }  // periodic wrap
       } else {
-        if (++iy >= cells_.ny) { iy = 0; s_.y[i] -= box_.ly; }
+        if (++iy >= cells_.ny) { iy = 0; s_[i].y -= box_.ly; }
       }
-      cells_.move(i, ix, iy);
+      cells_.move(s_.disk, i, ix, iy);
       predict_after_crossing(i, e.kind);
       return;
     }
     case EventKind::FarWall:
       ++counters.wall_hits;
-      s_.advance(i, now_);
-      s_.vx[i] = -s_.vx[i];
-      ++s_.count[i];
+      s_[i].advance(now_);
+      s_[i].vx = -s_[i].vx;
+      ++s_[i].count;
       predict(i);
       return;
     case EventKind::BottomWall:
     case EventKind::TopWall:
       ++counters.wall_hits;
-      s_.advance(i, now_);
-      s_.vy[i] = -s_.vy[i];
-      ++s_.count[i];
+      s_[i].advance(now_);
+      s_[i].vy = -s_[i].vy;
+      ++s_[i].count;
       predict(i);
       return;
     case EventKind::Piston: {
       ++counters.piston_hits;
-      s_.advance(i, now_);
+      s_[i].advance(now_);
       const double u = piston_velocity();
-      const double v0 = s_.vx[i];
+      const double v0 = s_[i].vx;
       const double v1 = piston_reflect(v0, u);
-      s_.vx[i] = v1;
+      s_[i].vx = v1;
       piston_work += 0.5 * (v1 * v1 - v0 * v0);  // work of the piston on the gas (m = 1)
-      ++s_.count[i];
+      ++s_[i].count;
       predict(i);
       return;
     }
@@ -137,13 +138,13 @@ void Simulation::process(std::int32_t i) {
 }
 
 void Simulation::collide(std::int32_t i, std::int32_t j) {
-  s_.advance(i, now_);
-  s_.advance(j, now_);
-  double rx = s_.x[j] - s_.x[i], ry = s_.y[j] - s_.y[i];
+  s_[i].advance(now_);
+  s_[j].advance(now_);
+  double rx = s_[j].x - s_[i].x, ry = s_[j].y - s_[i].y;
   if (box_.periodic) ry -= box_.ly * std::round(ry / box_.ly);
   const double dist = std::sqrt(rx * rx + ry * ry);
   const double nx = rx / dist, ny = ry / dist;
-  const double g_n = (s_.vx[i] - s_.vx[j]) * nx + (s_.vy[i] - s_.vy[j]) * ny;
+  const double g_n = (s_[i].vx - s_[j].vx) * nx + (s_[i].vy - s_[j].vy) * ny;
   if (!(g_n > 0.0)) {  // separating after all (round-off): never collide, just re-predict
     ++counters.stale;
     predict(i);
@@ -152,52 +153,53 @@ void Simulation::collide(std::int32_t i, std::int32_t j) {
   // SPEC section 1: e = ε above the threshold u*, else 1 (and the TC model).
   const double e = rule.restitution(g_n, now_, s_.last_collision[i], s_.last_collision[j]);
   const CollisionOutcome out = collision_outcome(g_n, e);
-  s_.vx[i] -= out.impulse * nx;
-  s_.vy[i] -= out.impulse * ny;
-  s_.vx[j] += out.impulse * nx;
-  s_.vy[j] += out.impulse * ny;
+  s_[i].vx -= out.impulse * nx;
+  s_[i].vy -= out.impulse * ny;
+  s_[j].vx += out.impulse * nx;
+  s_[j].vy += out.impulse * ny;
   dissipated += out.dissipated;
   ++counters.collisions;
   if (out.inelastic) ++counters.inelastic;
   if (tally) {
     // Virial: impulse J = impulse·n on j, r = r_j - r_i, at the contact point's strip.
-    const double xc = 0.5 * (s_.x[i] + s_.x[j]) - piston_position(now_);
+    const double xc = 0.5 * (s_[i].x + s_[j].x) - piston_position(now_);
     tally->add(xc, out.impulse * nx * rx, out.impulse * ny * ry, out.dissipated, out.inelastic);
   }
   s_.last_collision[i] = s_.last_collision[j] = now_;
-  ++s_.count[i];
-  ++s_.count[j];
+  ++s_[i].count;
+  ++s_[j].count;
   predict(i);
   predict(j);
 }
 
 void Simulation::scan_cell(std::int32_t i, int ix, int iy, double xi, double yi, Candidate& best) {
-  const double vxi = s_.vx[i], vyi = s_.vy[i];
+  const double vxi = s_[i].vx, vyi = s_[i].vy;
   const double ly = box_.ly;
-  for (std::int32_t k = cells_.head[cells_.index(ix, iy)]; k >= 0; k = cells_.next[k]) {
+  for (std::int32_t k = cells_.head[cells_.index(ix, iy)]; k >= 0; k = s_[k].next) {
     if (k == i) continue;
-    const double dtk = now_ - s_.t[k];
-    const double rx = s_.x[k] + s_.vx[k] * dtk - xi;
-    double ry = s_.y[k] + s_.vy[k] * dtk - yi;
+    const double dtk = now_ - s_[k].t;
+    const double rx = s_[k].x + s_[k].vx * dtk - xi;
+    double ry = s_[k].y + s_[k].vy * dtk - yi;
     if (box_.periodic) {
       if (ry > 0.5 * ly) ry -= ly;
       else if (ry < -0.5 * ly) ry += ly;
     }
-    const double dt = pair_time(rx, ry, s_.vx[k] - vxi, s_.vy[k] - vyi, d2_);
+    const double dt = pair_time(rx, ry, s_[k].vx - vxi, s_[k].vy - vyi, d2_);
     if (dt == kNever) continue;
     const double t = now_ + dt;
-    if (t < best.t) best = {t, k, s_.count[k]};
+    if (t < best.t) best = {t, k, s_[k].count};
     // The same event is also the partner's, if it is earlier than what the partner has.
-    if (t < queue_.time(k)) {
-      ev_[k] = {t, i, s_.count[i], EventKind::Collision};
-      cand_[k] = {t, i, s_.count[i]};
+    if (t < s_[k].te) {
+      ev_[k] = {t, i, s_[i].count, EventKind::Collision};
+      cand_[k] = {t, i, s_[i].count};
+      s_[k].te = t;
       queue_.set(k, t);
     }
   }
 }
 
 void Simulation::predict(std::int32_t i) {
-  s_.advance(i, now_);
+  s_[i].advance(now_);
   Candidate best{kNever, -1, 0};
   const int cx = cells_.cx[i], cy = cells_.cy[i];
   const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, cells_.nx - 1);
@@ -207,7 +209,7 @@ void Simulation::predict(std::int32_t i) {
       if (!box_.periodic) continue;
       iy = (iy + cells_.ny) % cells_.ny;
     }
-    for (int ix = x0; ix <= x1; ++ix) scan_cell(i, ix, iy, s_.x[i], s_.y[i], best);
+    for (int ix = x0; ix <= x1; ++ix) scan_cell(i, ix, iy, s_[i].x, s_[i].y, best);
   }
   cand_[i] = best;
   finish(i);
@@ -227,7 +229,7 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
           if (!box_.periodic) continue;
           iy = (iy + cells_.ny) % cells_.ny;
         }
-        scan_cell(i, ix, iy, s_.x[i], s_.y[i], best);
+        scan_cell(i, ix, iy, s_[i].x, s_[i].y, best);
       }
     }
   } else {
@@ -239,7 +241,7 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
     }
     if (ok) {
       const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, cells_.nx - 1);
-      for (int ix = x0; ix <= x1; ++ix) scan_cell(i, ix, iy, s_.x[i], s_.y[i], best);
+      for (int ix = x0; ix <= x1; ++ix) scan_cell(i, ix, iy, s_[i].x, s_[i].y, best);
     }
   }
   cand_[i] = best;
@@ -247,8 +249,8 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
 }
 
 void Simulation::finish(std::int32_t i) {
-  const double x = s_.x_at(i, now_), y = s_.y_at(i, now_);
-  const double vx = s_.vx[i], vy = s_.vy[i];
+  const double x = s_[i].x_at(now_), y = s_[i].y_at(now_);
+  const double vx = s_[i].vx, vy = s_[i].vy;
   const int cx = cells_.cx[i], cy = cells_.cy[i];
   Event best{cand_[i].t, cand_[i].partner, cand_[i].partner_count, EventKind::Collision};
   auto consider = [&](double dt, EventKind kind) {
@@ -275,13 +277,14 @@ void Simulation::finish(std::int32_t i) {
     else consider(wall_time_down(y, vy, 0.0, radius_), EventKind::BottomWall);
   }
   ev_[i] = best;
+  s_[i].te = best.t;
   queue_.set(i, best.t);
 }
 
 double Simulation::max_overlap() const {
   double worst = -kNever;
   for (std::size_t i = 0; i < s_.size(); ++i) {
-    const double xi = s_.x_at(i, now_), yi = s_.y_at(i, now_);
+    const double xi = s_[i].x_at(now_), yi = s_[i].y_at(now_);
     const int cx = cells_.cx[i], cy = cells_.cy[i];
     for (int dy = -1; dy <= 1; ++dy) {
       int iy = cy + dy;
@@ -290,10 +293,10 @@ double Simulation::max_overlap() const {
         iy = (iy + cells_.ny) % cells_.ny;
       }
       for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, cells_.nx - 1); ++ix)
-        for (std::int32_t k = cells_.head[cells_.index(ix, iy)]; k >= 0; k = cells_.next[k]) {
+        for (std::int32_t k = cells_.head[cells_.index(ix, iy)]; k >= 0; k = s_[k].next) {
           if (static_cast<std::size_t>(k) == i) continue;
-          const double rx = s_.x_at(k, now_) - xi;
-          double ry = s_.y_at(k, now_) - yi;
+          const double rx = s_[k].x_at(now_) - xi;
+          double ry = s_[k].y_at(now_) - yi;
           if (box_.periodic) ry -= box_.ly * std::round(ry / box_.ly);
           worst = std::max(worst, box_.d - std::sqrt(rx * rx + ry * ry));
         }

@@ -14,6 +14,7 @@
 #include "cell_grid.hpp"
 #include "collision_rule.hpp"
 #include "disks.hpp"
+#include "calendar_queue.hpp"
 #include "event_queue.hpp"
 
 namespace granular::md {
@@ -58,6 +59,10 @@ struct Counters {
   std::uint64_t events = 0, collisions = 0, inelastic = 0, cell_crossings = 0, wall_hits = 0,
                 piston_hits = 0, stale = 0;
 };
+
+// The event queue used by the scheduler: the calendar queue (O(1)); EventQueue (binary-heap
+// family, O(log N)) has the same interface and gives identical runs.
+using Queue = CalendarQueue;
 
 class Simulation {
  public:
@@ -111,7 +116,7 @@ class Simulation {
   double radius_, d2_;
   Disks s_;
   CellGrid cells_;
-  EventQueue queue_;
+  Queue queue_;
   std::vector<Event> ev_;
   std::vector<Candidate> cand_;
   std::uint64_t same_time_events_ = 0;

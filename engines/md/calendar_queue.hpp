@@ -1,0 +1,170 @@
+// A calendar (bucket) event queue for the MD engine, after R. Brown (1988) "Calendar queues" and
+// G. Paul (2007) "A complexity O(1) priority queue for event driven molecular dynamics
+// simulations", J. Comput. Phys. 221, 615: one pending event per disk, events in time buckets of
+// width w, a bucket list covering the next B·w of time and an overflow list beyond it. Set and pop
+// cost O(1) on average when w is matched to the event rate, which the queue re-tunes itself once
+// per sweep of the calendar ("year"). Same interface as EventQueue (reset / set / top / top_time);
+// ties broken by disk index, so results are reproducible bit for bit and identical to the heap's.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace granular::md {
+
+class CalendarQueue {
+ public:
+  // n ids, all at +inf; width: initial bucket width (re-tuned automatically); no event will be
+  // earlier than t0.
+  void reset(std::size_t n, double width = 1e-3, double t0 = 0.0) {
+    std::size_t b = 1;
+    while (b < 2 * n) b <<= 1;  // window of about two mean event times per disk
+    mask_ = static_cast<std::int64_t>(b) - 1;
+    head_.assign(b + 1, -1);  // buckets, then the overflow list
+    t_.assign(n, kInf);
+    next_.assign(n, -1);
+    prev_.assign(n, -1);
+    where_.assign(n, kNone);
+    set_width(width);
+    cur_ = bucket_of(t0);
+    year_start_time_ = t0;
+    min_valid_ = false;
+    pops_ = 0;
+  }
+  std::size_t size() const { return t_.size(); }
+  double time(std::int32_t id) const { return t_[id]; }
+
+  std::int32_t top() {
+    if (!min_valid_) find_min();
+    return min_id_;
+  }
+  double top_time() { return t_[top()]; }
+
+  void set(std::int32_t id, double t) {
+    if (where_[id] != kNone) unlink(id);
+    t_[id] = t;
+    link(id);
+    if (min_valid_) {
+      if (id == min_id_) min_valid_ = false;
+      else if (t < t_[min_id_] || (t == t_[min_id_] && id < min_id_)) min_id_ = id;
+    }
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  static constexpr std::int64_t kNone = -2, kOverflow = -1;
+
+  void set_width(double w) {
+    w_ = w;
+    inv_w_ = 1.0 / w;
+  }
+  std::int64_t bucket_of(double t) const { return static_cast<std::int64_t>(std::floor(t * inv_w_)); }
+  // Puts id into its bucket (or the overflow list, or nowhere if its time is +inf).
+  void link(std::int32_t id) {
+    const double t = t_[id];
+    if (!(t < kInf)) {
+      where_[id] = kNone;
+      return;
+    }
+    std::int64_t a = bucket_of(t);
+    if (a < cur_) a = cur_;  // earlier than the current bucket (clock set back by a sample): keep it first
+    std::size_t slot;
+    if (a - cur_ <= mask_) {
+      slot = static_cast<std::size_t>(a & mask_);
+      where_[id] = static_cast<std::int64_t>(slot);
+    } else {
+      slot = head_.size() - 1;
+      where_[id] = kOverflow;
+    }
+    prev_[id] = -1;
+    next_[id] = head_[slot];
+    if (head_[slot] >= 0) prev_[head_[slot]] = id;
+    head_[slot] = id;
+  }
+  void unlink(std::int32_t id) {
+    const std::size_t slot = where_[id] == kOverflow ? head_.size() - 1 : static_cast<std::size_t>(where_[id]);
+    if (prev_[id] >= 0) next_[prev_[id]] = next_[id];
+    else head_[slot] = next_[id];
+    if (next_[id] >= 0) prev_[next_[id]] = prev_[id];
+    where_[id] = kNone;
+  }
+  // Moves every overflow event now inside the calendar window [cur, cur + B) into its bucket.
+  void spill_overflow() {
+    std::int32_t id = head_.back();
+    head_.back() = -1;
+    while (id >= 0) {
+      const std::int32_t nx = next_[id];
+      where_[id] = kNone;
+      link(id);
+      id = nx;
+    }
+  }
+  void find_min() {
+    std::int64_t empty = 0;
+    for (;;) {
+      const std::int32_t first = head_[static_cast<std::size_t>(cur_ & mask_)];
+      if (first >= 0) {
+        std::int32_t best = first;
+        for (std::int32_t id = next_[first]; id >= 0; id = next_[id])
+          if (t_[id] < t_[best] || (t_[id] == t_[best] && id < best)) best = id;
+        min_id_ = best;
+        min_valid_ = true;
+        ++pops_;
+        return;
+      }
+      ++cur_;
+      if ((cur_ & mask_) == 0) new_year();
+      if (++empty > mask_) {  // a whole calendar empty: jump to the earliest overflow event
+        if (head_.back() < 0) {  // nothing pending anywhere: every time is +inf
+          min_id_ = 0;
+          min_valid_ = true;
+          return;
+        }
+        double tmin = kInf;
+        for (std::int32_t id = head_.back(); id >= 0; id = next_[id]) tmin = std::min(tmin, t_[id]);
+        cur_ = bucket_of(tmin);
+        spill_overflow();
+        empty = 0;
+      }
+    }
+  }
+  // Once per sweep: re-tune the width to about one event per bucket, then refill from overflow.
+  void new_year() {
+    const double now = cur_ * w_;
+    const double span = now - year_start_time_;
+    if (pops_ > 64 && span > 0) {
+      const double target = span / static_cast<double>(pops_);
+      if (target < 0.5 * w_ || target > 2.0 * w_) {
+        rebuild(target, now);
+        return;
+      }
+    }
+    year_start_time_ = now;
+    pops_ = 0;
+    spill_overflow();
+  }
+  void rebuild(double width, double now) {
+    set_width(width);
+    cur_ = bucket_of(now);
+    year_start_time_ = cur_ * w_;
+    pops_ = 0;
+    std::fill(head_.begin(), head_.end(), -1);
+    for (std::size_t id = 0; id < t_.size(); ++id) {
+      where_[id] = kNone;
+      link(static_cast<std::int32_t>(id));
+    }
+  }
+
+  std::vector<double> t_;
+  std::vector<std::int32_t> next_, prev_, head_;
+  std::vector<std::int64_t> where_;
+  std::int64_t mask_ = 0, cur_ = 0;
+  double w_ = 1.0, inv_w_ = 1.0, year_start_time_ = 0.0;
+  bool min_valid_ = false;
+  std::int32_t min_id_ = 0;
+  std::uint64_t pops_ = 0;
+};
+
+}  // namespace granular::md
