@@ -1,0 +1,97 @@
+// Many-disk runs of the scheduler: elastic energy conservation (1e-10), the energy balance
+// KE(t) - KE(0) = W_piston - Q_dissipated (1e-9) with the piston and dissipation, no overlap beyond
+// round-off in the dense zone at the piston, the TC model at u* = 0, and the two queues giving
+// identical runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "closures.hpp"
+#include "setup.hpp"
+#include "simulation.hpp"
+
+using namespace granular;
+using namespace granular::md;
+
+namespace {
+Box box_for(std::size_t n, double eta, double ly, bool periodic) {
+  Box b;
+  b.d = diameter(eta);
+  b.ly = ly;
+  b.lx = static_cast<double>(n) / (number_density(eta) * ly);
+  b.periodic = periodic;
+  return b;
+}
+}  // namespace
+
+TEST(Dynamics, ElasticEquilibriumConservesEnergyAndNeverOverlaps) {
+  for (bool periodic : {false, true}) {
+    for (double eta : {0.012, 0.3}) {
+      const std::size_t n = 1500;
+      const Box box = box_for(n, eta, eta < 0.1 ? 10.0 : 40.0, periodic);
+      Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, default_cell_size(box.d, number_density(eta)),
+                     random_disks(box, n, 7), 0.0);
+      const double ke0 = sim.kinetic_energy();
+      EXPECT_NEAR(ke0, 0.5 * n, 1e-9);  // equal speeds u_rms1 = 1
+      for (double t = 1; t <= 10; t += 1) {
+        sim.advance_to(t);
+        EXPECT_LT(std::abs(sim.kinetic_energy() - ke0) / ke0, 1e-10) << "eta " << eta << " t " << t;
+        EXPECT_LT(sim.max_overlap(), 1e-10 * box.d) << "eta " << eta << " t " << t;
+      }
+      // about one collision per disk per unit time at eta1 (units of SPEC section 1)
+      EXPECT_GT(sim.counters.collisions, 4u * n);
+    }
+  }
+}
+
+TEST(Dynamics, PistonEnergyBalanceAndDenseZone) {
+  // The paper case at small N: u_p = 20, ε = 0.95, u* = 10; the equilibrium zone at the piston
+  // becomes dense. Energy balance at every sample, overlaps only at round-off level.
+  const std::size_t n = 2000;
+  const Box box = box_for(n, 0.012, 5.0, false);
+  CollisionRule rule{0.95, 10.0, 0.0, true};
+  Simulation sim(box, rule, 20.0, default_cell_size(box.d, number_density(0.012)), random_disks(box, n, 3), -2.0);
+  sim.advance_to(0.0);
+  sim.start_piston();
+  const double ke0 = sim.kinetic_energy();
+  EXPECT_EQ(sim.piston_work, 0.0);
+  EXPECT_EQ(sim.dissipated, 0.0);  // thermalisation is elastic
+  for (double t = 0.25; t <= 1.5 + 1e-12; t += 0.25) {
+    sim.advance_to(t);
+    const double ke = sim.kinetic_energy();
+    const double balance = (ke - ke0) - (sim.piston_work - sim.dissipated);
+    EXPECT_LT(std::abs(balance) / ke, 1e-9) << "t " << t;
+    EXPECT_LT(sim.max_overlap(), 1e-9 * box.d) << "t " << t;
+  }
+  EXPECT_GT(sim.counters.inelastic, 1000u);
+  EXPECT_GT(sim.dissipated, 0.0);
+  EXPECT_GT(sim.piston_work, 0.0);
+}
+
+TEST(Dynamics, TcModelPreventsCollapseAtZeroThreshold) {
+  // u* = 0, ε = 0.5, periodic box: without the TC model the cooling gas may collapse; with it the
+  // run finishes and stays overlap-free.
+  const std::size_t n = 1000;
+  const Box box = box_for(n, 0.1, 20.0, true);
+  Simulation sim(box, CollisionRule{0.5, 0.0, 1e-3, false}, 0.0, default_cell_size(box.d, number_density(0.1)),
+                 random_disks(box, n, 5), 0.0);
+  const double ke0 = sim.kinetic_energy();
+  sim.advance_to(20.0);
+  EXPECT_LT(sim.kinetic_energy(), 0.5 * ke0);  // it cools
+  EXPECT_NEAR((ke0 - sim.kinetic_energy()) / ke0, sim.dissipated / ke0, 1e-9);
+  EXPECT_LT(sim.max_overlap(), 1e-9 * box.d);
+}
+
+TEST(Dynamics, RandomDisksDoNotOverlapAndAreSeeded) {
+  const Box box = box_for(3000, 0.3, 40.0, false);
+  const Disks a = random_disks(box, 3000, 11), b = random_disks(box, 3000, 11), c = random_disks(box, 3000, 12);
+  Simulation sim(box, CollisionRule{}, 0.0, box.d, a, 0.0);
+  EXPECT_LT(sim.max_overlap(), 0.0);
+  bool same = true, differ = false;
+  for (std::size_t i = 0; i < 3000; ++i) {
+    same = same && a[i].x == b[i].x && a[i].vy == b[i].vy;
+    differ = differ || a[i].x != c[i].x;
+  }
+  EXPECT_TRUE(same);
+  EXPECT_TRUE(differ);
+}

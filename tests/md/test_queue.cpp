@@ -1,0 +1,66 @@
+// The two event queues (indexed 4-ary heap and calendar queue) against each other and against a
+// brute-force minimum, under the access pattern of the scheduler: the top is re-keyed to a later
+// time, other keys move up or down, some become +inf, time spans vary by orders of magnitude.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <random>
+
+#include "calendar_queue.hpp"
+#include "event_queue.hpp"
+
+using namespace granular::md;
+
+TEST(EventQueues, AgreeWithBruteForce) {
+  const std::size_t n = 500;
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  EventQueue heap;
+  CalendarQueue cal;
+  heap.reset(n);
+  cal.reset(n, 1e-3, 0.0);
+  std::vector<double> key(n, std::numeric_limits<double>::infinity());
+  double now = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    key[i] = now + u(rng);
+    heap.set(static_cast<std::int32_t>(i), key[i]);
+    cal.set(static_cast<std::int32_t>(i), key[i]);
+  }
+  for (int step = 0; step < 200000; ++step) {
+    // brute-force minimum, ties by index
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < n; ++i)
+      if (key[i] < key[best]) best = i;
+    ASSERT_EQ(heap.top(), static_cast<std::int32_t>(best)) << "step " << step;
+    ASSERT_EQ(cal.top(), static_cast<std::int32_t>(best)) << "step " << step;
+    ASSERT_EQ(cal.top_time(), key[best]);
+    now = key[best];
+    // the event rate changes over the run, so the calendar must re-tune its width
+    const double scale = step < 100000 ? 1.0 : 1e-3;
+    auto rekey = [&](std::size_t i, double t) {
+      key[i] = t;
+      heap.set(static_cast<std::int32_t>(i), t);
+      cal.set(static_cast<std::int32_t>(i), t);
+    };
+    rekey(best, u(rng) < 0.01 ? std::numeric_limits<double>::infinity() : now + scale * u(rng));
+    const std::size_t other = static_cast<std::size_t>(u(rng) * n);
+    if (u(rng) < 0.5) rekey(other, now + scale * u(rng) * u(rng));
+    if (u(rng) < 0.01) {  // an exact tie with the current time
+      rekey(other, now);
+    }
+    if (u(rng) < 0.001) rekey(other, now + 1e3 * u(rng));  // far future: overflow list
+    // keep every disk alive: revive +inf keys now and then
+    const std::size_t third = static_cast<std::size_t>(u(rng) * n);
+    if (!(key[third] < std::numeric_limits<double>::infinity())) rekey(third, now + scale * u(rng));
+  }
+}
+
+TEST(EventQueues, AllInfiniteReturnsInfinity) {
+  CalendarQueue cal;
+  cal.reset(10, 1e-3, 0.0);
+  EXPECT_EQ(cal.top_time(), std::numeric_limits<double>::infinity());
+  cal.set(3, 5.0);
+  EXPECT_EQ(cal.top(), 3);
+  cal.set(3, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(cal.top_time(), std::numeric_limits<double>::infinity());
+}
