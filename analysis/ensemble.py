@@ -32,7 +32,7 @@ from .io import open_group, provenance
 MOMENTS = ("count", "sum_vx", "sum_vy", "sum_vxx", "sum_vyy", "sum_vxy")
 KINETIC_FIELDS = ("density", "ux", "uy", "T", "Txx", "Tyy")
 MEASURED_FIELDS = ("p", "pxx", "collisions", "inelastic_collisions", "dissipation")
-CONTINUUM_FIELDS = ("density", "ux", "uy", "T", "Txx", "Tyy", "p", "pxx", "density_rms")
+CONTINUUM_FIELDS = ("density", "ux", "uy", "T", "Txx", "Tyy", "p", "pxx", "c", "density_rms")
 UNITS = {"density": "rho1", "ux": "u_rms1", "uy": "u_rms1", "T": "T1", "Txx": "T1", "Tyy": "T1",
          "p": "p1", "pxx": "p1", "density_rms": "1"}
 
@@ -151,13 +151,13 @@ def reduce_md(paths: Sequence[str | Path], bands=instability.DEFAULT_BANDS) -> x
 
 
 def reduce_continuum(path: str | Path, bands=instability.DEFAULT_BANDS,
-                     planar_until: float = instability.PLANAR_UNTIL) -> xr.Dataset:
+                     planar_window=instability.PLANAR_WINDOW) -> xr.Dataset:
     """A continuum output reduced to the MD variable names; 2D runs add the density-RMS growth."""
     prof = open_group(path, "profiles")
     out = prof[[v for v in CONTINUUM_FIELDS if v in prof]]
     dim = int(prof.attrs.get("dim", 2 if "density_rms" in prof else 1))
     if "density_rms" in prof:
-        growth = instability.rms_growth(prof["density_rms"], bands=bands, planar_until=planar_until)
+        growth = instability.rms_growth(prof["density_rms"], bands=bands, planar_window=planar_window)
         out = out.assign(instability_growth=growth)
     out.attrs = _netcdf_attrs({**prof.attrs, "model": f"cont{dim}d", "n_members": 1})
     return out

@@ -14,15 +14,18 @@ Modes: cosine (DCT-II, orthonormal; wavelength 2L_y/k) for reflective walls, Fou
 L_y/k) for periodic ones; the mean (k = 0) is dropped. With 0.5 λ1 bins no mode is strictly ≤ 1 λ1,
 so the short set is the modes with λ ≤ ``short_wavelength`` or, if fewer than ``min_short_modes``
 qualify, the ``min_short_modes`` shortest ones (the wavelengths used are recorded in attrs).
-For an ensemble the long and short powers are pooled over members before the ratio is formed;
-its standard error is the jackknife over members.
+One realisation's R scatters like an F(n_long, n_short) variate (8 long modes at L_y = 17.2: a
+spread of about 0.5), so onsets are read from the ensemble: the long and short powers are pooled
+over members (and bands kept apart) before the ratio is formed; its standard error is the jackknife
+over members.
 
 Onset: the first time the ratio reaches ``threshold`` (default 2) and stays there for ``persist``
 (default 3) consecutive samples.
 
 Continuum 2D (no particle noise): growth of the transverse density RMS in the same bands,
-G(t) = rms_band(t) / <rms_band>_{0 < t ≤ planar_until}, with rms_band² the x-mean of density_rms²;
-onset when G ≥ 2 persistently.
+G(t) = rms_band(t) / <rms_band>_{0.25 < t ≤ 1}, with rms_band² the x-mean of density_rms²; the window
+skips the first compression of the seeded perturbation at the piston (t < 0.25) and ends well before
+the front stops (t ≈ 1.5). Onset when G ≥ 2 persistently.
 """
 from __future__ import annotations
 
@@ -36,7 +39,7 @@ SHORT_WAVELENGTH = 1.0
 MIN_SHORT_MODES = 8
 THRESHOLD = 2.0
 PERSIST = 3
-PLANAR_UNTIL = 0.5
+PLANAR_WINDOW = (0.25, 1.0)  # the front is planar well before t ≈ 1.5 (paper, figure 4)
 
 
 def band_sum(field: xr.DataArray, bands=DEFAULT_BANDS, how: str = "sum") -> xr.DataArray:
@@ -148,13 +151,32 @@ def snapshot_ratio(x, y, ly: float, dy: float = 0.1, bands=DEFAULT_BANDS, walls=
         "instability_ratio")
 
 
-def rms_growth(density_rms: xr.DataArray, bands=DEFAULT_BANDS, planar_until: float = PLANAR_UNTIL) -> xr.DataArray:
-    """Continuum 2D: band RMS of ρ/ρ̄ - 1 relative to its mean over 0 < t ≤ planar_until."""
+def rms_growth(density_rms: xr.DataArray, bands=DEFAULT_BANDS, planar_window=PLANAR_WINDOW) -> xr.DataArray:
+    """Continuum 2D: band RMS of ρ/ρ̄ - 1 relative to its mean over the planar window (t0, t1]."""
     band_rms = np.sqrt(band_sum(density_rms**2, bands, how="mean"))
-    early = band_rms.where((band_rms.time > 0) & (band_rms.time <= planar_until)).mean("time")
+    t0, t1 = planar_window
+    early = band_rms.where((band_rms.time > t0) & (band_rms.time <= t1)).mean("time")
     out = (band_rms / early).rename("instability_growth")
-    out.attrs = {"planar_until": planar_until, "instability_measure": "band density RMS / early planar value"}
+    out.attrs = {"planar_window": np.array(planar_window, float), "threshold": THRESHOLD, "persist": PERSIST,
+                 "instability_measure": "band density RMS / its mean over the planar window"}
     return out
+
+
+def snapshot_series(snapshots, ly: float, dy: float = 0.1, bands=DEFAULT_BANDS, walls="reflective",
+                    **modes) -> xr.DataArray:
+    """The ratio R per (time, band) from particle snapshots (io.open_snapshots of an MD file), or, for
+    continuum 2D snapshots (density on x, y), the same ratio of the band-mean density (no noise floor
+    there: it compares long to short transverse scales of the resolved field)."""
+    rows = []
+    for snap in snapshots:
+        if "density" in snap and "y" in snap["density"].dims:
+            spectrum = transverse_spectrum(band_sum(snap["density"], bands, how="mean"), walls=walls)
+            long, short = mode_sets(spectrum["wavelength"].values, **modes)
+            r = spectrum.isel(mode=long).mean("mode") / spectrum.isel(mode=short).mean("mode")
+        else:
+            r = snapshot_ratio(snap["x"].values, snap["y"].values, ly, dy, bands, walls, **modes)
+        rows.append(r.expand_dims(time=[float(snap.attrs["time"])]))
+    return xr.concat(rows, "time").rename("instability_ratio")
 
 
 def onset_time(series: xr.DataArray, threshold: float = THRESHOLD, persist: int = PERSIST,

@@ -25,6 +25,15 @@ def open_group(path: str | Path, group: str = "profiles") -> xr.Dataset:
     return ds
 
 
+def open_snapshots(path: str | Path) -> list[xr.Dataset]:
+    """Every ``/snapshots/<i>`` group (MD disks x, y, vx, vy or continuum 2D density, T on x, y),
+    in time order, each with its ``time`` in attrs."""
+    with h5py.File(path, "r") as f:
+        names = sorted(f["snapshots"].keys(), key=int) if "snapshots" in f else []
+    snaps = [open_group(path, f"snapshots/{name}") for name in names]
+    return sorted(snaps, key=lambda s: float(s.attrs["time"]))
+
+
 def _plain(value):
     if isinstance(value, bytes):
         return value.decode()

@@ -67,3 +67,23 @@ def test_continuum_rms_growth_relative_to_planar_value():
     growth = instability.rms_growth(da)
     np.testing.assert_allclose(growth.sel(time=slice(0.05, 2.0)), 1.0, rtol=1e-12)
     assert instability.onset_time(growth.isel(band=0)) == pytest.approx(2.0 + np.log(2.0), abs=0.051)
+
+
+def test_snapshot_series_from_disks_and_continuum_fields():
+    rng = np.random.default_rng(10)
+    disks = []
+    for t, amp in ((0.3, 0.0), (2.7, 0.5)):
+        # Rejection sampling of y from 1 + amp cos(2π y / 4.3) near the piston.
+        y = rng.uniform(0, LY, 20000)
+        keep = rng.uniform(0, 1 + amp, y.size) < 1 + amp * np.cos(2 * np.pi * y / 4.3)
+        y = y[keep][:3000]
+        disks.append(xr.Dataset({"x": ("disk", rng.uniform(0, 5, y.size)), "y": ("disk", y)}, attrs={"time": t}))
+    r = instability.snapshot_series(disks, LY)
+    assert r.dims == ("time", "band")
+    # One realisation has the spread of an F(8, 137) variate (8 long modes): below 3 for uniform disks.
+    assert float(r.sel(time=0.3).max()) < 3.0 and float(r.sel(time=2.7).min()) > 5.0
+    yc = (np.arange(50) + 0.5) * LY / 50
+    xc = 0.17 + 0.343 * np.arange(20)
+    field = 1.0 + 0.2 * np.cos(2 * np.pi * yc / 8.6)[None, :] * np.ones((xc.size, 1))
+    cont = xr.Dataset({"density": (("x", "y"), field)}, coords={"x": xc, "y": yc}, attrs={"time": 1.5})
+    assert float(instability.snapshot_series([cont], LY).min()) > 100.0
