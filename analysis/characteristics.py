@@ -207,3 +207,39 @@ def front_crossing(paths: xr.DataArray, shock_front: xr.DataArray) -> xr.DataArr
     t = paths.time.values[first.values]
     return xr.DataArray(np.where(behind.any("time").values, t, np.nan), dims=paths.dims[0],
                         coords={paths.dims[0]: paths[paths.dims[0]]}, name="t_cross")
+
+
+def families(ds: xr.Dataset, shock_front: xr.DataArray, xi=None, t_plus=None, t_minus=None,
+             sound_speed: str = "eos", interval: float = 0.25, t_eval=None) -> xr.Dataset:
+    """P, C+ and C- of one case for the x–t figures: dims (xi, time), (t_plus, time), (t_minus, time).
+
+    Defaults: C+ from the piston and C- from the front every ``interval`` (C- from the first time a
+    front exists), particle paths from ξ every 2 λ1 up to the furthest front position reached by the
+    upstream gas at t_end (ξ = x_s + u_p t).
+    """
+    field = FlowField(ds, sound_speed=sound_speed)
+    t = field.t
+    valid = shock_front.dropna("time")
+    if t_plus is None:
+        t_plus = np.arange(t[0], t[-1], interval)
+    if t_minus is None:
+        t_minus = np.arange(float(valid.time[0]) if valid.sizes["time"] else t[-1], t[-1], interval)
+    if xi is None:
+        reach = float((valid + float(ds.attrs.get("up", 0.0)) * valid.time).max()) if valid.sizes["time"] else 0.0
+        xi = np.arange(2.0, max(reach, 2.0) + 1e-9, 2.0)
+    paths = particle_paths(field, xi, t_eval)
+    cp = c_plus(field, t_plus, shock_front, t_eval)
+    cm = c_minus(field, shock_front, t_minus, t_eval)
+    out = xr.Dataset({"particle_path": paths,
+                      "c_plus": cp.rename(start="t_plus", t_start="t_plus_start", x_start="x_plus_start",
+                                          t_stop="t_plus_stop", x_stop="x_plus_stop", stop_reason="plus_stop_reason"),
+                      "c_minus": cm.rename(start="t_minus", t_start="t_minus_start", x_start="x_minus_start",
+                                           t_stop="t_minus_stop", x_stop="x_minus_stop",
+                                           stop_reason="minus_stop_reason")})
+    out.attrs = {"sound_speed": sound_speed, "eps_in_Z": field.eps}
+    return out
+
+
+def family_shift(a: xr.DataArray, b: xr.DataArray) -> xr.DataArray:
+    """Largest |x_a - x_b| along each curve of two versions of one family (e.g. ``eos`` vs ``paper`` c)."""
+    return abs(a - b).max("time", skipna=True).rename("shift")

@@ -74,3 +74,20 @@ def test_front_crossing_time():
     paths = xr.DataArray([10.0 - 5.0 * t], dims=("xi", "time"), coords={"xi": [10.0], "time": t})
     x_s = xr.DataArray(5.0 * t, coords={"time": t}, dims="time")
     assert float(ch.front_crossing(paths, x_s)[0]) == pytest.approx(1.0, abs=1e-9)
+
+
+def test_families_and_the_shift_between_sound_speeds():
+    ds = _uniform(u=-1.0, T=4.0, rho=2.0)
+    t = ds.time.values
+    x_s = xr.DataArray(5.0 + 0.5 * t, coords={"time": t}, dims="time")
+    eos = ch.families(ds, x_s, xi=[2.0], t_plus=[0.0], t_minus=[0.5], sound_speed="eos")
+    paper = ch.families(ds, x_s, xi=[2.0], t_plus=[0.0], t_minus=[0.5], sound_speed="paper")
+    assert set(eos.data_vars) == {"particle_path", "c_plus", "c_minus"}
+    xr.testing.assert_allclose(eos.particle_path, paper.particle_path)  # P does not depend on c
+    c_e = float(closures.sound_speed(4.0, 2.0, 0.012, eps=0.9, kind="eos"))
+    c_p = float(closures.sound_speed(4.0, 2.0, 0.012, eps=0.9, kind="paper"))
+    # Neither C+ (speeds c - 1 = 1.09 and 1.90) catches the front 5 + t/2 before t = 3: the shift grows
+    # as (c_p - c_e) t to the end; the C- from the front at t = 0.5 moves back at 1 + c.
+    assert float(ch.family_shift(eos.c_plus, paper.c_plus)[0]) == pytest.approx((c_p - c_e) * t[-1], rel=1e-6)
+    t_piston = 0.5 + 5.25 / (1.0 + c_e)
+    assert float(eos.t_minus_stop[0]) == pytest.approx(t_piston, abs=1e-6)
