@@ -63,16 +63,17 @@ int main(int argc, char** argv) {
       .word("--timing", timing, "record wall-clock values (off: zeros, for byte-identical files)", {"on", "off"})
       .word("--progress", progress, "progress line on stderr every 5 s", {"on", "off"});
   // (2) geometry in the units of SPEC section 1.
-  const double d = diameter(eta), n1 = number_density(eta);
-  auto lx = [&] { return static_cast<double>(n) / (n1 * ly); };
+  // (evaluated after parsing: they depend on --eta, --n, --ly)
+  auto lx = [&] { return static_cast<double>(n) / (number_density(eta) * ly); };
   cli.rule([&]() -> std::string {
+        const double d = diameter(eta);
         if (ly < 3 * d) return "--ly: must be at least 3 disk diameters (" + std::to_string(3 * d) + ")";
         if (lx() < 3 * d) return "--n: too few disks for a box of height ly (L_x < 3 d)";
         return "";
       })
       .rule([&]() -> std::string {
-        if (cell_size != 0 && cell_size < d)
-          return "--cell-size: must be 0 (auto) or >= d = " + std::to_string(d);
+        if (cell_size != 0 && cell_size < diameter(eta))
+          return "--cell-size: must be 0 (auto) or >= d = " + std::to_string(diameter(eta));
         return "";
       })
       .rule([&]() -> std::string {
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
         return "";
       });
   cli.parse(argc, argv);
+  const double d = diameter(eta), n1 = number_density(eta);
   const bool timed = timing == "on";
 
   try {

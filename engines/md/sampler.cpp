@@ -67,6 +67,8 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     collisions_.push_back(tally_.collisions[k]);
     inelastic_.push_back(tally_.inelastic[k]);
     dissipation_.push_back(tally_.dissipation[k]);
+    virial_xx_.push_back(tally_.jxrx[k]);
+    virial_yy_.push_back(tally_.jyry[k]);
     // Area of the strip inside the box: the far wall is at x' = L_x - x_p.
     const double width = std::clamp(box_.lx - xp - k * c_.dx, 0.0, c_.dx);
     const double area = width * box_.ly;
@@ -148,6 +150,10 @@ void Sampler::write(H5Group& root) const {
     g.variable("sum_vxx", tx, sum_vxx_, "u_rms1^2", "sum of v_x^2 (piston frame)");
     g.variable("sum_vyy", tx, sum_vyy_, "u_rms1^2", "sum of v_y^2");
     g.variable("sum_vxy", tx, sum_vxy_, "u_rms1^2", "sum of v_x v_y (piston frame)");
+    g.variable("sum_virial_xx", tx, virial_xx_, "m u_rms1 lambda1",
+               "collisional virial sum of J_x r_x over (t_{k-1}, t_k], by contact point");
+    g.variable("sum_virial_yy", tx, virial_yy_, "m u_rms1 lambda1",
+               "collisional virial sum of J_y r_y over (t_{k-1}, t_k], by contact point");
     g.variable("density", tx, density_, "rho1", "density rho/rho1");
     g.variable("ux", tx, ux_, U, "mean x velocity, piston frame");
     g.variable("uy", tx, uy_, U, "mean y velocity");

@@ -47,7 +47,7 @@ class Sampler {
 
   std::vector<double> times_;
   std::vector<std::int32_t> count_, collisions_, inelastic_, field_;
-  std::vector<double> sum_vx_, sum_vy_, sum_vxx_, sum_vyy_, sum_vxy_, dissipation_;
+  std::vector<double> sum_vx_, sum_vy_, sum_vxx_, sum_vyy_, sum_vxy_, virial_xx_, virial_yy_, dissipation_;
   std::vector<double> density_, ux_, uy_, T_, Txx_, Tyy_, p_, pxx_;
   struct Diag {
     std::vector<double> time, kinetic_energy, piston_work, dissipated, collisions, inelastic_collisions, events,
