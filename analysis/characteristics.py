@@ -11,9 +11,14 @@ first strip centre is Δx/2 from the piston, a wall row u = 0 at x = 0 is added 
 impermeable; other fields are continued with zero gradient), so particle paths near the piston
 approach it without crossing. Integration: scipy solve_ivp, RK45, rtol = atol = 1e-9, steps no longer
 than the output interval. Stopping rules (terminal events): reaching the piston x = 0, for C+
-reaching the shock front x_s(t), and leaving the data (x beyond the last occupied strip, or the end
+coming within ``front_tolerance`` (default one cell Δx) of the shock front x_s(t), and leaving the data (x beyond the last occupied strip, or the end
 of the time grid). Results are sampled on the output times (NaN before the start and after the stop),
 with the stop time, position and reason per curve.
+
+In MD the front is smeared over a few λ1 (the viscous shock), and the C+ converge onto the line
+where u + c equals the front speed, about 1 λ1 behind the half-level x_s; they then run alongside
+the front to the end of the data ("the C+ collapse along the shock front") unless a larger
+``front_tolerance`` is asked for.
 """
 from __future__ import annotations
 
@@ -41,6 +46,7 @@ class FlowField:
         self.eta1, self.eps = eta1, eps
         self.t = self.ds.time.values.astype(float)
         x = self.ds.x.values.astype(float)
+        self.dx = float(np.mean(np.diff(x))) if x.size > 1 else 0.0
         self._wall = piston_wall and x[0] > 0
         self.x = np.concatenate([[0.0], x]) if self._wall else x
         u = self._filled("ux")
@@ -122,7 +128,7 @@ def _front_function(shock_front: xr.DataArray | None):
 
 
 def _integrate(field: FlowField, t0: float, x0: float, sign: int, front=None, stop_at_front=False,
-               t_eval=None):
+               t_eval=None, front_tolerance=None):
     """One curve dx/dt = u + sign·c from (t0, x0); returns (x on t_eval, t_stop, x_stop, reason)."""
     t_eval = field.t if t_eval is None else np.asarray(t_eval)
     t_end = float(field.t[-1])
@@ -142,8 +148,10 @@ def _integrate(field: FlowField, t0: float, x0: float, sign: int, front=None, st
     edge.terminal, edge.direction = True, 1
     events = [piston, edge]
     if stop_at_front and front is not None:
-        def at_front(t, y):
-            return y[0] - front(t)
+        tol = field.dx if front_tolerance is None else front_tolerance
+
+        def at_front(t, y):  # within a tolerance: C+ collapse onto the front without crossing it
+            return y[0] - (front(t) - tol)
         at_front.terminal, at_front.direction = True, 1
         events.append(at_front)
 
@@ -163,11 +171,11 @@ def _integrate(field: FlowField, t0: float, x0: float, sign: int, front=None, st
     return out, t_stop, x_stop, reason
 
 
-def _family(field, starts, dim, sign, t_eval, front=None, stop_at_front=False):
+def _family(field, starts, dim, sign, t_eval, front=None, stop_at_front=False, front_tolerance=None):
     t_eval = field.t if t_eval is None else np.asarray(t_eval)
     rows, stops = [], []
     for t0, x0 in starts:
-        x, ts, xs, why = _integrate(field, t0, x0, sign, front, stop_at_front, t_eval)
+        x, ts, xs, why = _integrate(field, t0, x0, sign, front, stop_at_front, t_eval, front_tolerance)
         rows.append(x)
         stops.append((t0, x0, ts, xs, why))
     t0s, x0s, tss, xss, whys = (np.array(v) for v in zip(*stops)) if stops else ([],) * 5
@@ -184,10 +192,15 @@ def particle_paths(field: FlowField, xi, t_eval=None) -> xr.DataArray:
     return out.assign_coords(xi=xi).rename("particle_path")
 
 
-def c_plus(field: FlowField, t_start, shock_front: xr.DataArray | None = None, t_eval=None) -> xr.DataArray:
-    """C+ characteristics, dx/dt = u + c, from the piston face at times ``t_start``; stop at the front."""
+def c_plus(field: FlowField, t_start, shock_front: xr.DataArray | None = None, t_eval=None,
+           front_tolerance: float | None = None) -> xr.DataArray:
+    """C+ characteristics, dx/dt = u + c, from the piston face at times ``t_start``; stop at the front.
+
+    They stop on coming within ``front_tolerance`` (default one cell Δx) of x_s(t).
+    """
     t_start = np.atleast_1d(np.asarray(t_start, dtype=float))
-    out = _family(field, [(t, 0.0) for t in t_start], "start", +1, t_eval, _front_function(shock_front), True)
+    out = _family(field, [(t, 0.0) for t in t_start], "start", +1, t_eval, _front_function(shock_front), True,
+                  front_tolerance)
     return out.assign_coords(start=t_start).rename("c_plus")
 
 
