@@ -68,9 +68,10 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos") -> dict:
     for name in ("instability_ratio", "instability_growth"):
         if name in ds:
             series = ds[name]
+            level = float(series.attrs.get("threshold", instability.THRESHOLD))
             out["instability"] = dict(
-                measure=name, threshold=instability.THRESHOLD, persist=instability.PERSIST,
-                onset={int(b): instability.onset_time(series.sel(band=b)) for b in series.band.values},
+                measure=name, threshold=level, persist=instability.PERSIST,
+                onset={int(b): instability.onset_time(series.sel(band=b), threshold=level) for b in series.band.values},
                 bands=[(float(lo), float(hi)) for lo, hi in zip(series.band_lo.values, series.band_hi.values)],
                 series=series)
     return out

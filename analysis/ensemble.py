@@ -135,7 +135,7 @@ def reduce_field2d(field2d: Iterable[xr.Dataset], bands=instability.DEFAULT_BAND
                       "instability_ratio": ratio["ratio"], "instability_ratio_se": ratio["ratio_se"],
                       "power_long": power["power_long"], "power_short": power["power_short"]})
     for name in ("instability_ratio", "instability_ratio_se"):
-        out[name].attrs = {**powers[0].attrs, "threshold": instability.THRESHOLD, "persist": instability.PERSIST}
+        out[name].attrs = {**ratio.attrs, "persist": instability.PERSIST}
     return out
 
 

@@ -19,8 +19,10 @@ spread of about 0.5), so onsets are read from the ensemble: the long and short p
 over members (and bands kept apart) before the ratio is formed; its standard error is the jackknife
 over members.
 
-Onset: the first time the ratio reaches ``threshold`` (default 2) and stays there for ``persist``
-(default 3) consecutive samples.
+Onset: the first time the ratio reaches the onset level and stays there for ``persist`` (default 3)
+consecutive samples. The level is 2, or more when few modes and members are pooled: the 99.9 %
+quantile of R without structure, an F(M·dof_long, M·dof_short) variate (1 dof per cosine mode),
+if that is higher (M = 25 members, 8 + 8 modes: 1.55, so 2; M = 2: 5.2).
 
 Continuum 2D (no particle noise): growth of the transverse density RMS in the same bands,
 G(t) = rms_band(t) / <rms_band>_{0.25 < t ≤ 1}, with rms_band² the x-mean of density_rms²; the window
@@ -31,6 +33,7 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.fft
+import scipy.stats
 import xarray as xr
 
 DEFAULT_BANDS = ((0.0, 1.5), (1.5, 3.0), (3.0, 5.0))
@@ -38,6 +41,7 @@ LONG_WAVELENGTH = 4.0
 SHORT_WAVELENGTH = 1.0
 MIN_SHORT_MODES = 8
 THRESHOLD = 2.0
+NULL_P = 1e-3
 PERSIST = 3
 PLANAR_WINDOW = (0.25, 1.0)  # the front is planar well before t ≈ 1.5 (paper, figure 4)
 
@@ -107,7 +111,11 @@ def band_power(count: xr.DataArray, bands=DEFAULT_BANDS, walls: str = "reflectiv
     out = xr.Dataset({"power_long": spectrum.isel(mode=long).mean("mode"),
                       "power_short": spectrum.isel(mode=short).mean("mode")})
     wl = spectrum["wavelength"].values
+    # Degrees of freedom of the mode powers: 1 per cosine mode, 2 per Fourier mode (1 at Nyquist).
+    dof = np.ones(wl.size, int) if walls != "periodic" else np.where(
+        np.isclose(wl, 2 * float(np.mean(np.diff(count.y.values)))), 1, 2)
     out.attrs = {"long_wavelengths": wl[long], "short_wavelengths": wl[short], "walls": walls,
+                 "dof_long": int(dof[long].sum()), "dof_short": int(dof[short].sum()),
                  "instability_measure": "mean power of long / short transverse modes of band counts"}
     return out.drop_vars("wavelength", errors="ignore")
 
@@ -119,16 +127,34 @@ def power_ratio(count: xr.DataArray, bands=DEFAULT_BANDS, walls: str = "reflecti
     return (p["power_long"] / p["power_short"]).rename("instability_ratio")
 
 
+def null_quantile(dof_long: int, dof_short: int, members: int = 1, p: float = NULL_P) -> float:
+    """Upper ``p`` quantile of R without structure: F(M dof_long, M dof_short) for M pooled members."""
+    return float(scipy.stats.f.ppf(1.0 - p, members * dof_long, members * dof_short))
+
+
+def onset_threshold(dof_long: int, dof_short: int, members: int = 1) -> float:
+    """The stated onset level: R ≥ max(THRESHOLD, the 1 - NULL_P quantile of its no-structure law)."""
+    return max(THRESHOLD, null_quantile(dof_long, dof_short, members))
+
+
 def pooled_ratio(power: xr.Dataset, dim: str = "member") -> xr.Dataset:
-    """Ensemble ratio <P_long>/<P_short> pooled over ``dim`` with its jackknife standard error."""
+    """Ensemble ratio <P_long>/<P_short> pooled over ``dim`` with its jackknife standard error.
+
+    attrs: ``threshold``, the onset level for this number of members (onset_threshold)."""
     m = power.sizes[dim]
     sl, ss = power["power_long"].sum(dim), power["power_short"].sum(dim)
     ratio = sl / ss
+    attrs = {**power.attrs, "members": m}
+    if "dof_long" in power.attrs:
+        attrs["threshold"] = onset_threshold(power.attrs["dof_long"], power.attrs["dof_short"], m)
     if m < 2:
-        return xr.Dataset({"ratio": ratio, "ratio_se": xr.full_like(ratio, np.nan)})
-    loo = (sl - power["power_long"]) / (ss - power["power_short"])  # leave-one-out ratios
-    se = np.sqrt((m - 1) / m * ((loo - loo.mean(dim)) ** 2).sum(dim))
-    return xr.Dataset({"ratio": ratio, "ratio_se": se})
+        out = xr.Dataset({"ratio": ratio, "ratio_se": xr.full_like(ratio, np.nan)})
+    else:
+        loo = (sl - power["power_long"]) / (ss - power["power_short"])  # leave-one-out ratios
+        se = np.sqrt((m - 1) / m * ((loo - loo.mean(dim)) ** 2).sum(dim))
+        out = xr.Dataset({"ratio": ratio, "ratio_se": se})
+    out.attrs = attrs
+    return out
 
 
 def snapshot_counts(x, y, ly: float, dy: float = 0.1, bands=DEFAULT_BANDS) -> xr.DataArray:

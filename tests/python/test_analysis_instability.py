@@ -87,3 +87,15 @@ def test_snapshot_series_from_disks_and_continuum_fields():
     field = 1.0 + 0.2 * np.cos(2 * np.pi * yc / 8.6)[None, :] * np.ones((xc.size, 1))
     cont = xr.Dataset({"density": (("x", "y"), field)}, coords={"x": xc, "y": yc}, attrs={"time": 1.5})
     assert float(instability.snapshot_series([cont], LY).min()) > 100.0
+
+
+def test_onset_level_accounts_for_few_members():
+    rng = np.random.default_rng(11)
+    powers = [instability.band_power(_field2d(rng, n_times=2000)) for _ in range(2)]
+    assert powers[0].attrs["dof_long"] == 8 and powers[0].attrs["dof_short"] == 8
+    pooled = instability.pooled_ratio(xr.concat(powers, dim="member"))
+    level = pooled.attrs["threshold"]
+    assert level == pytest.approx(instability.null_quantile(8, 8, 2)) and level > instability.THRESHOLD
+    # Without structure the pooled ratio exceeds that level about NULL_P of the time.
+    assert float((pooled["ratio"] >= level).mean()) < 5 * instability.NULL_P
+    assert instability.onset_threshold(8, 8, 25) == instability.THRESHOLD
