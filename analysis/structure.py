@@ -4,8 +4,9 @@ re-pressurisation at the piston, start of the equilibrium zone, developed front 
 Criteria (all lengths λ1, times λ1/u_rms1, stated so the claims can quote them):
 
 * pullback: the largest drawdown of x_s(t) (running maximum minus x_s) after a 5-sample running
-  median (removes single-sample jitter) is at least ``min_drop`` (default 0.5 λ1, one strip); it
-  runs from the time of the running maximum (the front stops) to the time of the minimum.
+  median (removes single-sample jitter) is at least ``min_drop`` (default: 3 times the RMS jitter of
+  x_s about that median, and at least 0.1 λ1); it runs from the time of the running maximum (the
+  front stops) to the time of the minimum.
 * stall: after its maximum the front velocity (shock.front_velocity) stays at or below
   ``fraction`` (default 0.1) of that maximum for at least ``min_duration`` (default 0.2); a pullback is
   a stall too.
@@ -26,7 +27,8 @@ from scipy import stats
 
 from .shock import front_velocity
 
-MIN_DROP = 0.5
+MIN_DROP_FLOOR = 0.1
+JITTER_FACTOR = 3.0
 STALL_FRACTION = 0.1
 STALL_DURATION = 0.2
 RISE_FRACTION = 0.1
@@ -38,8 +40,19 @@ def _median5(x_s: xr.DataArray) -> xr.DataArray:
     return x_s.rolling(time=5, center=True, min_periods=1).median()
 
 
-def pullback(x_s: xr.DataArray, min_drop: float = MIN_DROP) -> dict:
-    """Did the front move back toward the piston: occurred, t_start, t_end, drop, x_peak, x_min."""
+def front_jitter(x_s: xr.DataArray) -> float:
+    """RMS of x_s about its 5-sample running median: the sample-to-sample noise of the front position."""
+    s = x_s.dropna("time")
+    return float(np.sqrt(((s - _median5(s)) ** 2).mean())) if s.sizes["time"] else np.nan
+
+
+def pullback(x_s: xr.DataArray, min_drop: float | None = None) -> dict:
+    """Did the front move back toward the piston: occurred, t_start, t_end, drop, x_peak, x_min.
+
+    ``min_drop`` defaults to max(MIN_DROP_FLOOR, JITTER_FACTOR × front_jitter): a fixed fraction of a
+    λ1 for the noiseless continuum, several times the front noise for MD ensembles."""
+    if min_drop is None:
+        min_drop = max(MIN_DROP_FLOOR, JITTER_FACTOR * front_jitter(x_s))
     s = _median5(x_s.dropna("time"))
     if s.sizes["time"] < 3:
         return dict(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan)
