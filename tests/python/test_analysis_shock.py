@@ -74,3 +74,14 @@ def test_repressurisation_after_the_first_decay_even_above_the_first_peak():
     assert float(r.t_trough.sel(xi=2.0)) == pytest.approx(1.5, abs=0.1)
     assert float(r.rebound_fraction.sel(xi=2.0)) == pytest.approx(
         (float(rises_above[t > 1.5].max()) - float(rises_above[t <= 1.5].min())) / 1500.0, rel=0.05)
+
+
+def test_pullback_threshold_follows_the_front_noise():
+    # A shallow (0.3 λ1) pullback of a noiseless front is seen; noise of 0.3 λ1 on a monotone front is not one.
+    t = np.arange(0.0, 6.0001, 0.05)
+    shallow = xr.DataArray(np.interp(t, [0, 1.5, 2.5, 6.0], [0, 6.0, 5.7, 10.0]), coords={"time": t}, dims="time")
+    assert structure.pullback(shallow)["occurred"] is True
+    noisy = _trajectory("decay") + xr.DataArray(np.random.default_rng(12).normal(0, 0.3, t.size), coords={"time": t},
+                                                dims="time")
+    pb = structure.pullback(noisy)
+    assert pb["occurred"] is False and pb["min_drop"] > 3 * 0.3 * 0.5
