@@ -27,6 +27,13 @@ struct GranularEos {
     const auto c = compressibility(rho);
     return p / rho * (1.0 + c.z + c.eta_dz_over_z);
   }
+  // e and c² together (one evaluation of Z), for the Riemann solvers.
+  struct Thermo { double e, c2; };
+  Thermo thermo(double rho, double p) const {
+    const auto c = compressibility(rho);
+    const double p_over_rho = p / rho;
+    return {p_over_rho / c.z, p_over_rho * (1.0 + c.z + c.eta_dz_over_z)};
+  }
   double temperature(double /*rho*/, double e) const { return e; }
   // The EOS diverges at η = 1; hexagonal close packing bounds physical states.
   bool admissible(double rho) const { return eta1 * rho < 0.9069; }

@@ -10,6 +10,8 @@ struct IdealEos {
   double pressure(double rho, double e) const { return (gamma - 1.0) * rho * e; }
   double internal_energy(double rho, double p) const { return p / ((gamma - 1.0) * rho); }
   double sound_speed2(double rho, double p) const { return gamma * p / rho; }
+  struct Thermo { double e, c2; };
+  Thermo thermo(double rho, double p) const { return {p / ((gamma - 1.0) * rho), gamma * p / rho}; }
   double temperature(double rho, double e) const { return pressure(rho, e) / rho; }
   bool admissible(double) const { return true; }
 };

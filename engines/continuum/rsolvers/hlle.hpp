@@ -13,7 +13,8 @@ namespace granular::euler {
 
 template <class Eos>
 inline Flux hlle_flux(const Eos& eos, const FaceState& l, const FaceState& r) {
-  const double cl2 = eos.sound_speed2(l.rho, l.p), cr2 = eos.sound_speed2(r.rho, r.p);
+  const auto tl = eos.thermo(l.rho, l.p), tr = eos.thermo(r.rho, r.p);
+  const double cl2 = tl.c2, cr2 = tr.c2;
   const double sql = std::sqrt(l.rho), sqr = std::sqrt(r.rho), isum = 1.0 / (sql + sqr);
   const double u_roe = (sql * l.un + sqr * r.un) * isum;
   const double du = r.un - l.un;
@@ -21,7 +22,8 @@ inline Flux hlle_flux(const Eos& eos, const FaceState& l, const FaceState& r) {
   const double d = std::sqrt(d2);
   const double sl = std::min(l.un - std::sqrt(cl2), u_roe - d);
   const double sr = std::max(r.un + std::sqrt(cr2), u_roe + d);
-  const double El = total_energy(eos, l), Er = total_energy(eos, r);
+  const double El = l.rho * (tl.e + 0.5 * (l.un * l.un + l.ut * l.ut));
+  const double Er = r.rho * (tr.e + 0.5 * (r.un * r.un + r.ut * r.ut));
   const Flux fl{l.rho * l.un, l.rho * l.un * l.un + l.p, l.rho * l.un * l.ut, (El + l.p) * l.un};
   if (sl >= 0.0) return fl;
   const Flux fr{r.rho * r.un, r.rho * r.un * r.un + r.p, r.rho * r.un * r.ut, (Er + r.p) * r.un};
