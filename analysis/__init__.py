@@ -10,6 +10,6 @@ Modules (one concept each): ``io`` (engine outputs), ``closures`` (SPEC section 
 developed speed), ``instability`` (transverse power ratio, density-RMS growth, onset),
 ``diagnostics`` (all of these for one case) and ``claims`` (SPEC section 6).
 """
-from .io import open_group, provenance
+from .io import open_group, open_members, open_snapshots, provenance
 
-__all__ = ["open_group", "provenance"]
+__all__ = ["open_group", "open_members", "open_snapshots", "provenance"]

@@ -141,7 +141,8 @@ def reduce_field2d(field2d: Iterable[xr.Dataset], bands=instability.DEFAULT_BAND
 
 def reduce_md(paths: Sequence[str | Path], bands=instability.DEFAULT_BANDS) -> xr.Dataset:
     """Reduce the MD output files of one case (one file per seed) with their 2D fields."""
-    members = [open_group(p, "profiles") for p in paths]
+    # Keep only what the reduction uses, so 25 members of the paper's size stay small in memory.
+    members = [_subset(open_group(p, "profiles")) for p in paths]
     has_2d = all(_has_group(p, "field2d") for p in paths)
     field2d = (open_group(p, "field2d") for p in paths) if has_2d else None
     out = reduce_members(members, field2d=field2d, bands=bands)
@@ -182,6 +183,10 @@ def open_reduced(path: str | Path) -> xr.Dataset:
     """Read a reduced case file into memory."""
     with xr.open_dataset(path, engine="h5netcdf") as ds:
         return ds.load()
+
+
+def _subset(ds: xr.Dataset) -> xr.Dataset:
+    return ds[[v for v in (*MOMENTS, *MEASURED_FIELDS) if v in ds]]
 
 
 def _has_group(path, group: str) -> bool:

@@ -25,6 +25,22 @@ def open_group(path: str | Path, group: str = "profiles") -> xr.Dataset:
     return ds
 
 
+def open_members(paths, group: str = "profiles", variables=None) -> xr.Dataset:
+    """One group of several runs (e.g. the seeds of an MD case) stacked along a ``member`` dim.
+
+    The ``member`` coordinate is each run's seed; the grids must agree exactly. ``variables``
+    limits what is kept (memory); root provenance of the first run is in ``attrs``.
+    """
+    parts, seeds = [], []
+    for p in paths:
+        ds = open_group(p, group)
+        seeds.append(int(ds.attrs.get("seed", len(seeds))))
+        parts.append(ds if variables is None else ds[list(variables)])
+    out = xr.concat(parts, dim="member", join="exact", coords="minimal", compat="override",
+                    combine_attrs="override")
+    return out.assign_coords(member=seeds)
+
+
 def open_snapshots(path: str | Path) -> list[xr.Dataset]:
     """Every ``/snapshots/<i>`` group (MD disks x, y, vx, vy or continuum 2D density, T on x, y),
     in time order, each with its ``time`` in attrs."""

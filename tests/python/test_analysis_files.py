@@ -102,3 +102,15 @@ def test_one_member_reproduces_the_engine_fields(bin_dir, tmp_path):
     red = ensemble.reduce_md([out])
     for name in ("density", "ux", "uy", "T", "Txx", "Tyy", "p", "pxx"):
         xr.testing.assert_allclose(red[name], engine[name], rtol=1e-10, atol=1e-12)
+
+
+def test_open_members_stacks_seeds(tmp_path):
+    from analysis import open_members
+    paths = [tmp_path / f"seed{s}.h5" for s in (4, 5)]
+    members = [_md_member(p, s) for p, s in zip(paths, (4, 5))]
+    ds = open_members(paths, variables=["count", "p"])
+    assert ds["count"].dims == ("member", "time", "x") and list(ds.member.values) == [4, 5]
+    np.testing.assert_allclose(ds["count"].sel(member=5), members[1]["count"])
+    # The stacked form reduces like the list of members.
+    red = ensemble.reduce_members(open_members(paths))
+    xr.testing.assert_allclose(red.density, ensemble.reduce_md(paths).density)
