@@ -16,7 +16,6 @@ from typing import Iterable, Mapping
 import numpy as np
 import xarray as xr
 
-from . import instability
 from .diagnostics import case_diagnostics, tau_summary
 
 TIME_TOLERANCE = 0.5
@@ -159,7 +158,7 @@ def _tau_by(cases: Cases, model: str, key: str, values, fixed: dict, part="all")
     return rows
 
 
-def _monotone(rows, key, decreasing_in="value"):
+def _monotone(rows):
     tau = [r["tau_R"] for r in rows]
     if len(rows) < 2 or not np.all(np.isfinite(tau)):
         return None
@@ -169,7 +168,7 @@ def _monotone(rows, key, decreasing_in="value"):
 def claim_tau_vs_up(cases: Cases) -> dict:
     st = "τ_R decreases with increasing u_p/u* (ε = 0.95)."
     per_model = {m: _tau_by(cases, m, "up_over_ustar", [1.0, 1.5, 2.0], {"eps": 0.95}) for m in ("md", "cont1d")}
-    verdicts = {m: _monotone(rows, "up_over_ustar") for m, rows in per_model.items()}
+    verdicts = {m: _monotone(rows) for m, rows in per_model.items()}
     known = [v for v in verdicts.values() if v is not None]
     return _record("tau_decreases_with_up", st, all(known) if known else None, verdicts=verdicts,
                    median_tau=per_model, criterion="median τ_R of well-posed paths strictly decreasing")
@@ -178,7 +177,7 @@ def claim_tau_vs_up(cases: Cases) -> dict:
 def claim_tau_vs_eps(cases: Cases) -> dict:
     st = "τ_R decreases with decreasing ε (u_p = 20)."
     per_model = {m: _tau_by(cases, m, "eps", [0.95, 0.90, 0.80], {"up": 20.0}) for m in ("md", "cont1d")}
-    verdicts = {m: _monotone(rows, "eps") for m, rows in per_model.items()}
+    verdicts = {m: _monotone(rows) for m, rows in per_model.items()}
     known = [v for v in verdicts.values() if v is not None]
     return _record("tau_decreases_with_lower_eps", st, all(known) if known else None, verdicts=verdicts,
                    median_tau=per_model, criterion="median τ_R of well-posed paths strictly decreasing")

@@ -27,7 +27,7 @@ import numpy as np
 import xarray as xr
 
 from . import closures, instability
-from .io import open_group, provenance
+from .io import open_group
 
 MOMENTS = ("count", "sum_vx", "sum_vy", "sum_vxx", "sum_vyy", "sum_vxy")
 KINETIC_FIELDS = ("density", "ux", "uy", "T", "Txx", "Tyy")

@@ -1,7 +1,6 @@
 """Reduction from engine-shaped HDF5 files (SPEC section 7 layout) for MD members and a continuum 2D run."""
 import h5py
 import numpy as np
-import pytest
 import xarray as xr
 
 from analysis import closures, ensemble

@@ -7,7 +7,6 @@ from analysis import relaxation
 
 
 def test_noisy_exponential_recovered_within_stated_error():
-    rng = np.random.default_rng(4)
     t = np.arange(0.0, 4.0001, 0.05)
     A, tau, B = 40.0, 0.8, 12.0
     for seed in range(3):
@@ -17,7 +16,6 @@ def test_noisy_exponential_recovered_within_stated_error():
         for name, true in (("A", A), ("tau_R", tau), ("B", B)):
             assert abs(fit[name] - true) < 3.0 * fit[f"{name}_se"], (name, fit)
         assert fit["tau_R_se"] < 0.1 * tau and fit["r_squared"] > 0.95
-    assert rng is not None
 
 
 def test_flat_path_is_flagged_not_dropped():
