@@ -24,7 +24,8 @@ using namespace granular;
 using namespace granular::md;
 
 namespace {
-enum class Action { Snapshot = 0, Reset = 1, Record = 2, StartPiston = 3 };
+// At equal times: the piston starts first (t = 0: diagnostics count from there), then snapshot, sample.
+enum class Action { StartPiston = 0, Snapshot = 1, Reset = 2, Record = 3 };
 struct Step {
   double t;
   Action action;

@@ -10,12 +10,12 @@ from scipy.optimize import brentq
 T1 = 0.5
 
 
-def run_md(bin_dir: Path, out: Path, **flags) -> Path:
+def run_md(bin_dir: Path, out: Path, cwd=None, **flags) -> Path:
     """Runs granular-md with --flag value pairs (underscores become dashes); returns out."""
     cmd = [str(bin_dir / "granular-md"), "--progress", "off", "--out", str(out)]
     for k, v in flags.items():
         cmd += ["--" + k.replace("_", "-"), str(v)]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd)
     assert proc.returncode == 0, proc.stderr
     return out
 

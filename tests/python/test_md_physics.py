@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from md_helpers import T1, front_positions, g2, rankine_hugoniot, run_md, z_henderson
+from test_md_common import T1, front_positions, g2, rankine_hugoniot, run_md, z_henderson
 
 DT_OUT = 0.5
 # (η, L_y, N, strip width): periodic in y, so only the piston and far wall are walls.

@@ -1,0 +1,153 @@
+"""granular-md output and interface (SPEC section 7, issue 3): HDF5 layout readable by xarray,
+provenance and run statistics, piston-frame strips beyond the far wall, the energy balance
+KE(t) - KE(0) = W_piston - Q at every sample (1e-9), per-strip tallies adding up to the global
+diagnostics, seeds (same seed: identical bytes with --timing off; other seed: another run), flag
+errors and the atomic write."""
+import filecmp
+import signal
+import subprocess
+import time
+
+import h5py
+import numpy as np
+import pytest
+
+from analysis import open_group, provenance
+from conftest import run
+from test_md_common import run_md
+
+PISTON = dict(n=5000, ly=6, eps=0.9, ustar=3, up=12, t_therm=2, t_end=1.5, dt_out=0.05,
+              snapshots="0.3,0.9,7", seed=5)
+
+
+@pytest.fixture(scope="module")
+def piston_run(bin_dir, tmp_path_factory):
+    return run_md(bin_dir, tmp_path_factory.mktemp("piston") / "piston.h5", **PISTON)
+
+
+def test_layout_opens_as_labelled_datasets(piston_run):
+    prof = open_group(piston_run, "profiles")
+    nt = int(round(PISTON["t_end"] / PISTON["dt_out"])) + 1
+    for name in ("count", "sum_vx", "sum_vy", "sum_vxx", "sum_vyy", "sum_vxy", "density", "ux", "uy", "T", "Txx",
+                 "Tyy", "p", "pxx", "collisions", "inelastic_collisions", "dissipation"):
+        assert prof[name].dims == ("time", "x"), name
+    assert prof.sizes["time"] == nt
+    np.testing.assert_allclose(prof["time"], np.arange(nt) * PISTON["dt_out"], atol=1e-12)
+    lx = prof.attrs["lx"]
+    assert prof.sizes["x"] == int(np.ceil(lx / 0.5))  # strips of 0.5 λ1 cover [0, L_x)
+    field = open_group(piston_run, "field2d")
+    assert field["count"].dims == ("time", "x", "y")
+    np.testing.assert_array_equal(field["count"].sum("y"), prof["count"])
+    diag = open_group(piston_run, "diagnostics")
+    for name in ("kinetic_energy", "piston_work", "dissipated", "collisions", "inelastic_collisions", "events",
+                 "wall_seconds"):
+        assert diag[name].dims == ("time",)
+    with h5py.File(piston_run) as f:
+        assert sorted(f["snapshots"]) == ["0", "1"]  # 7 > t_end is skipped
+        np.testing.assert_allclose(f.attrs["snapshots_written"], [0.3, 0.9])
+    snap = open_group(piston_run, "snapshots/1")
+    assert snap["x"].dims == ("disk",) and snap.sizes["disk"] == PISTON["n"]
+    assert snap.attrs["time"] == pytest.approx(0.9)
+    assert snap["x"].min() > 0 and snap["x"].max() < lx - 0.9 * PISTON["up"]  # piston frame
+
+
+def test_provenance_and_run_statistics(piston_run):
+    a = provenance(piston_run)
+    assert a["engine"] == "granular-md"
+    for flag in ("n", "eta", "ly", "eps", "ustar", "up", "t_therm", "t_end", "dt_out", "dx", "snapshots", "walls",
+                 "seed", "tc", "cell_size"):
+        assert flag in a, flag
+    for stat in ("d", "lx", "n_events", "events_per_second", "n_collisions", "collisions_per_second",
+                 "wall_seconds", "cell_size", "git_commit", "version"):
+        assert stat in a, stat
+    assert a["d"] == pytest.approx(0.039028, rel=1e-4)  # SPEC section 1 at η1 = 0.012
+    assert a["lx"] == pytest.approx(PISTON["n"] / (10.030640 * PISTON["ly"]), rel=1e-6)
+    assert a["cell_size"] >= a["d"]
+    assert a["n_collisions"] > 0 and a["collisions_per_second"] > 0 and a["wall_seconds"] > 0
+    assert a["max_overlap"] < 1e-9 * a["d"]
+
+
+def test_energy_balance_at_every_sample(piston_run):
+    d = open_group(piston_run, "diagnostics")
+    ke = d["kinetic_energy"].values
+    balance = (ke - ke[0]) - (d["piston_work"].values - d["dissipated"].values)
+    assert np.max(np.abs(balance) / ke) < 1e-9
+    assert d["dissipated"].values[-1] > 0.01 * ke[-1]  # the balance is not trivially satisfied
+    assert d["piston_work"].values[-1] > ke[0]
+
+
+def test_strip_tallies_add_up_to_diagnostics(piston_run):
+    prof, diag = open_group(piston_run, "profiles"), open_group(piston_run, "diagnostics")
+    for strip, total in (("collisions", "collisions"), ("inelastic_collisions", "inelastic_collisions"),
+                         ("dissipation", "dissipated")):
+        per_interval = prof[strip].sum("x").values[1:]
+        np.testing.assert_allclose(per_interval, np.diff(diag[total].values), rtol=1e-9, atol=1e-9)
+    assert (prof["inelastic_collisions"] <= prof["collisions"]).all()
+
+
+def test_strips_beyond_the_far_wall_are_empty(piston_run):
+    prof = open_group(piston_run, "profiles")
+    last = prof.isel(time=-1)
+    beyond = prof["x"] - 0.25 >= prof.attrs["lx"] - PISTON["up"] * PISTON["t_end"]
+    assert int(beyond.sum()) >= 30
+    assert (last["count"][beyond] == 0).all() and (last["density"][beyond] == 0).all()
+    for name in ("ux", "T", "p", "pxx"):
+        assert np.isnan(last[name][beyond]).all(), name
+    # ahead of the shock the gas is undisturbed: ρ/ρ1 ≈ 1, u ≈ -u_p in the piston frame, T/T1 ≈ 1
+    ahead = (prof["x"] > 12) & (prof["x"] < prof.attrs["lx"] - PISTON["up"] * PISTON["t_end"] - 1)
+    assert float(last["density"][ahead].mean()) == pytest.approx(1.0, abs=0.05)
+    assert float(last["ux"][ahead].mean()) == pytest.approx(-PISTON["up"], abs=0.1)
+    assert float(last["T"][ahead].mean()) == pytest.approx(1.0, abs=0.1)
+
+
+def test_same_seed_same_bytes_other_seed_other_run(bin_dir, tmp_path):
+    flags = dict(n=1500, ly=5, eps=0.95, ustar=10, up=20, t_therm=1, t_end=0.5, snapshots="0.3", timing="off")
+    # the same --out text in three directories: the output path is itself a recorded parameter
+    paths = {}
+    for sub, seed in (("a", 1), ("b", 1), ("c", 2)):
+        (tmp_path / sub).mkdir()
+        run_md(bin_dir, "run.h5", seed=seed, cwd=tmp_path / sub, **flags)
+        paths[sub] = tmp_path / sub / "run.h5"
+    a, b, c = paths["a"], paths["b"], paths["c"]
+    assert filecmp.cmp(a, b, shallow=False)
+    with h5py.File(a) as fa, h5py.File(c) as fc:
+        assert not np.array_equal(fa["snapshots/0/x"][:], fc["snapshots/0/x"][:])
+        assert fa.attrs["wall_seconds"] == 0.0
+
+
+@pytest.mark.parametrize("args, flag", [
+    (["--eps", "1.5"], "--eps"),
+    (["--eps", "0"], "--eps"),
+    (["--eta", "0.95"], "--eta"),
+    (["--n", "-5"], "--n"),
+    (["--n", "abc"], "--n"),
+    (["--ustar", "-1"], "--ustar"),
+    (["--dt-out", "0"], "--dt-out"),
+    (["--walls", "sticky"], "--walls"),
+    (["--snapshots", "1,x"], "--snapshots"),
+    (["--cell-size", "0.01"], "--cell-size"),
+    (["--up", "200"], "--up"),
+    (["--bogus", "1"], "--bogus"),
+])
+def test_bad_flags_stop_with_one_line(bin_dir, tmp_path, args, flag):
+    out = tmp_path / "x.h5"
+    r = run([bin_dir / "granular-md", "--out", out, *args])
+    assert r.returncode != 0
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and flag in lines[0], r.stderr
+    assert not out.exists()
+
+
+def test_unwritable_output(bin_dir, tmp_path):
+    r = run([bin_dir / "granular-md", "--out", tmp_path / "missing" / "x.h5"])
+    assert r.returncode != 0 and "--out" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_killed_run_leaves_no_finished_file(bin_dir, tmp_path):
+    out = tmp_path / "killed.h5"
+    proc = subprocess.Popen([str(bin_dir / "granular-md"), "--n", "30000", "--t-end", "6", "--progress", "off",
+                             "--out", str(out)], stderr=subprocess.DEVNULL)
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert not out.exists()
