@@ -146,7 +146,12 @@ def reduce_md(paths: Sequence[str | Path], bands=instability.DEFAULT_BANDS) -> x
     has_2d = all(_has_group(p, "field2d") for p in paths)
     field2d = (open_group(p, "field2d") for p in paths) if has_2d else None
     out = reduce_members(members, field2d=field2d, bands=bands)
-    out.attrs["seeds"] = np.array([int(m.attrs.get("seed", -1)) for m in members])
+    seeds = np.array([int(m.attrs.get("seed", -1)) for m in members])
+    if "member" in out.dims:
+        out = out.assign_coords(member=seeds)
+    for per_run in ("seed", "source", "out"):  # the first member's, not the case's
+        out.attrs.pop(per_run, None)
+    out.attrs["seeds"] = seeds
     out.attrs["sources"] = ",".join(str(p) for p in paths)
     return out
 
@@ -174,7 +179,7 @@ def write_reduced(ds: xr.Dataset, path: str | Path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
-    ds.to_netcdf(tmp, engine="h5netcdf", invalid_netcdf=True)
+    ds.to_netcdf(tmp, engine="h5netcdf")
     tmp.replace(path)
     return path
 
