@@ -11,8 +11,8 @@ first strip centre is Δx/2 from the piston, a wall row u = 0 at x = 0 is added 
 impermeable; other fields are continued with zero gradient), so particle paths near the piston
 approach it without crossing. Integration: scipy solve_ivp, RK45, rtol = atol = 1e-9, steps no longer
 than the output interval. Stopping rules (terminal events): reaching the piston x = 0, for C+
-coming within ``front_tolerance`` (default one cell Δx) of the shock front x_s(t), and leaving the data (x beyond the last occupied strip, or the end
-of the time grid). Results are sampled on the output times (NaN before the start and after the stop),
+coming within ``front_tolerance`` (default one cell Δx) of the shock front x_s(t), and leaving the
+data (x beyond the last occupied strip, or the end of the time grid). Results are sampled on the output times (NaN before the start and after the stop),
 with the stop time, position and reason per curve.
 
 In MD the front is smeared over a few λ1 (the viscous shock), and the C+ converge onto the line
