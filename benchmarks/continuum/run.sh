@@ -41,6 +41,18 @@ if [ "${1:-}" != "--skip-fine" ]; then
   rows+=$'\n'$(row "2D, 4x finer (dx = 0.08575, 16x the cells)" "$work/p2f4.h5" $bin --dim 2 --length 60 --height 17.2 \
     --dx 0.08575 --perturb 0.10 --perturb-cell 0.5 --seed 1 --snapshots 0.3,1.5,2.7,3.9 "${paper[@]}")
 fi
+# 3. 1D sensitivity and the other cases of the paper (1D, cheap).
+for c in "dx2d:--dx 0.078" "dxhalf:--dx 0.0195" "mc:--limiter mc" "hlle:--riemann hlle" "up10:--up 10" "up15:--up 15" \
+         "eps0.90:--eps 0.90" "eps0.80:--eps 0.80" "ustar0:--ustar 0" "ustar0_cut:--ustar 0 --eta-elastic 0.7"; do
+  name=${c%%:*}
+  # shellcheck disable=SC2086
+  $bin --dim 1 --length 60 --dx 0.039 "${paper[@]}" ${c#*:} --out "$work/$name.h5" > /dev/null 2> "$work/$name.log" || true
+done
+cases=$(/usr/bin/python3 "$here/fronts.py" "u_p = 20, eps = 0.95, dx = d=$work/p1.h5" "dx = 2d=$work/dx2d.h5" \
+  "dx = d/2=$work/dxhalf.h5" "MC limiter=$work/mc.h5" "HLLE=$work/hlle.h5" "u_p = 10=$work/up10.h5" \
+  "u_p = 15=$work/up15.h5" "eps = 0.90=$work/eps0.90.h5" "eps = 0.80=$work/eps0.80.h5" \
+  "u* = 0=$work/ustar0.h5" "u* = 0, --eta-elastic 0.7=$work/ustar0_cut.h5")
+ustar0_log=$(cat "$work/ustar0.log")
 fronts=$(MPLBACKEND=Agg /usr/bin/python3 "$here/plot.py" "$work/p1.h5" "$work/p2.h5" "$here")
 
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
@@ -63,6 +75,14 @@ Reference: ~4e6 zone-cycles/s per core for a widely used Godunov code (2D, PLM +
 | run | cells | steps | wall seconds | cell updates/s |
 | --- | --- | --- | --- | --- |
 $rows
+
+## Shock front of the 1D runs (defaults u_p = 20, eps = 0.95, u* = 10, dx = 0.039, to t = 6)
+
+Front: largest x with T >= (T1 + T_peak)/2. Each row changes one flag of the paper case.
+
+$cases
+
+u* = 0 without a cut-off: \`$ustar0_log\`
 
 ## What the 1D paper case shows
 
