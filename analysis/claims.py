@@ -23,13 +23,21 @@ SPEED_TOLERANCE = 0.10  # relative spread allowed for "the same developed speed"
 PLATEAU_TOLERANCE = 0.25  # relative change of τ_R over the late half of ξ allowed for "constant"
 
 
-class Cases:
-    """Diagnostics of the reduced cases, computed on first use and looked up by (model, u_p, ε)."""
+class _Diagnosed:
+    """A case known by its diagnostics alone (analysis.products.load_diagnostics), with the attrs of a Dataset."""
 
-    def __init__(self, datasets: Iterable[xr.Dataset] | Mapping[str, xr.Dataset]):
-        values = datasets.values() if isinstance(datasets, Mapping) else datasets
-        self.datasets = list(values)
-        self._diag = {}
+    def __init__(self, diag: dict):
+        self.attrs = {k: diag[k] for k in ("model", "up", "eps", "ustar")}
+
+
+class Cases:
+    """Diagnostics of the cases, looked up by (model, u_p, ε): given as reduced Datasets (diagnostics
+    computed on first use) or as diagnostics dicts already computed."""
+
+    def __init__(self, datasets: Iterable[xr.Dataset | dict] | Mapping[str, xr.Dataset | dict]):
+        values = list(datasets.values() if isinstance(datasets, Mapping) else datasets)
+        self.datasets = [_Diagnosed(v) if isinstance(v, dict) else v for v in values]
+        self._diag = {i: v for i, v in enumerate(values) if isinstance(v, dict)}
 
     def get(self, model: str, up: float, eps: float) -> dict | None:
         for i, ds in enumerate(self.datasets):
@@ -303,7 +311,7 @@ CLAIMS = (claim_strong_pullback, claim_weak_no_pullback, claim_intermediate_stal
           claim_weak_stable)
 
 
-def evaluate_claims(datasets: Iterable[xr.Dataset] | Mapping[str, xr.Dataset]) -> list[dict]:
+def evaluate_claims(datasets: Iterable[xr.Dataset | dict] | Mapping[str, xr.Dataset | dict]) -> list[dict]:
     """Every claim of SPEC section 6 as {id, statement, holds, evidence}."""
     cases = datasets if isinstance(datasets, Cases) else Cases(datasets)
     return [claim(cases) for claim in CLAIMS]

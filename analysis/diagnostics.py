@@ -42,9 +42,11 @@ def default_xi(x_s: xr.DataArray, up: float, fit_time: float = 1.0, n: int = N_P
 def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos") -> dict:
     """All diagnostics of one case as a dict of plain numbers, dicts and xarray objects."""
     out = case_parameters(ds)
-    x_s = shock.shock_front(ds)
+    # No shock before the piston moves: at t <= 0 a "peak" is only the noise of a sparsely filled strip.
+    moving = ds.time > 0
+    x_s = shock.shock_front(ds).where(moving)
     out["shock_front"] = x_s
-    out["shock_front_density"] = shock.shock_front(ds, criterion="density")
+    out["shock_front_density"] = shock.shock_front(ds, criterion="density").where(moving)
     out["front_velocity"] = shock.front_velocity(x_s)
     out["x_s_max"] = float(x_s.max()) if x_s.notnull().any() else np.nan
     out["t_x_s_max"] = float(x_s.idxmax("time")) if x_s.notnull().any() else np.nan

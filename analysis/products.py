@@ -1,0 +1,108 @@
+"""Analysis products on disk: the diagnostics of one case (analysis.diagnostics) written as a JSON file of
+numbers plus a netCDF file of the curves and fits, and read back into the same dict, so that claims,
+figures and the manuscript use one computation.
+
+    <stem>.json : model, up, eps, ustar, x_s_max, pullback, stall, developed_speed, equilibrium, instability
+    <stem>.nc   : groups front (shock_front, shock_front_density, front_velocity), particle_paths,
+                  relaxation, repressurisation, instability (the series the onset was read from)
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+GROUPS = {"front": ("shock_front", "shock_front_density", "front_velocity"),
+          "particle_paths": ("particle_paths",), "relaxation": (), "repressurisation": ()}
+
+
+def _plain(v):
+    if isinstance(v, dict):
+        return {str(k): _plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return [_plain(x) for x in v]
+    if isinstance(v, (bool, np.bool_)):
+        return bool(v)
+    if isinstance(v, np.integer):
+        return int(v)
+    if isinstance(v, (float, np.floating)):
+        return float(v) if np.isfinite(v) else None
+    return v
+
+
+def _unplain(v):
+    """JSON null back to NaN for numbers (dict keys of the onsets back to int bands)."""
+    if isinstance(v, dict):
+        return {(int(k) if k.isdigit() else k): _unplain(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_unplain(x) for x in v]
+    return np.nan if v is None else v
+
+
+def save_diagnostics(diag: dict, stem: str | Path) -> list[Path]:
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    numbers = {k: v for k, v in diag.items() if not isinstance(v, (xr.DataArray, xr.Dataset))}
+    if "instability" in numbers:
+        numbers["instability"] = {k: v for k, v in numbers["instability"].items() if k != "series"}
+    js, nc = stem.with_suffix(".json"), stem.with_suffix(".nc")
+    tmp_nc = nc.with_name(nc.name + ".tmp")
+    mode = "w"
+    for group, names in GROUPS.items():
+        if names:
+            present = [n for n in names if n in diag]
+            if not present:
+                continue
+            ds = xr.Dataset({n: diag[n] for n in present})
+        elif group in diag:
+            ds = diag[group]
+        else:
+            continue
+        ds.to_netcdf(tmp_nc, engine="h5netcdf", group=group, mode=mode, invalid_netcdf=True)
+        mode = "a"
+    if "instability" in diag:
+        diag["instability"]["series"].to_dataset(name="series").to_netcdf(
+            tmp_nc, engine="h5netcdf", group="instability", mode=mode, invalid_netcdf=True)
+        mode = "a"
+    if mode == "w":  # nothing but numbers: still leave a valid file
+        xr.Dataset().to_netcdf(tmp_nc, engine="h5netcdf")
+    tmp_js = js.with_name(js.name + ".tmp")
+    tmp_js.write_text(json.dumps(_plain(numbers), indent=1))
+    tmp_nc.replace(nc)
+    tmp_js.replace(js)
+    return [js, nc]
+
+
+def load_diagnostics(stem: str | Path) -> dict:
+    stem = Path(stem)
+    diag = _unplain(json.loads(stem.with_suffix(".json").read_text()))
+    nc = stem.with_suffix(".nc")
+    import h5py
+    with h5py.File(nc, "r") as f:
+        groups = [g for g in f.keys() if isinstance(f[g], h5py.Group)]
+    for group in groups:
+        with xr.open_dataset(nc, engine="h5netcdf", group=group) as ds:
+            ds = ds.load()
+        if group in ("front", "particle_paths"):
+            diag.update({n: ds[n] for n in ds.data_vars})
+        elif group == "instability":
+            diag["instability"]["series"] = ds["series"]
+        else:
+            diag[group] = ds
+    return diag
+
+
+def save_families(families: xr.Dataset, path: str | Path) -> Path:
+    """The characteristic families of one case (analysis.characteristics.families)."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    families.to_netcdf(tmp, engine="h5netcdf", invalid_netcdf=True)
+    tmp.replace(path)
+    return path
+
+
+def open_dataset(path: str | Path) -> xr.Dataset:
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        return ds.load()
