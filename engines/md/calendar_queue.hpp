@@ -23,38 +23,40 @@ class CalendarQueue {
     while (b < 2 * n) b <<= 1;  // window of about two mean event times per disk
     mask_ = static_cast<std::int64_t>(b) - 1;
     head_.assign(b + 1, -1);  // buckets, then the overflow list
-    t_.assign(n, kInf);
-    next_.assign(n, -1);
-    prev_.assign(n, -1);
-    where_.assign(n, kNone);
+    e_.assign(n, Entry{});
     set_width(width);
     cur_ = bucket_of(t0);
     year_start_time_ = t0;
     min_valid_ = false;
     pops_ = 0;
   }
-  std::size_t size() const { return t_.size(); }
-  double time(std::int32_t id) const { return t_[id]; }
+  std::size_t size() const { return e_.size(); }
+  double time(std::int32_t id) const { return e_[id].t; }
 
   std::int32_t top() {
     if (!min_valid_) find_min();
     return min_id_;
   }
-  double top_time() { return t_[top()]; }
+  double top_time() { return e_[top()].t; }
 
   void set(std::int32_t id, double t) {
-    if (where_[id] != kNone) unlink(id);
-    t_[id] = t;
+    if (e_[id].where != kNone) unlink(id);
+    e_[id].t = t;
     link(id);
     if (min_valid_) {
       if (id == min_id_) min_valid_ = false;
-      else if (t < t_[min_id_] || (t == t_[min_id_] && id < min_id_)) min_id_ = id;
+      else if (t < e_[min_id_].t || (t == e_[min_id_].t && id < min_id_)) min_id_ = id;
     }
   }
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-  static constexpr std::int64_t kNone = -2, kOverflow = -1;
+  static constexpr std::int32_t kNone = -2, kOverflow = -1;
+  // Per id, in one place: time, list links, and where it is (bucket slot, overflow, or nowhere).
+  struct Entry {
+    double t = kInf;
+    std::int32_t next = -1, prev = -1, where = kNone;
+  };
 
   void set_width(double w) {
     w_ = w;
@@ -63,9 +65,10 @@ class CalendarQueue {
   std::int64_t bucket_of(double t) const { return static_cast<std::int64_t>(std::floor(t * inv_w_)); }
   // Puts id into its bucket (or the overflow list, or nowhere if its time is +inf).
   void link(std::int32_t id) {
-    const double t = t_[id];
+    Entry& e = e_[id];
+    const double t = e.t;
     if (!(t < kInf)) {
-      where_[id] = kNone;
+      e.where = kNone;
       return;
     }
     std::int64_t a = bucket_of(t);
@@ -73,30 +76,31 @@ class CalendarQueue {
     std::size_t slot;
     if (a - cur_ <= mask_) {
       slot = static_cast<std::size_t>(a & mask_);
-      where_[id] = static_cast<std::int64_t>(slot);
+      e.where = static_cast<std::int32_t>(slot);
     } else {
       slot = head_.size() - 1;
-      where_[id] = kOverflow;
+      e.where = kOverflow;
     }
-    prev_[id] = -1;
-    next_[id] = head_[slot];
-    if (head_[slot] >= 0) prev_[head_[slot]] = id;
+    e.prev = -1;
+    e.next = head_[slot];
+    if (e.next >= 0) e_[e.next].prev = id;
     head_[slot] = id;
   }
   void unlink(std::int32_t id) {
-    const std::size_t slot = where_[id] == kOverflow ? head_.size() - 1 : static_cast<std::size_t>(where_[id]);
-    if (prev_[id] >= 0) next_[prev_[id]] = next_[id];
-    else head_[slot] = next_[id];
-    if (next_[id] >= 0) prev_[next_[id]] = prev_[id];
-    where_[id] = kNone;
+    Entry& e = e_[id];
+    const std::size_t slot = e.where == kOverflow ? head_.size() - 1 : static_cast<std::size_t>(e.where);
+    if (e.prev >= 0) e_[e.prev].next = e.next;
+    else head_[slot] = e.next;
+    if (e.next >= 0) e_[e.next].prev = e.prev;
+    e.where = kNone;
   }
   // Moves every overflow event now inside the calendar window [cur, cur + B) into its bucket.
   void spill_overflow() {
     std::int32_t id = head_.back();
     head_.back() = -1;
     while (id >= 0) {
-      const std::int32_t nx = next_[id];
-      where_[id] = kNone;
+      const std::int32_t nx = e_[id].next;
+      e_[id].where = kNone;
       link(id);
       id = nx;
     }
@@ -107,8 +111,12 @@ class CalendarQueue {
       const std::int32_t first = head_[static_cast<std::size_t>(cur_ & mask_)];
       if (first >= 0) {
         std::int32_t best = first;
-        for (std::int32_t id = next_[first]; id >= 0; id = next_[id])
-          if (t_[id] < t_[best] || (t_[id] == t_[best] && id < best)) best = id;
+        double tb = e_[first].t;
+        for (std::int32_t id = e_[first].next; id >= 0; id = e_[id].next)
+          if (e_[id].t < tb || (e_[id].t == tb && id < best)) {
+            best = id;
+            tb = e_[id].t;
+          }
         min_id_ = best;
         min_valid_ = true;
         ++pops_;
@@ -123,7 +131,7 @@ class CalendarQueue {
           return;
         }
         double tmin = kInf;
-        for (std::int32_t id = head_.back(); id >= 0; id = next_[id]) tmin = std::min(tmin, t_[id]);
+        for (std::int32_t id = head_.back(); id >= 0; id = e_[id].next) tmin = std::min(tmin, e_[id].t);
         cur_ = bucket_of(tmin);
         spill_overflow();
         empty = 0;
@@ -151,15 +159,14 @@ class CalendarQueue {
     year_start_time_ = cur_ * w_;
     pops_ = 0;
     std::fill(head_.begin(), head_.end(), -1);
-    for (std::size_t id = 0; id < t_.size(); ++id) {
-      where_[id] = kNone;
+    for (std::size_t id = 0; id < e_.size(); ++id) {
+      e_[id].where = kNone;
       link(static_cast<std::int32_t>(id));
     }
   }
 
-  std::vector<double> t_;
-  std::vector<std::int32_t> next_, prev_, head_;
-  std::vector<std::int64_t> where_;
+  std::vector<Entry> e_;
+  std::vector<std::int32_t> head_;
   std::int64_t mask_ = 0, cur_ = 0;
   double w_ = 1.0, inv_w_ = 1.0, year_start_time_ = 0.0;
   bool min_valid_ = false;

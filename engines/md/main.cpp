@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct Step {
 int main(int argc, char** argv) {
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
+  auto cpu = [] {  // CPU seconds of this process: the work, whatever else shares the cores
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
 
   // (1) flags of SPEC section 7, plus --tc, --cell-size, --timing, --progress.
   long n = 30000, seed = 1;
@@ -121,7 +127,7 @@ int main(int argc, char** argv) {
     std::stable_sort(steps.begin(), steps.end());
     sampler.reset(-t_therm);
 
-    const double sim_start = wall();
+    const double sim_start = wall(), cpu_start = cpu();
     for (const Step& s : steps) {
       sim.advance_to(s.t);
       switch (s.action) {
@@ -134,7 +140,7 @@ int main(int argc, char** argv) {
           break;
       }
     }
-    const double sim_seconds = wall() - sim_start;
+    const double sim_seconds = wall() - sim_start, sim_cpu_seconds = cpu() - cpu_start;
 
     // (7) output.
     H5File file(out);
@@ -159,10 +165,12 @@ int main(int argc, char** argv) {
                      {"max_overlap", sim.max_overlap()},
                      {"setup_seconds", timed ? setup_seconds : 0.0},
                      {"simulation_seconds", timed ? sim_seconds : 0.0},
+                     {"simulation_cpu_seconds", timed ? sim_cpu_seconds : 0.0},
+                     {"collisions_per_cpu_second", timed ? c.collisions / sim_cpu_seconds : 0.0},
                      {"events_per_second", timed ? c.events / sim_seconds : 0.0},
                      {"collisions_per_second", timed ? c.collisions / sim_seconds : 0.0},
                      {"counts_note", std::string("run statistics cover thermalisation and the piston phase; "
-                                                 "rates are per second of simulation_seconds")}});
+                                                 "rates are per second of simulation_seconds (wall clock of the event loop and sampling)")}});
     sampler.write(root);
     root.attribute("wall_seconds", timed ? wall() : 0.0);
     file.commit();

@@ -11,6 +11,7 @@
 
 namespace granular::md {
 
+
 double default_cell_size(double d, double n) { return std::max(d, std::sqrt(1.4 / n)); }
 
 Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double cell_size, Disks disks, double t0)
@@ -26,8 +27,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   }
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
-  ev_.assign(n, Event{kNever, -1, 0, EventKind::None});
-  cand_.assign(n, Candidate{kNever, -1, 0});
+  slot_.assign(n, Slot{kNever, kNever, -1, 0, EventKind::None});
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
   started_ = last_report_ = std::chrono::steady_clock::now();
 }
@@ -76,10 +76,10 @@ void Simulation::report_progress() {
 }
 
 void Simulation::process(std::int32_t i) {
-  const Event e = ev_[i];
+  const Slot e = slot_[i];
   switch (e.kind) {
     case EventKind::Collision:
-      if (s_[e.partner].count != e.partner_count) {  // partner changed since prediction: stale
+      if (e.partner < 0 || s_[e.partner].count != e.partner_count) {  // partner changed since prediction: stale
         ++counters.stale;
         predict(i);
       } else {
@@ -151,7 +151,7 @@ void Simulation::collide(std::int32_t i, std::int32_t j) {
     return;
   }
   // SPEC section 1: e = ε above the threshold u*, else 1 (and the TC model).
-  const double e = rule.restitution(g_n, now_, s_.last_collision[i], s_.last_collision[j]);
+  const double e = rule.restitution(g_n, now_, s_[i].last, s_[j].last);
   const CollisionOutcome out = collision_outcome(g_n, e);
   s_[i].vx -= out.impulse * nx;
   s_[i].vy -= out.impulse * ny;
@@ -165,36 +165,44 @@ void Simulation::collide(std::int32_t i, std::int32_t j) {
     const double xc = 0.5 * (s_[i].x + s_[j].x) - piston_position(now_);
     tally->add(xc, out.impulse * nx * rx, out.impulse * ny * ry, out.dissipated, out.inelastic);
   }
-  s_.last_collision[i] = s_.last_collision[j] = now_;
+  s_[i].last = s_[j].last = now_;
   ++s_[i].count;
   ++s_[j].count;
   predict(i);
   predict(j);
 }
 
-void Simulation::scan_cell(std::int32_t i, int ix, int iy, double xi, double yi, Candidate& best) {
-  const double vxi = s_[i].vx, vyi = s_[i].vy;
-  const double ly = box_.ly;
-  for (std::int32_t k = cells_.head[cells_.index(ix, iy)]; k >= 0; k = s_[k].next) {
+template <bool Periodic>
+[[gnu::always_inline]] inline void Simulation::scan_list(std::int32_t i, std::int32_t k, Candidate& best) {
+  const Disk& di = s_[i];
+  const double xi = di.x, yi = di.y, vxi = di.vx, vyi = di.vy, now = now_, d2 = d2_, ly = box_.ly;
+  for (; k >= 0; k = s_[k].next) {
     if (k == i) continue;
-    const double dtk = now_ - s_[k].t;
-    const double rx = s_[k].x + s_[k].vx * dtk - xi;
-    double ry = s_[k].y + s_[k].vy * dtk - yi;
-    if (box_.periodic) {
+    const Disk& dk = s_[k];
+    const double dtk = now - dk.t;
+    const double rx = dk.x + dk.vx * dtk - xi;
+    double ry = dk.y + dk.vy * dtk - yi;
+    if constexpr (Periodic) {
       if (ry > 0.5 * ly) ry -= ly;
       else if (ry < -0.5 * ly) ry += ly;
     }
-    const double dt = pair_time(rx, ry, s_[k].vx - vxi, s_[k].vy - vyi, d2_);
+    const double dt = pair_time(rx, ry, dk.vx - vxi, dk.vy - vyi, d2);
     if (dt == kNever) continue;
-    const double t = now_ + dt;
-    if (t < best.t) best = {t, k, s_[k].count};
-    // The same event is also the partner's, if it is earlier than what the partner has.
-    if (t < s_[k].te) {
-      ev_[k] = {t, i, s_[i].count, EventKind::Collision};
-      cand_[k] = {t, i, s_[i].count};
-      s_[k].te = t;
-      queue_.set(k, t);
-    }
+    const double t = now + dt;
+    // Only disk i records the event: also handing it to the partner (when earlier than the
+    // partner's own) was measured to cost more than it saves, as it multiplies stale events.
+    if (t < best.t) best = {t, k, dk.count};
+  }
+}
+
+void Simulation::scan_cells(std::int32_t i, const int* cells, int count, Candidate& best) {
+  const std::int32_t* head = cells_.head.data();
+  if (box_.periodic) {
+    for (int c = 0; c < count; ++c)
+      if (head[cells[c]] >= 0) scan_list<true>(i, head[cells[c]], best);
+  } else {
+    for (int c = 0; c < count; ++c)
+      if (head[cells[c]] >= 0) scan_list<false>(i, head[cells[c]], best);
   }
 }
 
@@ -203,23 +211,26 @@ void Simulation::predict(std::int32_t i) {
   Candidate best{kNever, -1, 0};
   const int cx = cells_.cx[i], cy = cells_.cy[i];
   const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, cells_.nx - 1);
+  int list[9], m = 0;
   for (int dy = -1; dy <= 1; ++dy) {
     int iy = cy + dy;
     if (iy < 0 || iy >= cells_.ny) {
       if (!box_.periodic) continue;
       iy = (iy + cells_.ny) % cells_.ny;
     }
-    for (int ix = x0; ix <= x1; ++ix) scan_cell(i, ix, iy, s_[i].x, s_[i].y, best);
+    for (int ix = x0; ix <= x1; ++ix) list[m++] = cells_.index(ix, iy);
   }
-  cand_[i] = best;
+  scan_cells(i, list, m, best);
+  set_candidate(i, best);
   finish(i);
 }
 
 void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
   // Disk i is at now_ on the boundary of its new cell; its trajectory is unchanged, so its old
   // candidate bounds every collision with the old neighbours: only the new row/column is scanned.
-  Candidate best = cand_[i];
+  Candidate best = candidate(i);
   const int cx = cells_.cx[i], cy = cells_.cy[i];
+  int list[3], m = 0;
   if (dir == EventKind::CellLeft || dir == EventKind::CellRight) {
     const int ix = dir == EventKind::CellRight ? cx + 1 : cx - 1;
     if (ix >= 0 && ix < cells_.nx) {
@@ -229,7 +240,7 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
           if (!box_.periodic) continue;
           iy = (iy + cells_.ny) % cells_.ny;
         }
-        scan_cell(i, ix, iy, s_[i].x, s_[i].y, best);
+        list[m++] = cells_.index(ix, iy);
       }
     }
   } else {
@@ -239,12 +250,11 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
       iy = (iy + cells_.ny) % cells_.ny;
       ok = true;
     }
-    if (ok) {
-      const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, cells_.nx - 1);
-      for (int ix = x0; ix <= x1; ++ix) scan_cell(i, ix, iy, s_[i].x, s_[i].y, best);
-    }
+    if (ok)
+      for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, cells_.nx - 1); ++ix) list[m++] = cells_.index(ix, iy);
   }
-  cand_[i] = best;
+  scan_cells(i, list, m, best);
+  set_candidate(i, best);
   finish(i);
 }
 
@@ -252,10 +262,14 @@ void Simulation::finish(std::int32_t i) {
   const double x = s_[i].x_at(now_), y = s_[i].y_at(now_);
   const double vx = s_[i].vx, vy = s_[i].vy;
   const int cx = cells_.cx[i], cy = cells_.cy[i];
-  Event best{cand_[i].t, cand_[i].partner, cand_[i].partner_count, EventKind::Collision};
+  double best_t = slot_[i].cand_t;
+  EventKind best_kind = EventKind::Collision;
   auto consider = [&](double dt, EventKind kind) {
     const double t = now_ + dt;
-    if (t < best.t) best = {t, -1, 0, kind};
+    if (t < best_t) {
+      best_t = t;
+      best_kind = kind;
+    }
   };
   // x: cell boundary or far wall
   if (vx > 0.0) {
@@ -276,9 +290,9 @@ void Simulation::finish(std::int32_t i) {
     else if (box_.periodic) consider(crossing_time(y, vy, 0.0), EventKind::CellDown);
     else consider(wall_time_down(y, vy, 0.0, radius_), EventKind::BottomWall);
   }
-  ev_[i] = best;
-  s_[i].te = best.t;
-  queue_.set(i, best.t);
+  slot_[i].t = best_t;
+  slot_[i].kind = best_kind;
+  queue_.set(i, best_t);
 }
 
 double Simulation::max_overlap() const {

@@ -23,12 +23,16 @@ enum class EventKind : std::uint8_t {
   None, Collision, CellLeft, CellRight, CellDown, CellUp, FarWall, BottomWall, TopWall, Piston
 };
 
-struct Event {
-  double t;
-  std::int32_t partner;         // collisions: the other disk
-  std::uint32_t partner_count;  // its event counter when predicted
-  EventKind kind;
+// The pending event of a disk and its earliest predicted collision ("candidate"), in half a cache
+// line. A Collision event is the candidate itself.
+struct alignas(32) Slot {
+  double t = 0;                     // time of the pending event
+  double cand_t = 0;                // time of the candidate collision (+inf: none)
+  std::int32_t partner = -1;        // the candidate's other disk
+  std::uint32_t partner_count = 0;  // its event counter when predicted
+  EventKind kind = EventKind::None;
 };
+static_assert(sizeof(Slot) == 32);
 
 // Per-strip collision tallies of one output interval, strips of width dx in the piston frame
 // (SPEC section 3): virial sums Σ J_a r_a, collisions, inelastic collisions, energy dissipated.
@@ -100,11 +104,20 @@ class Simulation {
     std::int32_t partner;
     std::uint32_t partner_count;
   };
+  void set_candidate(std::int32_t i, const Candidate& c) {
+    slot_[i].cand_t = c.t;
+    slot_[i].partner = c.partner;
+    slot_[i].partner_count = c.partner_count;
+  }
+  Candidate candidate(std::int32_t i) const { return {slot_[i].cand_t, slot_[i].partner, slot_[i].partner_count}; }
   void process(std::int32_t i);
   void collide(std::int32_t i, std::int32_t j);
   void predict(std::int32_t i);                        // full: 3 x 3 cells
   void predict_after_crossing(std::int32_t i, EventKind dir);  // newly adjacent cells only
-  void scan_cell(std::int32_t i, int ix, int iy, double xi, double yi, Candidate& best);
+  // Pair predictions of disk i (at now_) against the disks of the given cells.
+  void scan_cells(std::int32_t i, const int* cells, int count, Candidate& best);
+  template <bool Periodic>
+  void scan_list(std::int32_t i, std::int32_t k, Candidate& best);
   void finish(std::int32_t i);  // slot = min(candidate, crossing, walls, piston)
   void report_progress();
 
@@ -117,8 +130,7 @@ class Simulation {
   Disks s_;
   CellGrid cells_;
   Queue queue_;
-  std::vector<Event> ev_;
-  std::vector<Candidate> cand_;
+  std::vector<Slot> slot_;
   std::uint64_t same_time_events_ = 0;
   double last_event_time_ = -1e300;
   std::chrono::steady_clock::time_point started_, last_report_;
