@@ -39,8 +39,10 @@ def default_xi(x_s: xr.DataArray, up: float, fit_time: float = 1.0, n: int = N_P
     return np.linspace(xi_max / n, xi_max, n)
 
 
-def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos") -> dict:
-    """All diagnostics of one case as a dict of plain numbers, dicts and xarray objects."""
+def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths: int = N_PATHS) -> dict:
+    """All diagnostics of one case as a dict of plain numbers, dicts and xarray objects.
+
+    Particle paths (for τ_R) start at ``xi``, or by default at ``n_paths`` values from default_xi."""
     out = case_parameters(ds)
     # No shock before the piston moves: at t <= 0 a "peak" is only the noise of a sparsely filled strip.
     moving = ds.time > 0
@@ -56,7 +58,7 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos") -> dict:
     out["equilibrium"] = structure.equilibrium_zone_start(ds)
 
     field = characteristics.FlowField(ds, sound_speed=sound_speed)
-    xi = default_xi(x_s, out["up"]) if xi is None else np.asarray(xi, float)
+    xi = default_xi(x_s, out["up"], n=n_paths) if xi is None else np.asarray(xi, float)
     if xi.size:
         paths = characteristics.particle_paths(field, xi)
         out["particle_paths"] = paths

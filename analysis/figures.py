@@ -96,3 +96,281 @@ def save(fig, stem: str | Path, data: xr.Dataset, formats=("png", "pdf")) -> lis
         out.append(p)
     plt.close(fig)
     return out
+
+
+# --------------------------------------------------------------------------------------------------
+# Helpers shared by the figures
+
+
+def x_extent(*diags, factor: float = 2.5, minimum: float = 12.0) -> float:
+    """Width of an x-t map: a few times the furthest the front gets from the piston."""
+    reach = [d["x_s_max"] for d in diags if d is not None and np.isfinite(d.get("x_s_max", np.nan))]
+    return float(max([minimum] + [factor * r for r in reach]))
+
+
+def case_label(d: dict, model: bool = False) -> str:
+    text = rf"$u_p/u^*={d['up_over_ustar']:g}$, $\varepsilon={d['eps']:g}$"
+    return (f"{d['model']}: " + text) if model else text
+
+
+def _xt_panel(ax, reduced, name, families, x_max, title, log=False, kinds=("particle_path", "c_plus", "c_minus")):
+    xt_map(ax, reduced[name], name, log=log, x_max=x_max)
+    if families is not None:
+        for kind in kinds:
+            overlay(ax, families[kind], kind)
+    ax.set_xlim(0, x_max)
+    ax.set_title(title)
+
+
+def _subset(ds: xr.Dataset, x_max: float) -> xr.Dataset:
+    return ds.sel(x=slice(None, x_max))
+
+
+def _families_data(families, prefix):
+    return {f"{prefix}_{k}": families[k] for k in ("particle_path", "c_plus", "c_minus") if k in families}
+
+
+# --------------------------------------------------------------------------------------------------
+# The figures of SPEC section 6
+
+
+def fig1_developed_structures(inelastic, viscoelastic, d_inel, d_visc, style_name="screen"):
+    """Developed structure of the purely inelastic (u* = 0) and the viscoelastic gas, continuum 1D."""
+    with style(style_name):
+        fig, ax = panels(2, 2, style_name)
+        x_max = x_extent(d_inel, d_visc)
+        for j, (ds, d, title) in enumerate(((inelastic, d_inel, r"purely inelastic, $u^*=0$"),
+                                            (viscoelastic, d_visc, r"viscoelastic, $u^*=10$"))):
+            _xt_panel(ax[0, j], ds, "T", None, x_max, f"{title}: $T/T_1$", log=True)
+            ax[0, j].plot(d["shock_front"], d["shock_front"].time, color="white", lw=0.8, ls="--")
+        t_end = float(viscoelastic.time[-1])
+        for ds, label, ls in ((inelastic, r"$u^*=0$", "-"), (viscoelastic, r"$u^*=10$", "--")):
+            final = ds.sel(time=t_end, method="nearest").sel(x=slice(None, x_max))
+            ax[1, 0].plot(final.x, final["density"], ls=ls, color="k", label=label)
+            ax[1, 1].plot(final.x, final["T"], ls=ls, color="k", label=label)
+        for a, name in ((ax[1, 0], "density"), (ax[1, 1], "T")):
+            a.set_xlabel(r"$x/\lambda_1$ (piston frame)")
+            a.set_ylabel(LABELS[name])
+            a.set_xlim(0, x_max)
+            a.set_title(f"t = {t_end:g}")
+            a.legend()
+        ax[1, 1].set_yscale("log")
+    data = xr.Dataset({"inelastic_T": inelastic["T"], "inelastic_density": inelastic["density"],
+                       "viscoelastic_T": viscoelastic["T"], "viscoelastic_density": viscoelastic["density"]})
+    return fig, _subset(data, x_max)
+
+
+def fig2_xt_temperature(md, cont, d_md, d_cont, fam_md, fam_cont, style_name="screen"):
+    """Temperature on x-t, MD (left) and continuum (right), with P (white), C+ (black), C- (blue)."""
+    x_max = x_extent(d_md, d_cont)
+    with style(style_name):
+        fig, ax = panels(1, 2, style_name)
+        vmax = float(max(md["T"].sel(x=slice(None, x_max)).max(), cont["T"].sel(x=slice(None, x_max)).max()))
+        for a, ds, fam, title in ((ax[0, 0], md, fam_md, "MD"), (ax[0, 1], cont, fam_cont, "continuum 1D")):
+            xt_map(a, ds["T"], "T", log=True, vmin=1.0, vmax=vmax, x_max=x_max)
+            for kind in ("particle_path", "c_plus", "c_minus"):
+                overlay(a, fam[kind], kind)
+            a.set_xlim(0, x_max)
+            a.set_title(f"{title}: {case_label(d_md)}")
+    data = xr.Dataset({"md_T": md["T"], "md_T_se": md.get("T_se"), "cont_T": cont["T"].rename(x="x_cont"),
+                       **_families_data(fam_md, "md"),
+                       **{k: v.rename({"time": "time_cont"}) if "time" in v.dims and v.sizes["time"] != md.sizes["time"]
+                          else v for k, v in _families_data(fam_cont, "cont").items()}})
+    return fig, data
+
+
+def fig3_xt_density_pressure(md, d_md, fam_md, style_name="screen"):
+    """MD density and pressure on x-t with the characteristics."""
+    x_max = x_extent(d_md)
+    with style(style_name):
+        fig, ax = panels(1, 2, style_name)
+        for a, name, cmap in ((ax[0, 0], "density", "viridis"), (ax[0, 1], "p", "magma")):
+            xt_map(a, md[name], name, log=True, x_max=x_max, cmap=cmap)
+            for kind in ("particle_path", "c_plus", "c_minus"):
+                overlay(a, fam_md[kind], kind)
+            a.set_xlim(0, x_max)
+            a.set_title(f"MD {LABELS[name]}: {case_label(d_md)}")
+    data = xr.Dataset({"density": md["density"], "density_se": md["density_se"], "p": md["p"], "p_se": md["p_se"],
+                       **_families_data(fam_md, "md")})
+    return fig, _subset(data, x_max)
+
+
+def fig4_morphology(md_snapshots, cont_snapshots, ly, x_max=25.0, style_name="screen"):
+    """Disk positions from one MD member (top) and continuum 2D ρ/ρ1 (bottom) at the snapshot times."""
+    n = max(len(md_snapshots), len(cont_snapshots))
+    with style(style_name):
+        w, _ = STYLES[style_name]["panel"]
+        fig, ax = plt.subplots(2, n, figsize=(w * n * 0.75, w * 1.15), squeeze=False, constrained_layout=True)
+        data = {}
+        for j, s in enumerate(md_snapshots):
+            keep = s["x"].values <= x_max
+            ax[0, j].scatter(s["x"].values[keep], s["y"].values[keep], s=0.05 if style_name == "screen" else 0.02,
+                             c="k", linewidths=0, rasterized=True)
+            ax[0, j].set_title(f"MD, t = {float(s.attrs['time']):g}")
+            data[f"md_x_{j}"] = xr.DataArray(s["x"].values[keep], dims=f"disk_{j}")
+            data[f"md_y_{j}"] = xr.DataArray(s["y"].values[keep], dims=f"disk_{j}")
+        mesh = None
+        for j, s in enumerate(cont_snapshots):
+            f = s["density"].sel(x=slice(None, x_max)).transpose("y", "x")
+            mesh = ax[1, j].pcolormesh(f.x, f.y, f.values, shading="nearest", cmap="viridis",
+                                       vmin=0, vmax=float(max(c["density"].max() for c in cont_snapshots)),
+                                       rasterized=True)
+            ax[1, j].set_title(f"continuum, t = {float(s.attrs['time']):g}")
+            data[f"cont_density_{j}"] = f.rename(x=f"x_{j}", y=f"y_{j}")
+        for a in ax.flat:
+            a.set_xlim(0, x_max)
+            a.set_ylim(0, ly)
+            a.set_aspect("equal")
+            a.set_xlabel(r"$x/\lambda_1$")
+        ax[0, 0].set_ylabel(r"$y/\lambda_1$")
+        ax[1, 0].set_ylabel(r"$y/\lambda_1$")
+        if mesh is not None:
+            fig.colorbar(mesh, ax=ax[1, :].tolist(), label=LABELS["density"], shrink=0.8)
+    return fig, xr.Dataset(data)
+
+
+def fig5_xt_up_ratio(cases, style_name="screen"):
+    """MD temperature (top) and pressure (bottom) on x-t for u_p/u* = 1, 1.5, 2 (ε = 0.95), with P and C+.
+
+    ``cases``: list of (reduced, diagnostics, families) ordered by u_p/u*."""
+    x_max = x_extent(*[c[1] for c in cases])
+    with style(style_name):
+        fig, ax = panels(2, len(cases), style_name)
+        data = {}
+        for j, (ds, d, fam) in enumerate(cases):
+            for i, (name, cmap) in enumerate((("T", "inferno"), ("p", "magma"))):
+                xt_map(ax[i, j], ds[name], name, log=True, x_max=x_max, cmap=cmap)
+                for kind in ("particle_path", "c_plus"):
+                    overlay(ax[i, j], fam[kind], kind)
+                ax[i, j].set_xlim(0, x_max)
+                ax[i, j].set_title(f"MD {LABELS[name]}: " + case_label(d))
+                data[f"{name}_up{d['up']:g}"] = ds[name].sel(x=slice(None, x_max)).rename(x=f"x_up{d['up']:g}")
+    return fig, xr.Dataset(data)
+
+
+def _tau_points(ax, relax, label, marker, colour, line=False):
+    good = relax.where(~relax.ill_posed.astype(bool), drop=True)
+    if line:
+        ax.plot(good.xi, good.tau_R, color=colour, label=label)
+    else:
+        ax.errorbar(good.xi, good.tau_R, yerr=good.tau_R_se, fmt=marker, color=colour, ms=3, capsize=1.5,
+                    lw=0.8, label=label)
+
+
+def fig6_relaxation_up_ratio(md_diags, cont_diags, style_name="screen"):
+    """τ_R(ξ) for u_p/u* = 1, 1.5, 2 at ε = 0.95: MD with standard errors (points), continuum (lines)."""
+    colours = plt.cm.viridis(np.linspace(0.0, 0.85, max(len(md_diags), 1)))
+    with style(style_name):
+        fig, ax = panels(1, 1, style_name)
+        a = ax[0, 0]
+        data = {}
+        for colour, d_md, d_c in zip(colours, md_diags, cont_diags):
+            key = f"up{d_md['up']:g}"
+            _tau_points(a, d_md["relaxation"], "MD " + case_label(d_md), "o", colour)
+            if d_c is not None:
+                _tau_points(a, d_c["relaxation"], "continuum " + case_label(d_c), None, colour, line=True)
+                data[f"cont_{key}"] = d_c["relaxation"][["tau_R", "tau_R_se", "ill_posed"]].rename(xi=f"xi_cont_{key}")
+            data[f"md_{key}"] = d_md["relaxation"][["tau_R", "tau_R_se", "ill_posed"]].rename(xi=f"xi_md_{key}")
+        a.set_xlabel(r"$\xi = x(t=0)$ [$\lambda_1$]")
+        a.set_ylabel(r"$\tau_R$ [$\lambda_1/u_{rms,1}$]")
+        a.legend(fontsize="small")
+        a.set_ylim(bottom=0)
+    return fig, xr.merge([v.rename({n: f"{n}_{k}" for n in v.data_vars}) for k, v in data.items()])
+
+
+def fig7_front_relaxation_eps(md_diags, cont_diags, style_name="screen"):
+    """(a) x_s(t) for ε = 0.95, 0.90, 0.80 at u_p = 20, MD (solid) and continuum (dashed); (b) τ_R(ξ)."""
+    colours = plt.cm.plasma(np.linspace(0.0, 0.8, max(len(md_diags), 1)))
+    with style(style_name):
+        fig, ax = panels(1, 2, style_name)
+        data = {}
+        for colour, d_md, d_c in zip(colours, md_diags, cont_diags):
+            key = f"eps{d_md['eps']:.2f}"
+            ax[0, 0].plot(d_md["shock_front"], d_md["shock_front"].time, color=colour,
+                          label=rf"MD $\varepsilon={d_md['eps']:g}$")
+            data[f"md_front_{key}"] = d_md["shock_front"]
+            _tau_points(ax[0, 1], d_md["relaxation"], rf"MD $\varepsilon={d_md['eps']:g}$", "o", colour)
+            data[f"md_tau_{key}"] = d_md["relaxation"]["tau_R"].rename(xi=f"xi_md_{key}")
+            if d_c is not None:
+                ax[0, 0].plot(d_c["shock_front"], d_c["shock_front"].time, color=colour, ls="--",
+                              label=rf"continuum $\varepsilon={d_c['eps']:g}$")
+                data[f"cont_front_{key}"] = d_c["shock_front"].rename(time="time_cont")
+                _tau_points(ax[0, 1], d_c["relaxation"], rf"continuum $\varepsilon={d_c['eps']:g}$", None, colour,
+                            line=True)
+                data[f"cont_tau_{key}"] = d_c["relaxation"]["tau_R"].rename(xi=f"xi_cont_{key}")
+        ax[0, 0].set_xlabel(r"$x_s/\lambda_1$ (piston frame)")
+        ax[0, 0].set_ylabel(r"$t\,u_{rms,1}/\lambda_1$")
+        ax[0, 0].set_title(r"(a) shock front, $u_p = 20$")
+        ax[0, 0].set_xlim(left=0)
+        ax[0, 1].set_xlabel(r"$\xi = x(t=0)$ [$\lambda_1$]")
+        ax[0, 1].set_ylabel(r"$\tau_R$ [$\lambda_1/u_{rms,1}$]")
+        ax[0, 1].set_title(r"(b) relaxation time")
+        ax[0, 1].set_ylim(bottom=0)
+        for a in ax.flat:
+            a.legend(fontsize="small")
+    return fig, xr.Dataset(data)
+
+
+def fig8_instability(md_diags, cont_diags, style_name="screen"):
+    """Instability measure near the piston versus time for every case, per band: MD long/short-mode power
+    ratio with its standard error (left), continuum 2D RMS growth (right); onsets marked."""
+    bands = None
+    for d in list(md_diags) + list(cont_diags):
+        if "instability" in d:
+            bands = d["instability"]["bands"]
+            break
+    bands = bands or []
+    with style(style_name):
+        fig, ax = panels(max(len(bands), 1), 2, style_name)
+        data = {}
+        for col, diags, title in ((0, md_diags, "MD: long/short-mode power"), (1, cont_diags, "continuum 2D: RMS growth")):
+            colours = plt.cm.viridis(np.linspace(0, 0.85, max(len(diags), 1)))
+            for colour, d in zip(colours, diags):
+                if "instability" not in d:
+                    continue
+                inst = d["instability"]
+                series = inst["series"]
+                for row, b in enumerate(series.band.values):
+                    a = ax[row, col]
+                    s = series.sel(band=b)
+                    a.plot(s.time, s, color=colour, label=case_label(d))
+                    se = d.get("instability_se")
+                    if se is not None:
+                        e = se.sel(band=b)
+                        a.fill_between(s.time, s - e, s + e, color=colour, alpha=0.25, lw=0)
+                    onset = inst["onset"].get(int(b), np.nan)
+                    if np.isfinite(onset):
+                        a.axvline(onset, color=colour, ls=":", lw=1)
+                    a.axhline(inst["threshold"], color="grey", ls="--", lw=0.8)
+                    lo, hi = bands[row]
+                    a.set_title(f"{title}, x in [{lo:g}, {hi:g})")
+                    a.set_xlabel(r"$t\,u_{rms,1}/\lambda_1$")
+                    a.set_yscale("log")
+                key = f"{d['model']}_up{d['up']:g}_eps{d['eps']:.2f}"
+                data[key] = series.rename(time=f"time_{d['model']}")
+                if d.get("instability_se") is not None:
+                    data[key + "_se"] = d["instability_se"].rename(time=f"time_{d['model']}")
+        for a in ax.flat:
+            if a.lines:
+                a.legend(fontsize="x-small")
+    return fig, xr.Dataset(data)
+
+
+def figS1_sound_speed_characteristics(md, d_md, fam_eos, fam_paper, shift, style_name="screen"):
+    """How far C+ and C- move between the two sound speeds of SPEC section 2: eos (solid) and the paper's
+    printed formula (dashed), over the MD temperature map."""
+    x_max = x_extent(d_md)
+    with style(style_name):
+        fig, ax = panels(1, 2, style_name)
+        for a, kind in ((ax[0, 0], "c_plus"), (ax[0, 1], "c_minus")):
+            xt_map(a, md["T"], "T", log=True, x_max=x_max, cmap="Greys")
+            overlay(a, fam_eos[kind], kind, lw=1.0)
+            overlay(a, fam_paper[kind], kind, lw=1.0, ls="--")
+            a.set_xlim(0, x_max)
+            a.set_title(f"{'C+' if kind == 'c_plus' else 'C-'}: eos (solid) vs paper (dashed)")
+        text = ", ".join(f"{k}: {v:.2f}" for k, v in shift.items())
+        fig.suptitle(f"MD {case_label(d_md)}; largest shift in x [λ1] {text}", fontsize="small")
+    data = xr.Dataset({"eos_c_plus": fam_eos["c_plus"], "paper_c_plus": fam_paper["c_plus"],
+                       "eos_c_minus": fam_eos["c_minus"], "paper_c_minus": fam_paper["c_minus"]})
+    data.attrs.update({f"max_shift_{k}": v for k, v in shift.items()})
+    return fig, data

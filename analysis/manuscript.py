@@ -62,7 +62,7 @@ def numbers_tex(numbers: dict[str, dict], head: str) -> str:
         n = numbers[name]
         text = format_uncertain(n.get("value"), n.get("error"), n.get("digits", 3))
         unit = n.get("unit")
-        body = f"${text}$" + (f"~{unit}" if unit else "")
+        body = f"\\ensuremath{{{text}}}" + (f"~{unit}" if unit else "")
         lines.append(f"\\newcommand{{\\{name}}}{{{body}}} % {n.get('what', '')}".rstrip())
     return "\n".join(lines) + "\n"
 
@@ -98,3 +98,101 @@ def figures_tex(figures: list[dict], head: str, width: str = "0.5\\linewidth") -
                      f"\\includegraphics[width={f.get('width', width)}]{{{f['file']}}}\n"
                      f"\\caption{{{f['caption']}}}\n\\label{{{f['label']}}}\n\\end{{figure}}\n")
     return "\n".join(parts)
+
+
+def numbers_from(summary: dict, config: dict, lx: float) -> dict[str, dict]:
+    """Every number the reproduction report quotes, by macro name, from summary.json and the config."""
+    p, c = summary["parameters"], summary["compute"]
+    n = {
+        "NumDisks": dict(value=p["n"], digits=6, what="disks per MD member"),
+        "EnsembleSize": dict(value=p["members"], digits=3, what="MD members per case"),
+        "PackingFraction": dict(value=p["eta"], digits=2, what="initial packing fraction eta1"),
+        "ImpactThreshold": dict(value=p["ustar"], digits=2, what="impact-velocity threshold u*/u_rms1"),
+        "BoxHeight": dict(value=p["ly"], digits=3, what="MD box height L_y/lambda1"),
+        "BoxLength": dict(value=lx, digits=4, what="MD box length L_x/lambda1 (derived from N, eta1, L_y)"),
+        "StripWidth": dict(value=p["strip_dx"], digits=2, what="strip width/lambda1"),
+        "ContDxOneD": dict(value=p["cont1d_dx"], digits=3, what="continuum 1D cell size/lambda1"),
+        "ContDxTwoD": dict(value=p["cont2d_dx"], digits=3, what="continuum 2D cell size/lambda1"),
+        "TotalComputeHours": dict(value=c["engine_core_hours"], digits=3, what="core hours of all engine runs"),
+    }
+    for case, s in summary["cases"].items():
+        model, rest = case.split("_", 1)
+
+        def add(what_key, value, error=None, what=""):
+            n[macro_name(model, what_key, rest)] = dict(value=value, error=error, what=f"{case}: {what}")
+
+        pb = s["pullback"]
+        occurred = pb["occurred"]
+        add("PullbackStart", pb["t_start"] if occurred else None, what="pullback start time")
+        add("PullbackEnd", pb["t_end"] if occurred else None, what="pullback end time")
+        add("PullbackDepth", pb["depth"] if occurred else None, what="pullback depth (lambda1)")
+        add("DevelopedSpeed", s["developed_speed"]["value"], s["developed_speed"]["error"],
+            "developed front speed (u_rms1, piston frame)")
+        add("EquilibriumStart", s["equilibrium_start"], what="start of the equilibrium zone at the piston")
+        add("FrontMax", s["front_max"]["value"], what="largest front distance from the piston (lambda1)")
+        if "tau_plateau" in s:
+            add("TauPlateau", s["tau_plateau"]["value"], s["tau_plateau"]["error"], "tau_R plateau at large xi")
+        for i, (band, t) in enumerate(s.get("instability_onset", {}).items()):
+            add(f"Onset{'ABCDEFGH'[i]}", t, what=f"instability onset time, band {band} lambda1")
+    return n
+
+
+def numbers_table_tex(numbers: dict[str, dict], head: str) -> str:
+    """Every macro of numbers.tex with what it is, as a longtable."""
+    rows = [f"\\verb|\\{name}| & \\{name} & {escape(numbers[name].get('what', ''))} \\\\" for name in sorted(numbers)]
+    return (head + "\\begin{longtable}{lll}\n\\toprule\nMacro & Value & Meaning \\\\\n\\midrule\n\\endhead\n" +
+            "\n".join(rows) + "\n\\bottomrule\n\\end{longtable}\n")
+
+
+# Captions written from the paper's, with the run's own parameters; figure 8 and S1 go beyond the paper.
+CAPTIONS = {
+    "fig1_developed_structures": (
+        "Developed shock structures for media governed by purely inelastic ($u^*=0$, collisions elastic above "
+        "$\\eta = {eta_elastic}$) and viscoelastic ($u^*={ustar}$) collisions, continuum 1D, $u_p={up}$, "
+        "$\\varepsilon={eps}$: temperature on the $x$--$t$ plane (top) and the profiles at the last time (bottom). "
+        "(The paper's figure 1 is a sketch; this one is drawn from runs.)"),
+    "fig2_xt_temperature": (
+        "Evolution of temperature on an $x$ vs.~$t$ plane, in the piston frame of reference, comparing MD (left, "
+        "{members} members of $N={n}$) and continuum (right, $\\Delta x={dx1}\\,\\lambda_1$) models for $u_p={up}$, "
+        "$u^*={ustar}$ and $\\varepsilon={eps}$. Also shown are select particle paths (white), forward (black) and "
+        "backward (blue) running characteristics ({sound_speed} sound speed)."),
+    "fig3_xt_density_pressure": (
+        "Evolution of density and measured pressure (kinetic plus collisional) on an $x$ vs.~$t$ plane, in the piston "
+        "frame of reference, from the MD model, for $u_p={up}$, $u^*={ustar}$ and $\\varepsilon={eps}$. Also shown "
+        "are select particle paths (white), forward (black) and backward (blue) running characteristics."),
+    "fig4_morphology": (
+        "Comparison of the evolution of shock morphology from MD (top, one member) and continuum 2D (bottom, "
+        "$\\Delta x={dx2}\\,\\lambda_1$, density perturbations of standard deviation {perturb}) models for "
+        "$u_p={up}$, $u^*={ustar}$ and $\\varepsilon={eps}$. The MD solution shows the position of each particle, "
+        "the continuum solution the density ratio $\\rho/\\rho_1$."),
+    "fig5_xt_up_ratio": (
+        "Comparison of the shock evolution for temperature (top) and pressure (bottom) obtained from MD for varying "
+        "$u_p/u^*$, with $u^*={ustar}$, $\\varepsilon=0.95$ and $\\eta_1={eta}$. Selected particle paths (white) and "
+        "forward running characteristics (black) are shown, where $\\xi=x(t=0)$."),
+    "fig6_relaxation_up_ratio": (
+        "Relaxation time scales $\\tau_R$ obtained for each shocked particle path, where $\\xi=x(t=0)$, for varying "
+        "$u_p/u^*$ and $\\varepsilon=0.95$: MD (points, standard errors of the fit) and continuum (lines). Paths "
+        "whose fit is ill-posed are left out of the plot and flagged in the data."),
+    "fig7_front_relaxation_eps": (
+        "Evolution of the shock front (left) for varying $\\varepsilon$, with $u^*={ustar}$ and $u_p={up}$, MD "
+        "(solid) and continuum (dashed), along with relaxation time scales $\\tau_R$ obtained for each shocked "
+        "particle path (right), where $\\xi=x(t=0)$."),
+    "fig8_instability": (
+        "Instability measure near the piston face versus time for every case (beyond the paper, which shows the "
+        "instability in pictures only): MD ratio of the mean power of long (wavelength $\\geq 4\\,\\lambda_1$) to "
+        "short transverse density modes, pooled over the members with its jackknife standard error (left), and "
+        "the growth of the transverse density RMS of the continuum 2D runs (right), in bands of distance from the "
+        "piston. Dotted lines: onset times; dashed: the onset level."),
+    "figS1_sound_speed_characteristics": (
+        "Forward and backward characteristics of the MD case $u_p={up}$, $\\varepsilon={eps}$ with the sound "
+        "speed consistent with the equation of state (solid) and with the paper's printed formula (dashed), which "
+        "is $\\sqrt{{2}}$ faster in the dilute limit."),
+}
+
+
+def figure_captions(config: dict) -> dict[str, str]:
+    values = dict(up=20, eps=0.95, ustar=config["gas"]["ustar"], eta=config["gas"]["eta"], n=config["md"]["n"],
+                  members=config["md"]["members"], dx1=config["continuum_1d"]["dx"], dx2=config["continuum_2d"]["dx"],
+                  perturb=config["continuum_2d"]["perturb"], eta_elastic=config["inelastic_1d"]["eta_elastic"],
+                  sound_speed=config["analysis"]["sound_speed"])
+    return {name: text.format(**values) for name, text in CAPTIONS.items()}

@@ -18,11 +18,11 @@ GROUPS = {"front": ("shock_front", "shock_front_density", "front_velocity"),
           "particle_paths": ("particle_paths",), "relaxation": (), "repressurisation": ()}
 
 
-def _plain(v):
+def plain(v):
     if isinstance(v, dict):
-        return {str(k): _plain(x) for k, x in v.items()}
+        return {str(k): plain(x) for k, x in v.items()}
     if isinstance(v, (list, tuple, np.ndarray)):
-        return [_plain(x) for x in v]
+        return [plain(x) for x in v]
     if isinstance(v, (bool, np.bool_)):
         return bool(v)
     if isinstance(v, np.integer):
@@ -69,7 +69,7 @@ def save_diagnostics(diag: dict, stem: str | Path) -> list[Path]:
     if mode == "w":  # nothing but numbers: still leave a valid file
         xr.Dataset().to_netcdf(tmp_nc, engine="h5netcdf")
     tmp_js = js.with_name(js.name + ".tmp")
-    tmp_js.write_text(json.dumps(_plain(numbers), indent=1))
+    tmp_js.write_text(json.dumps(plain(numbers), indent=1))
     tmp_nc.replace(nc)
     tmp_js.replace(js)
     return [js, nc]

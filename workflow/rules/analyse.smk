@@ -1,1 +1,47 @@
-# placeholder
+# Analyses per case: shock front, structure, particle paths and τ_R fits, instability onset
+# (analysis.diagnostics), and the characteristic families P, C+, C- for the x-t figures.
+AN = config["analysis"]
+DIAGNOSE_CODE = analysis_code("diagnostics", "shock", "structure", "characteristics", "relaxation", "instability",
+                              "closures", "products")
+
+
+def xi_paths():
+    r = AN["xi_paths"]
+    return [float(x) for x in range(int(r["start"]), int(r["stop"]) + 1, int(r["step"]))]
+
+
+rule diagnose:
+    input:
+        reduced=f"{R}/reduced/{{model}}_{{case}}.nc",
+        code=DIAGNOSE_CODE,
+    output:
+        json=f"{R}/analysis/{{model}}_{{case}}.json",
+        nc=f"{R}/analysis/{{model}}_{{case}}.nc",
+    wildcard_constraints:
+        model="md|cont1d|cont2d|inelastic1d",
+    params:
+        sound_speed=AN["sound_speed"],
+        n_paths=AN["relaxation_paths"],
+    log:
+        f"{R}/logs/diagnose/{{model}}_{{case}}.log",
+    script:
+        "../scripts/diagnose.py"
+
+
+rule characteristics:
+    input:
+        reduced=f"{R}/reduced/{{model}}_{{case}}.nc",
+        diagnostics=f"{R}/analysis/{{model}}_{{case}}.nc",
+        code=DIAGNOSE_CODE,
+    output:
+        f"{R}/analysis/{{model}}_{{case}}_characteristics_{{sound_speed}}.nc",
+    wildcard_constraints:
+        model="md|cont1d|cont2d|inelastic1d",
+        sound_speed="eos|paper",
+    params:
+        xi=xi_paths(),
+        interval=AN["characteristic_interval"],
+    log:
+        f"{R}/logs/characteristics/{{model}}_{{case}}_{{sound_speed}}.log",
+    script:
+        "../scripts/characteristics.py"

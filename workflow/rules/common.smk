@@ -1,8 +1,15 @@
 # Configuration, case lists, seeds and the final targets. Configs are data: workflow/config/.
 import hashlib
 import json
+import os
+import sys
 from glob import glob
 from pathlib import Path
+
+ROOT = Path(workflow.basedir).parent  # the repository
+# The analysis package, for this file and for every script the rules run.
+sys.path.insert(0, str(ROOT))
+os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))
 
 configfile: "workflow/config/default.yaml"
 configfile: f"workflow/config/profiles/{config['profile']}.yaml"
@@ -48,24 +55,7 @@ def analysis_code(*modules):
     return ["analysis/__init__.py", "analysis/io.py"] + [f"analysis/{m}.py" for m in modules]
 
 
-FIGURES = {
-    1: "fig1_developed_structures",
-    2: "fig2_xt_temperature",
-    3: "fig3_xt_density_pressure",
-    4: "fig4_morphology",
-    5: "fig5_xt_up_ratio",
-    6: "fig6_relaxation_up_ratio",
-    7: "fig7_front_relaxation_eps",
-    8: "fig8_instability",
-}
-EXTRA_FIGURES = ["figS1_sound_speed_characteristics"]
-
-
-def all_figures():
-    names = list(FIGURES.values()) + EXTRA_FIGURES
-    return [f"{R}/figures/{n}.{ext}" for n in names for ext in ("png", "pdf")]
-
-
 def final_targets():
     """Everything `snakemake` with no target builds: figures, claims, summary, manifest, manuscript."""
-    return all_figures() + [f"{R}/{name}" for name in ("claims.json", "claims.md", "summary.json", "manifest.json")]
+    return all_figures() + [f"{R}/{name}" for name in ("claims.json", "claims.md", "summary.json", "manifest.json",
+                                                       "manuscript/reproduction.pdf")]

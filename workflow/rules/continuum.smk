@@ -31,4 +31,4 @@ rule continuum:
         f"{R}/benchmarks/{{model}}/{{case}}.tsv"
     threads: 1
     shell:
-        "{input.engine} {params.flags} --out {output} 2> {log}"
+        "rm -f {output}.tmp-*; {input.engine} {params.flags} --out {output} 2> {log}"

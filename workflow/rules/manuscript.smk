@@ -1,1 +1,34 @@
-# placeholder
+# Manuscript artifacts (results/<profile>/manuscript/): figure PDFs at the paper's layout, numbers.tex,
+# claims.tex, figures.tex, and reproduction.pdf compiled from workflow/manuscript/reproduction.tex.
+M = f"{R}/manuscript"
+
+
+rule manuscript_tex:
+    input:
+        summary=f"{R}/summary.json",
+        claims=f"{R}/claims.json",
+        code=["analysis/manuscript.py", "analysis/manifest.py", "analysis/closures.py"],
+    output:
+        numbers=f"{M}/numbers.tex",
+        table=f"{M}/numbers_table.tex",
+        claims=f"{M}/claims.tex",
+        figures=f"{M}/figures.tex",
+    params:
+        figures=list(FIGURE_INPUTS),
+    script:
+        "../scripts/manuscript.py"
+
+
+rule reproduction_pdf:
+    input:
+        tex="workflow/manuscript/reproduction.tex",
+        parts=rules.manuscript_tex.output,
+        figures=expand(f"{M}/figures/{{figure}}.pdf", figure=list(FIGURE_INPUTS)),
+    output:
+        f"{M}/reproduction.pdf",
+    log:
+        f"{R}/logs/manuscript/pdflatex.log",
+    shell:
+        "cp {input.tex} {M}/reproduction.tex && cd {M} && "
+        "(pdflatex -interaction=nonstopmode -halt-on-error reproduction.tex && "
+        " pdflatex -interaction=nonstopmode -halt-on-error reproduction.tex) > $OLDPWD/{log} 2>&1"

@@ -29,4 +29,4 @@ rule md_member:
         mem_mb=MD["resources"]["mem_mb"],
         runtime=MD["resources"]["runtime"],
     shell:
-        "{input.engine} {params.flags} --out {output} 2> {log}"
+        "rm -f {output}.tmp-*; {input.engine} {params.flags} --out {output} 2> {log}"

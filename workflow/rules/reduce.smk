@@ -1,1 +1,26 @@
-# placeholder
+# Reduction: MD members summed into one file per case; continuum runs renamed to the same variables.
+BANDS = config["analysis"]["instability_bands"]
+
+
+def reduce_inputs(wc):
+    if wc.model == "md":
+        return expand(f"{R}/runs/md/{wc.case}/member{{m}}.h5", m=MEMBERS)
+    return [f"{R}/runs/{wc.model}/{wc.case}.h5"]
+
+
+rule reduce:
+    input:
+        runs=reduce_inputs,
+        code=analysis_code("ensemble", "instability", "closures"),
+    output:
+        f"{R}/reduced/{{model}}_{{case}}.nc",
+    wildcard_constraints:
+        model="md|cont1d|cont2d|inelastic1d",
+    params:
+        bands=BANDS,
+    log:
+        f"{R}/logs/reduce/{{model}}_{{case}}.log",
+    resources:
+        mem_mb=4000,
+    script:
+        "../scripts/reduce.py"

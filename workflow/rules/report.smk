@@ -1,1 +1,51 @@
-# placeholder
+# Report: the claims of SPEC section 6 evaluated from the data, the key numbers, the provenance manifest.
+# (The HTML report is `workflow/scripts/report results/<profile>/report.html --config profile=<profile>`,
+# run by scripts/reproduce after the workflow.)
+DIAGNOSED = ([f"md_{c}" for c in MD_CASES] + [f"cont1d_{c}" for c in CONT1D_CASES] +
+             [f"cont2d_{c}" for c in CONT2D_CASES] + [f"inelastic1d_{c}" for c in INELASTIC_CASES])
+
+
+def diagnostics_files(names=DIAGNOSED):
+    return [f"{R}/analysis/{n}.{ext}" for n in names for ext in ("json", "nc")]
+
+
+def engine_benchmarks():
+    files = [f"{R}/benchmarks/md/{c}/member{m}.tsv" for c in MD_CASES for m in MEMBERS]
+    files += [f"{R}/benchmarks/{model}/{c}.tsv" for model, cases in CONTINUUM_CASES.items() for c in cases]
+    return files
+
+
+rule claims:
+    input:
+        diagnostics=diagnostics_files([n for n in DIAGNOSED if not n.startswith("inelastic1d")]),
+        code=analysis_code("claims", "diagnostics", "products"),
+    output:
+        json=f"{R}/claims.json",
+        md=f"{R}/claims.md",
+    script:
+        "../scripts/claims.py"
+
+
+rule summary:
+    input:
+        diagnostics=diagnostics_files(),
+        benchmarks=engine_benchmarks(),
+        code=analysis_code("summary", "diagnostics", "products"),
+    output:
+        json=f"{R}/summary.json",
+        md=f"{R}/summary.md",
+    script:
+        "../scripts/summary.py"
+
+
+rule manifest:
+    input:
+        artifacts=[*all_figures(), f"{R}/claims.json", f"{R}/claims.md", f"{R}/summary.json", f"{R}/summary.md",
+                   *expand(f"{R}/reduced/{{name}}.nc", name=DIAGNOSED), *diagnostics_files()],
+        runs=[*expand(f"{R}/runs/md/{{case}}/member{{m}}.h5", case=MD_CASES, m=MEMBERS),
+              *(f"{R}/runs/{model}/{c}.h5" for model, cases in CONTINUUM_CASES.items() for c in cases)],
+        code=["analysis/manifest.py"],
+    output:
+        f"{R}/manifest.json",
+    script:
+        "../scripts/manifest.py"

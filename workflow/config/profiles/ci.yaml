@@ -19,7 +19,8 @@ md:
     - {up: 20, eps: 0.80}
   resources: {mem_mb: 500, runtime: 10}
 continuum_1d:
-  length: 30
+  # Long enough that every particle path fitted for τ_R starts inside the domain (ξ ≤ u_p t_end).
+  length: 45
   dx: 0.2
   t_end: 2
   dt_out: 0.1
@@ -44,8 +45,8 @@ inelastic_1d:
     - {up: 20, eps: 0.95}
 analysis:
   sound_speed: eos
-  xi_paths: [5, 10, 20, 30]
-  xi_relaxation: {start: 2, stop: 30, step: 4}
+  xi_paths: {start: 2, stop: 40, step: 4}
+  relaxation_paths: 24          # particle paths fitted for τ_R, spread over the ξ that cross the front
   characteristic_interval: 0.25
   instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0]]
   instability_threshold: 2.0

@@ -19,7 +19,8 @@ md:
     - {up: 20, eps: 0.80}
   resources: {mem_mb: 3000, runtime: 120}
 continuum_1d:
-  length: 60
+  # Long enough that every particle path fitted for τ_R starts inside the domain (ξ ≤ u_p t_end).
+  length: 130
   dx: 0.039
   t_end: 6
   dt_out: 0.05
@@ -46,8 +47,8 @@ inelastic_1d:
     - {up: 20, eps: 0.95}
 analysis:
   sound_speed: eos            # eos (SPEC section 2) or paper (the printed formula)
-  xi_paths: [5, 10, 20, 30, 40, 60, 80, 100]   # particle paths drawn on the x-t maps, ξ = x(t=0)
-  xi_relaxation: {start: 2, stop: 110, step: 2}  # particle paths fitted for τ_R
+  xi_paths: {start: 4, stop: 100, step: 4}   # particle paths drawn on the x-t maps, ξ = x(t=0)
+  relaxation_paths: 24          # particle paths fitted for τ_R, spread over the ξ that cross the front
   characteristic_interval: 0.25                # C+ from the piston and C- from the front, every Δt
   instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0]]
   instability_threshold: 2.0  # onset: long/short-mode power ratio (MD) or RMS growth (continuum) above this

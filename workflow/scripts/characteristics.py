@@ -1,0 +1,13 @@
+"""Characteristic families P, C+, C- of one case with one sound speed (eos or paper), for the x-t figures."""
+import sys
+from pathlib import Path
+
+from analysis import characteristics, ensemble, products
+
+sm = snakemake  # noqa: F821 (injected by Snakemake)
+sys.stderr = open(sm.log[0], "w")
+reduced = ensemble.open_reduced(sm.input.reduced)
+front = products.load_diagnostics(Path(sm.input.diagnostics).with_suffix(""))["shock_front"]
+families = characteristics.families(reduced, front, xi=sm.params.xi, sound_speed=sm.wildcards.sound_speed,
+                                    interval=sm.params.interval)
+products.save_families(families, sm.output[0])

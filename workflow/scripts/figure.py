@@ -1,0 +1,55 @@
+"""Draw one figure of SPEC section 6 from its inputs (rules/figures.smk) at screen or manuscript size."""
+import sys
+from pathlib import Path
+
+import xarray as xr
+
+from analysis import characteristics, ensemble, figures, io, products
+
+sm = snakemake  # noqa: F821 (injected by Snakemake)
+sys.stderr = open(sm.log[0], "w")
+name, style = sm.wildcards.figure, sm.params.style
+reduced = [ensemble.open_reduced(p) for p in sm.input.get("reduced", [])]
+diags = [products.load_diagnostics(Path(p).with_suffix("")) for p in sm.input.get("diagnostics", [])[::2]]
+fams = [products.open_dataset(p) for p in sm.input.get("families", [])]
+
+
+def md_and_continuum(diags):
+    """Split diagnostics listed as all-MD then all-continuum into pairs (md, continuum)."""
+    half = len(diags) // 2
+    return diags[:half], diags[half:]
+
+
+if name == "fig1_developed_structures":
+    fig, data = figures.fig1_developed_structures(*reduced, *diags, style_name=style)
+elif name == "fig2_xt_temperature":
+    fig, data = figures.fig2_xt_temperature(*reduced, *diags, *fams, style_name=style)
+elif name == "fig3_xt_density_pressure":
+    fig, data = figures.fig3_xt_density_pressure(reduced[0], diags[0], fams[0], style_name=style)
+elif name == "fig4_morphology":
+    md_run, cont_run = sm.input.runs
+    fig, data = figures.fig4_morphology(io.open_snapshots(md_run), io.open_snapshots(cont_run), sm.params.ly,
+                                        style_name=style)
+elif name == "fig5_xt_up_ratio":
+    fig, data = figures.fig5_xt_up_ratio(list(zip(reduced, diags, fams)), style_name=style)
+elif name == "fig6_relaxation_up_ratio":
+    fig, data = figures.fig6_relaxation_up_ratio(*md_and_continuum(diags), style_name=style)
+elif name == "fig7_front_relaxation_eps":
+    fig, data = figures.fig7_front_relaxation_eps(*md_and_continuum(diags), style_name=style)
+elif name == "fig8_instability":
+    md = diags[:len(reduced)]
+    for d, r in zip(md, reduced):
+        d["instability_se"] = r.get("instability_ratio_se")
+    fig, data = figures.fig8_instability(md, diags[len(reduced):], style_name=style)
+elif name == "figS1_sound_speed_characteristics":
+    eos, paper = fams
+    shift = {k: float(characteristics.family_shift(eos[k], paper[k]).max()) for k in ("c_plus", "c_minus")}
+    fig, data = figures.figS1_sound_speed_characteristics(reduced[0], diags[0], eos, paper, shift, style_name=style)
+else:
+    raise SystemExit(f"figure.py: unknown figure {name}")
+
+data.attrs.update({"figure": name, "sources": ",".join(sorted(str(p) for p in sm.input if not p.endswith(".py")))})
+if style == "manuscript":
+    figures.save(fig, Path(sm.output.pdf).with_suffix(""), None, formats=("pdf",))
+else:
+    figures.save(fig, Path(sm.output.png).with_suffix(""), data)

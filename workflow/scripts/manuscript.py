@@ -1,0 +1,27 @@
+"""numbers.tex, numbers_table.tex, claims.tex and figures.tex of the reproduction report."""
+import json
+from pathlib import Path
+
+from analysis import closures, manifest, manuscript
+
+sm = snakemake  # noqa: F821 (injected by Snakemake)
+config = sm.config
+summary = json.loads(Path(sm.input.summary).read_text())
+claims = json.loads(Path(sm.input.claims).read_text())
+commit = manifest.git_commit()
+head = manuscript.header(commit, config["profile"], manifest.config_digest(config))
+
+md = config["md"]
+lx = md["n"] / (closures.number_density(config["gas"]["eta"]) * md["ly"])  # the engine's L_x
+numbers = manuscript.numbers_from(summary, config, lx)
+text = manuscript.numbers_tex(numbers, head)
+text += f"\\newcommand{{\\ProfileName}}{{{config['profile']}}}\n\\newcommand{{\\CommitShort}}{{{commit[:12]}}}\n"
+Path(sm.output.numbers).write_text(text)
+Path(sm.output.table).write_text(manuscript.numbers_table_tex(numbers, head))
+Path(sm.output.claims).write_text(manuscript.claims_tex(
+    [{**c, "evidence": c["evidence"].get("criterion", "") if isinstance(c["evidence"], dict) else str(c["evidence"])}
+     for c in claims], head))
+captions = manuscript.figure_captions(config)
+Path(sm.output.figures).write_text(manuscript.figures_tex(
+    [{"file": f"figures/{name}.pdf", "caption": captions[name], "label": f"fig:{name}",
+      "width": "\\linewidth"} for name in sm.params.figures], head))

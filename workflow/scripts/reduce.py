@@ -1,0 +1,14 @@
+"""Reduce the runs of one case (MD members, or one continuum run) into results/<profile>/reduced/."""
+import sys
+
+from analysis import ensemble
+
+sm = snakemake  # noqa: F821 (injected by Snakemake)
+sys.stderr = open(sm.log[0], "w")
+bands = [tuple(b) for b in sm.params.bands]
+if sm.wildcards.model == "md":
+    reduced = ensemble.reduce_md(sm.input.runs, bands=bands)
+else:
+    reduced = ensemble.reduce_continuum(sm.input.runs[0], bands=bands)
+reduced.attrs["model"] = sm.wildcards.model
+ensemble.write_reduced(reduced, sm.output[0])
