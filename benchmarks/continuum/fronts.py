@@ -10,7 +10,7 @@ import numpy as np
 print("| run | first max x_s (t) | min x_s after it (t) | min dx_s/dt (t) | x_s(t_end) | speed over last 1 |")
 print("| --- | --- | --- | --- | --- | --- |")
 for arg in sys.argv[1:]:
-    label, path = arg.split("=", 1)
+    label, path = arg.rsplit("=", 1)
     try:
         f = h5py.File(path)
     except OSError:

@@ -42,11 +42,15 @@ if [ "${1:-}" != "--skip-fine" ]; then
     --dx 0.08575 --perturb 0.10 --perturb-cell 0.5 --seed 1 --snapshots 0.3,1.5,2.7,3.9 "${paper[@]}")
 fi
 # 3. 1D sensitivity and the other cases of the paper (1D, cheap).
-for c in "dx2d:--dx 0.078" "dxhalf:--dx 0.0195" "mc:--limiter mc" "hlle:--riemann hlle" "up10:--up 10" "up15:--up 15" \
-         "eps0.90:--eps 0.90" "eps0.80:--eps 0.80" "ustar0:--ustar 0" "ustar0_cut:--ustar 0 --eta-elastic 0.7"; do
+base=(--dim 1 --length 60 --eta 0.012 --t-end 6 --dt-out 0.05)
+for c in "dx2d:--up 20 --eps 0.95 --ustar 10 --dx 0.078" "dxhalf:--up 20 --eps 0.95 --ustar 10 --dx 0.0195" \
+         "mc:--up 20 --eps 0.95 --ustar 10 --dx 0.039 --limiter mc" "hlle:--up 20 --eps 0.95 --ustar 10 --dx 0.039 --riemann hlle" \
+         "up10:--up 10 --eps 0.95 --ustar 10 --dx 0.039" "up15:--up 15 --eps 0.95 --ustar 10 --dx 0.039" \
+         "eps0.90:--up 20 --eps 0.90 --ustar 10 --dx 0.039" "eps0.80:--up 20 --eps 0.80 --ustar 10 --dx 0.039" \
+         "ustar0:--up 20 --eps 0.95 --ustar 0 --dx 0.039" "ustar0_cut:--up 20 --eps 0.95 --ustar 0 --dx 0.039 --eta-elastic 0.7"; do
   name=${c%%:*}
   # shellcheck disable=SC2086
-  $bin --dim 1 --length 60 --dx 0.039 "${paper[@]}" ${c#*:} --out "$work/$name.h5" > /dev/null 2> "$work/$name.log" || true
+  $bin "${base[@]}" ${c#*:} --out "$work/$name.h5" > /dev/null 2> "$work/$name.log" || true
 done
 cases=$(/usr/bin/python3 "$here/fronts.py" "u_p = 20, eps = 0.95, dx = d=$work/p1.h5" "dx = 2d=$work/dx2d.h5" \
   "dx = d/2=$work/dxhalf.h5" "MC limiter=$work/mc.h5" "HLLE=$work/hlle.h5" "u_p = 10=$work/up10.h5" \
@@ -78,7 +82,8 @@ $rows
 
 ## Shock front of the 1D runs (defaults u_p = 20, eps = 0.95, u* = 10, dx = 0.039, to t = 6)
 
-Front: largest x with T >= (T1 + T_peak)/2. Each row changes one flag of the paper case.
+Front: largest x with T >= (T1 + T_peak)/2. Each row changes one flag of the paper case. A "first
+max" at t_end means the front never stopped; a negative minimum speed is a pullback.
 
 $cases
 
