@@ -100,7 +100,11 @@ int main(int argc, char** argv) {
     box.ly = ly;
     box.d = d;
     box.periodic = walls == "periodic";
-    if (cell_size == 0) cell_size = default_cell_size(d, n1);
+    // Cell size: tuned to the density (and re-tuned as the dense zone grows) unless given.
+    const bool auto_cells = cell_size == 0;
+    const double max_cell = box.periodic ? ly / 3 : ly;
+    if (auto_cells) cell_size = default_cell_size(d, n1, max_cell);
+    long regrids = 0;
     const double p1 = n1 * kT1 * z_henderson(eta);
 
     // (3) random disks, (4) thermalisation from t = -t_therm, elastic, piston at rest.
@@ -132,7 +136,17 @@ int main(int argc, char** argv) {
       sim.advance_to(s.t);
       switch (s.action) {
         case Action::Reset: sampler.reset(s.t); break;
-        case Action::Record: sampler.record(sim, s.t, timed ? wall() : 0.0); break;
+        case Action::Record: {
+          sampler.record(sim, s.t, timed ? wall() : 0.0);
+          if (auto_cells) {
+            const double best = optimal_cell_size(d, sampler.strip_states(), max_cell);
+            if (std::abs(best / sim.cell_size() - 1) > 0.25) {
+              sim.regrid(best);
+              ++regrids;
+            }
+          }
+          break;
+        }
         case Action::Snapshot: sampler.snapshot(sim, s.t); break;
         case Action::StartPiston:
           sim.start_piston();
@@ -152,6 +166,8 @@ int main(int argc, char** argv) {
                      {"n1", n1},
                      {"p1", p1},
                      {"cell_size", cell_size},
+                     {"cell_size_final", sim.cell_size()},
+                     {"regrids", static_cast<std::int64_t>(regrids)},
                      {"cells_x", static_cast<std::int64_t>(sim.cells().nx)},
                      {"cells_y", static_cast<std::int64_t>(sim.cells().ny)},
                      {"snapshots_written", written},

@@ -57,6 +57,7 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     field_[f0 + k * ny2_ + j] += 1;
   }
   const double dt = t - interval_start_;
+  states_.assign(ns_, StripState{0, 0, 0, 0});
   for (std::size_t k = 0; k < ns_; ++k) {
     count_.push_back(static_cast<std::int32_t>(n[k]));
     sum_vx_.push_back(sx[k]);
@@ -86,6 +87,7 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     const double txx = sxx[k] / n[k] - u * u, tyy = syy[k] / n[k] - w * w;  // m <c_x²>, m = 1
     ux_.push_back(u);
     uy_.push_back(w);
+    states_[k] = {n[k], n[k] / area, 0.5 * (txx + tyy), u + c_.up};
     Txx_.push_back(txx / kT1);
     Tyy_.push_back(tyy / kT1);
     T_.push_back(0.5 * (txx + tyy) / kT1);
@@ -112,6 +114,7 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
   diag_.piston_hits.push_back(static_cast<double>(k.piston_hits - origin_.piston_hits));
   diag_.stale_events.push_back(static_cast<double>(k.stale - origin_.stale));
   diag_.wall_seconds.push_back(wall_seconds);
+  diag_.cell_size.push_back(sim.cell_size());
   reset(t);
 }
 
@@ -204,6 +207,7 @@ void Sampler::write(H5Group& root) const {
     g.variable("piston_hits", t, diag_.piston_hits, "1", "cumulative piston events");
     g.variable("stale_events", t, diag_.stale_events, "1", "cumulative invalidated events");
     g.variable("wall_seconds", t, diag_.wall_seconds, "s", "wall-clock seconds since the start");
+    g.variable("cell_size", t, diag_.cell_size, "lambda1", "side of the cell grid during the last interval");
   }
 }
 

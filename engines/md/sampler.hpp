@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cell_size.hpp"
 #include "h5file.hpp"
 #include "simulation.hpp"
 
@@ -29,6 +30,8 @@ class Sampler {
   // Records the output time t: profiles (with the collisional sums since the last reset/record),
   // 2D field and diagnostics; then starts the next interval.
   void record(const Simulation& sim, double t, double wall_seconds);
+  // The strips at the last record (lab-frame velocity), for the choice of the cell size.
+  const std::vector<StripState>& strip_states() const { return states_; }
   void snapshot(const Simulation& sim, double t);
   // Counters at t = 0, so that the diagnostics count from the start of the piston.
   void set_origin(const Simulation& sim);
@@ -45,13 +48,14 @@ class Sampler {
   Counters origin_{};
   double origin_work_ = 0.0, origin_dissipated_ = 0.0;
 
+  std::vector<StripState> states_;
   std::vector<double> times_;
   std::vector<std::int32_t> count_, collisions_, inelastic_, field_;
   std::vector<double> sum_vx_, sum_vy_, sum_vxx_, sum_vyy_, sum_vxy_, virial_xx_, virial_yy_, dissipation_;
   std::vector<double> density_, ux_, uy_, T_, Txx_, Tyy_, p_, pxx_;
   struct Diag {
     std::vector<double> time, kinetic_energy, piston_work, dissipated, collisions, inelastic_collisions, events,
-        cell_crossings, wall_hits, piston_hits, stale_events, wall_seconds;
+        cell_crossings, wall_hits, piston_hits, stale_events, wall_seconds, cell_size;
   } diag_;
   struct Snapshot {
     double time;

@@ -12,8 +12,6 @@
 namespace granular::md {
 
 
-double default_cell_size(double d, double n) { return std::max(d, std::sqrt(1.4 / n)); }
-
 Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double cell_size, Disks disks, double t0)
     : rule(r), box_(box), up_(up), now_(t0), radius_(0.5 * box.d), d2_(box.d * box.d), s_(std::move(disks)) {
   const std::size_t n = s_.size();
@@ -30,6 +28,25 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   slot_.assign(n, Slot{kNever, kNever, -1, 0, EventKind::None});
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
   started_ = last_report_ = std::chrono::steady_clock::now();
+}
+
+void Simulation::regrid(double cell_size) {
+  if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
+  const std::size_t n = s_.size();
+  cells_.build(box_.lx, box_.ly, cell_size, n);
+  if (box_.periodic && cells_.ny < 3) throw std::invalid_argument("periodic walls need ly >= 3 cells");
+  for (std::size_t i = 0; i < n; ++i) {
+    Disk& di = s_[i];
+    di.advance(now_);
+    int iy = cells_.row_of(di.y);
+    if (box_.periodic) {  // keep y in [0, ly) so that the row and the position agree
+      if (di.y >= box_.ly) di.y -= box_.ly;
+      else if (di.y < 0) di.y += box_.ly;
+      iy = cells_.row_of(di.y);
+    }
+    cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(di.x), iy);
+  }
+  for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
 }
 
 double Simulation::kinetic_energy() const {

@@ -15,6 +15,7 @@
 #include "collision_rule.hpp"
 #include "disks.hpp"
 #include "calendar_queue.hpp"
+#include "cell_size.hpp"
 #include "event_queue.hpp"
 
 namespace granular::md {
@@ -88,6 +89,8 @@ class Simulation {
   const CellGrid& cells() const { return cells_; }
   double cell_size() const { return std::min(cells_.wx, cells_.wy); }
   double kinetic_energy() const;
+  // Rebuilds the cell grid with another side (>= d) at the current time and re-predicts every disk.
+  void regrid(double cell_size);
   // Largest overlap d - |r_ij| over all pairs at the current time (<= 0: none), for tests.
   double max_overlap() const;
 
@@ -136,8 +139,5 @@ class Simulation {
   std::chrono::steady_clock::time_point started_, last_report_;
 };
 
-// Cell size used when none is given: the side that balances cell crossings against pair checks,
-// about 1.4 disks per cell at the mean density n, never below d.
-double default_cell_size(double d, double n);
 
 }  // namespace granular::md

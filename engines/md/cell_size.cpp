@@ -1,0 +1,46 @@
+// Cost model of the cell size (see cell_size.hpp).
+#include "cell_size.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "closures.hpp"
+
+namespace granular::md {
+
+namespace {
+// Relative costs (instructions, measured with callgrind): fixed part of an event, one pair check.
+constexpr double kEvent = 250.0, kPair = 30.0;
+
+double mean_abs_velocity(double u, double T) {  // E|v| for v ~ N(u, T) (m = 1)
+  const double s = std::sqrt(std::max(T, 1e-12));
+  return s * std::sqrt(2.0 / std::numbers::pi) * std::exp(-u * u / (2 * s * s)) + u * std::erf(u / (s * std::sqrt(2.0)));
+}
+}  // namespace
+
+double optimal_cell_size(double d, const std::vector<StripState>& strips, double max_size) {
+  double best = d, best_cost = HUGE_VAL;
+  for (double L = d; L <= max_size; L *= 1.05) {
+    double cost = 0.0;
+    for (const StripState& s : strips) {
+      if (s.disks <= 0 || !(s.T > 0)) continue;
+      const double eta = std::min(s.n * std::numbers::pi * d * d / 4, 0.85);
+      const double nu = 2 * s.n * d * g2(eta) * std::sqrt(std::numbers::pi * s.T);  // per disk
+      const double crossings = (mean_abs_velocity(s.ux, s.T) + mean_abs_velocity(0.0, s.T)) / L;
+      const double per_cell = s.n * L * L;
+      cost += s.disks * (0.5 * nu * 2 * (kEvent + 9 * per_cell * kPair) + crossings * (kEvent + 3 * per_cell * kPair));
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = L;
+    }
+  }
+  return best;
+}
+
+double default_cell_size(double d, double n, double max_size) {
+  return optimal_cell_size(d, {{1.0, n, kT1, 0.0}}, std::max(d, std::min(max_size, 100 * d)));
+}
+
+}  // namespace granular::md

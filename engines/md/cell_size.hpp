@@ -1,0 +1,25 @@
+// Choice of the cell-grid side for the MD engine from a cost model of the event loop: per unit time,
+// each collision costs two full predictions (9 cells of n L² disks each) and each cell crossing one
+// partial prediction (3 new cells), every event a fixed overhead. With the collision rate of Enskog
+// (ν = 2 n d g2 √(πT)) and the crossing rate (E|v_x| + E|v_y|)/L of a drifting Maxwellian, the side
+// L >= d minimising the summed cost over the strips is returned. The piston run re-chooses it as the
+// dense zone at the piston grows (the optimum moves from ≈ 0.3 λ1 to ≈ 0.07 λ1 there).
+#pragma once
+#include <vector>
+
+namespace granular::md {
+
+struct StripState {
+  double disks;  // number of disks in the strip
+  double n;      // number density
+  double T;      // temperature (code units, T1 = 1/2)
+  double ux;     // mean x velocity in the lab frame (cells are fixed in the lab frame)
+};
+
+// Smallest-cost side in [d, max_size].
+double optimal_cell_size(double d, const std::vector<StripState>& strips, double max_size);
+
+// The uniform gas at rest: n, T = T1.
+double default_cell_size(double d, double n, double max_size = 1e300);
+
+}  // namespace granular::md
