@@ -95,3 +95,40 @@ TEST(Dynamics, RandomDisksDoNotOverlapAndAreSeeded) {
   EXPECT_TRUE(same);
   EXPECT_TRUE(differ);
 }
+
+TEST(Dynamics, RegridMidRunKeepsEnergyAndNoOverlap) {
+  const std::size_t n = 2000;
+  for (bool periodic : {false, true}) {
+    const Box box = box_for(n, 0.05, 10.0, periodic);
+    Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, default_cell_size(box.d, number_density(0.05)),
+                   random_disks(box, n, 9), 0.0);
+    const double ke0 = sim.kinetic_energy();
+    const double sizes[] = {box.d, 3 * box.d, 1.0, box.d * 1.3};
+    for (int k = 0; k < 4; ++k) {
+      sim.advance_to(1.0 + k);
+      sim.regrid(sizes[k]);
+      EXPECT_NEAR(sim.cell_size(), sizes[k], 0.2 * sizes[k]);
+      EXPECT_LT(sim.max_overlap(), 1e-10 * box.d);
+    }
+    sim.advance_to(6.0);
+    EXPECT_LT(std::abs(sim.kinetic_energy() - ke0) / ke0, 1e-10);
+    EXPECT_LT(sim.max_overlap(), 1e-10 * box.d);
+    // about one collision per disk per unit time at η1 = η: ~ n/2 per unit time
+    EXPECT_NEAR(static_cast<double>(sim.counters.collisions) / (0.5 * n * 6.0), 1.0, 0.1);
+  }
+}
+
+TEST(CellSize, CostModelFollowsDensityAndIsAtLeastD) {
+  const double d = diameter(0.012), n1 = number_density(0.012);
+  const double dilute = default_cell_size(d, n1);
+  EXPECT_GT(dilute, 0.15);  // several disk diameters in the dilute gas
+  EXPECT_LT(dilute, 0.6);
+  // a strip of the dense zone at the piston (ρ = 30 ρ1, T = 50 T1, moving at u_p = 20) dominates
+  std::vector<StripState> strips{{1000, n1, kT1, 0.0}, {3000, 30 * n1, 25.0, 20.0}};
+  const double dense = optimal_cell_size(d, strips, 17.2);
+  EXPECT_LT(dense, 0.5 * dilute);
+  EXPECT_GE(dense, d);
+  // dense equilibrium gas: cells of about one diameter
+  const double d3 = diameter(0.3);
+  EXPECT_NEAR(default_cell_size(d3, number_density(0.3)), d3, 0.3 * d3);
+}
