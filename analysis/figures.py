@@ -83,13 +83,13 @@ def save(fig, stem: str | Path, data: xr.Dataset, formats=("png", "pdf")) -> lis
     stem.parent.mkdir(parents=True, exist_ok=True)
     out = []
     for ext in formats:
-        p = stem.with_suffix(f".{ext}")
+        p = stem.with_name(f"{stem.name}.{ext}")
         tmp = p.with_name(p.stem + ".tmp." + ext)
         fig.savefig(tmp, metadata={"Creator": "granular-shocks workflow"} if ext == "pdf" else None)
         tmp.replace(p)
         out.append(p)
     if data is not None:
-        p = stem.with_suffix(".nc")
+        p = stem.with_name(stem.name + ".nc")
         tmp = p.with_name(p.name + ".tmp")
         data.to_netcdf(tmp, engine="h5netcdf", invalid_netcdf=True)
         tmp.replace(p)
@@ -126,8 +126,9 @@ def _subset(ds: xr.Dataset, x_max: float) -> xr.Dataset:
     return ds.sel(x=slice(None, x_max))
 
 
-def _families_data(families, prefix):
-    return {f"{prefix}_{k}": families[k] for k in ("particle_path", "c_plus", "c_minus") if k in families}
+def _prefixed(ds: xr.Dataset, prefix: str) -> xr.Dataset:
+    """Every variable, coordinate and dimension renamed <prefix>_<name>, so several cases merge into one file."""
+    return ds.rename({name: f"{prefix}_{name}" for name in ds.variables})
 
 
 # --------------------------------------------------------------------------------------------------
@@ -172,10 +173,8 @@ def fig2_xt_temperature(md, cont, d_md, d_cont, fam_md, fam_cont, style_name="sc
                 overlay(a, fam[kind], kind)
             a.set_xlim(0, x_max)
             a.set_title(f"{title}: {case_label(d_md)}")
-    data = xr.Dataset({"md_T": md["T"], "md_T_se": md.get("T_se"), "cont_T": cont["T"].rename(x="x_cont"),
-                       **_families_data(fam_md, "md"),
-                       **{k: v.rename({"time": "time_cont"}) if "time" in v.dims and v.sizes["time"] != md.sizes["time"]
-                          else v for k, v in _families_data(fam_cont, "cont").items()}})
+    data = xr.merge([_prefixed(md[["T", "T_se"]], "md"), _prefixed(cont[["T"]], "cont"),
+                     _prefixed(fam_md, "md_char"), _prefixed(fam_cont, "cont_char")])
     return fig, data
 
 
@@ -190,9 +189,8 @@ def fig3_xt_density_pressure(md, d_md, fam_md, style_name="screen"):
                 overlay(a, fam_md[kind], kind)
             a.set_xlim(0, x_max)
             a.set_title(f"MD {LABELS[name]}: {case_label(d_md)}")
-    data = xr.Dataset({"density": md["density"], "density_se": md["density_se"], "p": md["p"], "p_se": md["p_se"],
-                       **_families_data(fam_md, "md")})
-    return fig, _subset(data, x_max)
+    data = xr.merge([_subset(md[["density", "density_se", "p", "p_se"]], x_max), _prefixed(fam_md, "char")])
+    return fig, data
 
 
 def fig4_morphology(md_snapshots, cont_snapshots, ly, x_max=25.0, style_name="screen"):
@@ -370,7 +368,6 @@ def figS1_sound_speed_characteristics(md, d_md, fam_eos, fam_paper, shift, style
             a.set_title(f"{'C+' if kind == 'c_plus' else 'C-'}: eos (solid) vs paper (dashed)")
         text = ", ".join(f"{k}: {v:.2f}" for k, v in shift.items())
         fig.suptitle(f"MD {case_label(d_md)}; largest shift in x [λ1] {text}", fontsize="small")
-    data = xr.Dataset({"eos_c_plus": fam_eos["c_plus"], "paper_c_plus": fam_paper["c_plus"],
-                       "eos_c_minus": fam_eos["c_minus"], "paper_c_minus": fam_paper["c_minus"]})
+    data = xr.merge([_prefixed(fam_eos, "eos"), _prefixed(fam_paper, "paper")])
     data.attrs.update({f"max_shift_{k}": v for k, v in shift.items()})
     return fig, data

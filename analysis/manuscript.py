@@ -67,8 +67,20 @@ def numbers_tex(numbers: dict[str, dict], head: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+UNICODE = {"ε": r"$\varepsilon$", "τ": r"$\tau$", "ξ": r"$\xi$", "λ": r"$\lambda$", "η": r"$\eta$",
+           "ρ": r"$\rho$", "ζ": r"$\zeta$", "σ": r"$\sigma$", "ν": r"$\nu$", "≤": r"$\leq$", "≥": r"$\geq$",
+           "≈": r"$\approx$", "≳": r"$\gtrsim$", "≲": r"$\lesssim$", "±": r"$\pm$", "√": r"$\surd$",
+           "²": r"$^2$", "₁": r"$_1$", "→": r"$\to$", "×": r"$\times$", "–": "--", "—": "---", "·": r"$\cdot$"}
+
+
 def escape(text: str) -> str:
-    """Plain text made safe for LaTeX (keeps $...$ math as written)."""
+    """Plain text made safe for LaTeX (keeps $...$ math as written; Greek letters and relations to math,
+    any other non-ASCII character to '?')."""
+    text = _escape_ascii(text)
+    return "".join(UNICODE.get(ch, ch if ord(ch) < 128 else "?") for ch in text)
+
+
+def _escape_ascii(text: str) -> str:
     out = []
     for i, piece in enumerate(re.split(r"(\$[^$]*\$)", str(text))):
         if i % 2:

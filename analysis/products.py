@@ -41,13 +41,18 @@ def _unplain(v):
     return np.nan if v is None else v
 
 
+def _with(stem: Path, suffix: str) -> Path:
+    # Not Path.with_suffix: case stems hold dots (md_up20_eps0.95).
+    return stem.with_name(stem.name + suffix)
+
+
 def save_diagnostics(diag: dict, stem: str | Path) -> list[Path]:
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
     numbers = {k: v for k, v in diag.items() if not isinstance(v, (xr.DataArray, xr.Dataset))}
     if "instability" in numbers:
         numbers["instability"] = {k: v for k, v in numbers["instability"].items() if k != "series"}
-    js, nc = stem.with_suffix(".json"), stem.with_suffix(".nc")
+    js, nc = _with(stem, ".json"), _with(stem, ".nc")
     tmp_nc = nc.with_name(nc.name + ".tmp")
     mode = "w"
     for group, names in GROUPS.items():
@@ -77,8 +82,8 @@ def save_diagnostics(diag: dict, stem: str | Path) -> list[Path]:
 
 def load_diagnostics(stem: str | Path) -> dict:
     stem = Path(stem)
-    diag = _unplain(json.loads(stem.with_suffix(".json").read_text()))
-    nc = stem.with_suffix(".nc")
+    diag = _unplain(json.loads(_with(stem, ".json").read_text()))
+    nc = _with(stem, ".nc")
     import h5py
     with h5py.File(nc, "r") as f:
         groups = [g for g in f.keys() if isinstance(f[g], h5py.Group)]
