@@ -1,6 +1,8 @@
 // Random non-overlapping initial disks with equal speeds (SPEC section 3); see setup.hpp.
 #include "setup.hpp"
 
+#include "cell_size.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -55,15 +57,18 @@ Disks random_disks(const Box& box, std::size_t n, std::uint64_t seed) {
       throw std::runtime_error("random sequential addition could not place disk " + std::to_string(i) + " of " +
                                std::to_string(n) + " (packing fraction too high)");
   }
-  // Store the disks in spatial order (x columns of bins, then y), so that neighbours are close in
-  // memory: the neighbour checks of the event loop then hit the cache.
+  // Store the disks in the order of the cells of the event loop (columns of cells, then rows), so
+  // that the disks of neighbouring cells are close in memory and neighbour checks hit the cache.
   {
+    const double side = default_cell_size(box.d, static_cast<double>(n) / (box.lx * box.ly), box.ly);
+    const long cx = std::max(1L, static_cast<long>(box.lx / side)), cy = std::max(1L, static_cast<long>(box.ly / side));
+    const double sx = box.lx / cx, sy = box.ly / cy;
     std::vector<std::int32_t> order(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::int32_t>(i);
     auto key = [&](std::int32_t i) {
-      const long ix = std::min(static_cast<long>(s[i].x / wx), static_cast<long>(bx - 1));
-      const long iy = std::min(static_cast<long>(s[i].y / wy), static_cast<long>(by - 1));
-      return ix * by + iy;
+      const long ix = std::min(static_cast<long>(s[i].x / sx), cx - 1);
+      const long iy = std::min(static_cast<long>(s[i].y / sy), cy - 1);
+      return ix * cy + iy;
     };
     std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); });
     Disks sorted;
