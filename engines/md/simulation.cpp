@@ -214,6 +214,9 @@ template <bool Periodic>
 
 void Simulation::scan_cells(std::int32_t i, const int* cells, int count, Candidate& best) {
   const std::int32_t* head = cells_.head.data();
+  // Fetch the first disk of every cell at once, so that their memory latencies overlap.
+  for (int c = 0; c < count; ++c)
+    if (head[cells[c]] >= 0) __builtin_prefetch(&s_[head[cells[c]]]);
   if (box_.periodic) {
     for (int c = 0; c < count; ++c)
       if (head[cells[c]] >= 0) scan_list<true>(i, head[cells[c]], best);
