@@ -223,7 +223,8 @@ def front_crossing(paths: xr.DataArray, shock_front: xr.DataArray) -> xr.DataArr
 
 
 def families(ds: xr.Dataset, shock_front: xr.DataArray, xi=None, t_plus=None, t_minus=None,
-             sound_speed: str = "eos", interval: float = 0.25, t_eval=None) -> xr.Dataset:
+             sound_speed: str = "eos", interval: float = 0.25, t_eval=None,
+             front_tolerance: float | None = None) -> xr.Dataset:
     """P, C+ and C- of one case for the x–t figures: dims (xi, time), (t_plus, time), (t_minus, time).
 
     Defaults: C+ from the piston and C- from the front every ``interval`` (C- from the first time a
@@ -241,7 +242,7 @@ def families(ds: xr.Dataset, shock_front: xr.DataArray, xi=None, t_plus=None, t_
         reach = float((valid + float(ds.attrs.get("up", 0.0)) * valid.time).max()) if valid.sizes["time"] else 0.0
         xi = np.arange(2.0, max(reach, 2.0) + 1e-9, 2.0)
     paths = particle_paths(field, xi, t_eval)
-    cp = c_plus(field, t_plus, shock_front, t_eval)
+    cp = c_plus(field, t_plus, shock_front, t_eval, front_tolerance=front_tolerance)
     cm = c_minus(field, shock_front, t_minus, t_eval)
     out = xr.Dataset({"particle_path": paths,
                       "c_plus": cp.rename(start="t_plus", t_start="t_plus_start", x_start="x_plus_start",

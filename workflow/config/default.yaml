@@ -1,2 +1,4 @@
 # Which profile of workflow/config/profiles/ to run; override with --config profile=NAME.
-profile: quick
+profile: paper
+# Where outputs go: <results>/<profile>/ (tests point this at a scratch directory).
+results: results

@@ -15,7 +15,7 @@ configfile: "workflow/config/default.yaml"
 configfile: f"workflow/config/profiles/{config['profile']}.yaml"
 
 PROFILE = config["profile"]
-R = f"results/{PROFILE}"          # every output of this profile lands here
+R = f"{config['results']}/{PROFILE}"  # every output of this profile lands here
 PY = "/usr/bin/python3"            # Debian's interpreter (the one on PATH cannot see numpy & co.)
 
 

@@ -29,6 +29,6 @@ rule reproduction_pdf:
     log:
         f"{R}/logs/manuscript/pdflatex.log",
     shell:
-        "cp {input.tex} {M}/reproduction.tex && cd {M} && "
+        "log=$(realpath -m {log}) && cp {input.tex} {M}/reproduction.tex && cd {M} && "
         "(pdflatex -interaction=nonstopmode -halt-on-error reproduction.tex && "
-        " pdflatex -interaction=nonstopmode -halt-on-error reproduction.tex) > $OLDPWD/{log} 2>&1"
+        " pdflatex -interaction=nonstopmode -halt-on-error reproduction.tex) > $log 2>&1"

@@ -1,0 +1,158 @@
+"""The workflow end to end on the ``ci`` profile, in a scratch results directory: every figure, the claims,
+the manifest, the manuscript and the HTML report come from the run's own outputs; an interrupted run resumes
+without redoing finished members; editing a source reruns exactly what depends on it.
+
+These tests run the real engines (small systems): a few minutes in all.
+"""
+import hashlib
+import json
+import os
+import re
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import h5py
+import pytest
+
+from conftest import ROOT
+
+FIGURES = ["fig1_developed_structures", "fig2_xt_temperature", "fig3_xt_density_pressure", "fig4_morphology",
+           "fig5_xt_up_ratio", "fig6_relaxation_up_ratio", "fig7_front_relaxation_eps", "fig8_instability",
+           "figS1_sound_speed_characteristics"]
+CLAIM_IDS = 12
+SNAKEMAKE = ["snakemake", "--cores", "2", "--config", "profile=ci"]
+
+
+def snakemake(results, *args, check=True, **kw):
+    cmd = SNAKEMAKE + [f"results={results}", *args]
+    r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env={**os.environ, "MPLBACKEND": "Agg"}, **kw)
+    if check and r.returncode != 0:
+        pytest.fail(f"{' '.join(cmd)} failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}")
+    return r
+
+
+def sha256(path):
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def job_counts(dry_run_output: str) -> dict:
+    """Rule -> job count from the 'Job stats' table of a dry run."""
+    table = dry_run_output.split("Job stats:")[-1]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s+\d+\s+\d+\s*$", table, re.M)}
+
+
+@pytest.fixture(scope="module")
+def ci_run(tmp_path_factory):
+    results = tmp_path_factory.mktemp("results")
+    snakemake(results)
+    return results / "ci"
+
+
+def test_every_figure_and_artifact_exists(ci_run):
+    for name in FIGURES:
+        for ext in ("png", "pdf", "nc"):
+            f = ci_run / "figures" / f"{name}.{ext}"
+            assert f.is_file() and f.stat().st_size > 0, f
+    for name in ("claims.json", "claims.md", "summary.json", "summary.md", "manifest.json",
+                 "manuscript/reproduction.pdf", "manuscript/numbers.tex", "manuscript/claims.tex"):
+        assert (ci_run / name).is_file(), name
+    for case in ("md_up20_eps0.95", "cont1d_up20_eps0.95", "cont2d_up20_eps0.95"):
+        assert (ci_run / "reduced" / f"{case}.nc").is_file()
+
+
+def test_claims_are_records_computed_from_data(ci_run):
+    claims = json.loads((ci_run / "claims.json").read_text())
+    assert len(claims) == CLAIM_IDS
+    assert len({c["id"] for c in claims}) == CLAIM_IDS
+    for c in claims:
+        assert set(c) == {"id", "statement", "holds", "evidence"}
+        assert c["holds"] in (True, False, None)
+        assert c["evidence"], c["id"]  # every verdict quotes the numbers it was read from
+
+
+def test_artifacts_come_from_this_runs_outputs(ci_run):
+    manifest = json.loads((ci_run / "manifest.json").read_text())
+    # Every artifact and every raw run is listed with the checksum it has now.
+    for entry in manifest["artifacts"] + manifest["inputs"]:
+        assert sha256(entry["path"]) == entry["sha256"], entry["path"]
+    runs = sorted(str(p) for p in (ci_run / "runs").rglob("*.h5"))
+    assert sorted(e["path"] for e in manifest["inputs"]) == runs
+    # Each figure's data names its sources, all inside this run, all older than the figure.
+    for name in FIGURES:
+        with h5py.File(ci_run / "figures" / f"{name}.nc", "r") as f:
+            sources = f.attrs["sources"]
+        sources = (sources.decode() if isinstance(sources, bytes) else sources).split(",")
+        assert sources and all(str(ci_run) in s for s in sources), name
+        png = (ci_run / "figures" / f"{name}.png").stat().st_mtime
+        assert all(Path(s).stat().st_mtime <= png for s in sources), name
+    # The raw runs record the engine, its commit and their seed.
+    with h5py.File(runs[0], "r") as f:
+        assert {"engine", "version", "git_commit", "seed"} <= set(f.attrs)
+
+
+def test_manuscript_numbers_and_figures(ci_run):
+    numbers = (ci_run / "manuscript" / "numbers.tex").read_text()
+    names = re.findall(r"\\newcommand\{\\(\w+)\}", numbers)
+    assert names and len(names) == len(set(names)), "a macro is defined twice"
+    assert numbers.startswith("%") and "git commit:" in numbers.splitlines()[1]
+    text = subprocess.run(["pdftotext", str(ci_run / "manuscript" / "reproduction.pdf"), "-"],
+                          capture_output=True, text=True, check=True).stdout
+    captions = re.findall(r"^Figure (\d+):", text, re.M)
+    assert sorted(map(int, captions)) == list(range(1, len(FIGURES) + 1))
+    n = json.loads((ci_run / "summary.json").read_text())["parameters"]["n"]
+    assert re.search(rf"\\newcommand\{{\\NumDisks\}}\{{\\ensuremath\{{{n}\}}\}}", numbers)
+
+
+def test_offline_html_report(ci_run):
+    out = ci_run / "report.html"
+    r = subprocess.run([str(ROOT / "workflow/scripts/report"), str(out), "--config", "profile=ci",
+                        f"results={ci_run.parent}"], cwd=ROOT, capture_output=True, text=True,
+                       env={**os.environ, "https_proxy": "http://127.0.0.1:9", "http_proxy": "http://127.0.0.1:9"})
+    assert r.returncode == 0, r.stderr[-2000:]
+    html = out.read_text(errors="replace")
+    assert all(name in html for name in FIGURES)
+
+
+def test_editing_a_source_reruns_exactly_its_dependents(ci_run):
+    def dry_run_after_touching(path):
+        path = ROOT / path
+        st = path.stat()
+        try:
+            os.utime(path, (st.st_atime, time.time() + 5))
+            return job_counts(snakemake(ci_run.parent, "-n").stdout)
+        finally:
+            os.utime(path, (st.st_atime, st.st_mtime))
+
+    assert job_counts(snakemake(ci_run.parent, "-n").stdout) == {}  # up to date
+    engine = dry_run_after_touching("engines/continuum/main.cpp")
+    assert engine.get("build_engine") == 1 and engine.get("continuum") == 8
+    assert "md_member" not in engine
+    analysis = dry_run_after_touching("analysis/relaxation.py")
+    assert analysis.get("diagnose") == 13
+    assert not {"md_member", "continuum", "reduce", "build_engine"} & set(analysis)
+
+
+def test_interrupted_workflow_resumes_without_redoing_members(tmp_path):
+    results = tmp_path / "results"
+    members = [f"{results}/ci/runs/md/up20_eps0.95/member{m}.h5" for m in range(2)] + \
+              [f"{results}/ci/runs/md/up15_eps0.95/member{m}.h5" for m in range(2)] + \
+              [f"{results}/ci/runs/md/up10_eps0.95/member{m}.h5" for m in range(2)]
+    cmd = ["snakemake", "--cores", "1", "--config", "profile=ci", f"results={results}", *members]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and not any(Path(m).exists() for m in members):
+        time.sleep(0.005)
+    os.killpg(proc.pid, signal.SIGKILL)  # the hardest interruption: no clean-up at all
+    proc.wait()
+    done = {m: Path(m).stat().st_mtime for m in members if Path(m).exists()}
+    assert 0 < len(done) < len(members), "the kill did not land mid-run"
+    for m in done:  # what exists under a final name is complete
+        with h5py.File(m, "r") as f:
+            assert f["profiles/time"].shape[0] == 21
+    r = subprocess.run(cmd[:2] + ["2"] + cmd[3:] + ["--rerun-incomplete"], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert all(Path(m).exists() for m in members)
+    assert all(Path(m).stat().st_mtime == t for m, t in done.items()), "a finished member was redone"
+    assert not list((results / "ci" / "runs").rglob("*.tmp-*")), "a temporary file was left behind"
