@@ -13,22 +13,20 @@ namespace granular::md {
 
 class CellGrid {
  public:
-  void build(double lx, double ly, double size, std::size_t n_disks) {
+  void build(double lx, double ly, double size) {
     nx = std::max(1, static_cast<int>(lx / size));
     ny = std::max(1, static_cast<int>(ly / size));
     wx = lx / nx;
     wy = ly / ny;
     head.assign(static_cast<std::size_t>(nx) * ny, -1);
-    cx.assign(n_disks, 0);
-    cy.assign(n_disks, 0);
   }
   int index(int ix, int iy) const { return iy * nx + ix; }
   int column_of(double x) const { return clamp(static_cast<int>(x / wx), nx); }
   int row_of(double y) const { return clamp(static_cast<int>(y / wy), ny); }
 
   void insert(std::vector<Disk>& s, std::int32_t i, int ix, int iy) {
-    cx[i] = ix;
-    cy[i] = iy;
+    s[i].cx = ix;
+    s[i].cy = iy;
     const int c = index(ix, iy);
     s[i].cell = c;
     s[i].prev = -1;
@@ -49,7 +47,6 @@ class CellGrid {
   int nx = 1, ny = 1;
   double wx = 1.0, wy = 1.0;
   std::vector<std::int32_t> head;
-  std::vector<int> cx, cy;
 
  private:
   static int clamp(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }

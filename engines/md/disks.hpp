@@ -1,8 +1,8 @@
 // Disk state of the event-driven MD engine (SPEC section 3): each disk with its own local time (lazy
 // update, Pöschel & Schwager, "Computational Granular Dynamics", ch. 3) and an event counter that
 // invalidates events predicted with an older trajectory. The data touched when a neighbour is
-// examined (position, velocity, local time, counter, cell-list link) sit in one 64-byte cache line
-// per disk: a neighbour check costs one memory access.
+// examined or processed (position, velocity, local time, counter, cell and cell-list links) sit in
+// one 64-byte cache line per disk: a neighbour check costs one memory access.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -13,10 +13,10 @@ struct alignas(64) Disk {
   double x = 0, y = 0;    // position at the local time t
   double vx = 0, vy = 0;  // velocity (lab frame)
   double t = 0;           // local time
-  double last = -1e300;   // time of the disk's previous disk-disk collision (TC model)
   std::uint32_t count = 0;  // incremented whenever the velocity changes
   std::int32_t next = -1, prev = -1;  // cell list links
-  std::int32_t cell = 0;
+  std::int32_t cx = 0, cy = 0;        // cell column and row
+  std::int32_t cell = 0;              // cell index
 
   double x_at(double now) const { return x + vx * (now - t); }
   double y_at(double now) const { return y + vy * (now - t); }
@@ -32,9 +32,13 @@ static_assert(sizeof(Disk) == 64);
 
 struct Disks {
   std::vector<Disk> disk;
+  std::vector<double> last;  // time of each disk's previous disk-disk collision (TC model only)
 
   std::size_t size() const { return disk.size(); }
-  void resize(std::size_t n) { disk.assign(n, Disk{}); }
+  void resize(std::size_t n) {
+    disk.assign(n, Disk{});
+    last.assign(n, -1e300);
+  }
   Disk& operator[](std::size_t i) { return disk[i]; }
   const Disk& operator[](std::size_t i) const { return disk[i]; }
 };

@@ -16,7 +16,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
     : rule(r), box_(box), up_(up), now_(t0), radius_(0.5 * box.d), d2_(box.d * box.d), s_(std::move(disks)) {
   const std::size_t n = s_.size();
   if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
-  cells_.build(box_.lx, box_.ly, cell_size, n);
+  cells_.build(box_.lx, box_.ly, cell_size);
   if (box_.periodic && cells_.ny < 3)
     throw std::invalid_argument("periodic walls need ly >= 3 cells (ly >= 3 d)");
   for (std::size_t i = 0; i < n; ++i) {
@@ -33,7 +33,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
 void Simulation::regrid(double cell_size) {
   if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
   const std::size_t n = s_.size();
-  cells_.build(box_.lx, box_.ly, cell_size, n);
+  cells_.build(box_.lx, box_.ly, cell_size);
   if (box_.periodic && cells_.ny < 3) throw std::invalid_argument("periodic walls need ly >= 3 cells");
   for (std::size_t i = 0; i < n; ++i) {
     Disk& di = s_[i];
@@ -109,7 +109,7 @@ void Simulation::process(std::int32_t i) {
     case EventKind::CellUp: {
       ++counters.cell_crossings;
       s_[i].advance(now_);
-      int ix = cells_.cx[i], iy = cells_.cy[i];
+      int ix = s_[i].cx, iy = s_[i].cy;
       if (e.kind == EventKind::CellLeft) --ix;
       else if (e.kind == EventKind::CellRight) ++ix;
       else if (e.kind == EventKind::CellDown) {
@@ -168,7 +168,8 @@ void Simulation::collide(std::int32_t i, std::int32_t j) {
     return;
   }
   // SPEC section 1: e = ε above the threshold u*, else 1 (and the TC model).
-  const double e = rule.restitution(g_n, now_, s_[i].last, s_[j].last);
+  const double e = rule.tc > 0 ? rule.restitution(g_n, now_, s_.last[i], s_.last[j])
+                                : rule.restitution(g_n, now_, -1e300, -1e300);
   const CollisionOutcome out = collision_outcome(g_n, e);
   s_[i].vx -= out.impulse * nx;
   s_[i].vy -= out.impulse * ny;
@@ -182,7 +183,7 @@ void Simulation::collide(std::int32_t i, std::int32_t j) {
     const double xc = 0.5 * (s_[i].x + s_[j].x) - piston_position(now_);
     tally->add(xc, out.impulse * nx * rx, out.impulse * ny * ry, out.dissipated, out.inelastic);
   }
-  s_[i].last = s_[j].last = now_;
+  if (rule.tc > 0) s_.last[i] = s_.last[j] = now_;
   ++s_[i].count;
   ++s_[j].count;
   predict(i);
@@ -229,7 +230,7 @@ void Simulation::scan_cells(std::int32_t i, const int* cells, int count, Candida
 void Simulation::predict(std::int32_t i) {
   s_[i].advance(now_);
   Candidate best{kNever, -1, 0};
-  const int cx = cells_.cx[i], cy = cells_.cy[i];
+  const int cx = s_[i].cx, cy = s_[i].cy;
   const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, cells_.nx - 1);
   int list[9], m = 0;
   for (int dy = -1; dy <= 1; ++dy) {
@@ -249,7 +250,7 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
   // Disk i is at now_ on the boundary of its new cell; its trajectory is unchanged, so its old
   // candidate bounds every collision with the old neighbours: only the new row/column is scanned.
   Candidate best = candidate(i);
-  const int cx = cells_.cx[i], cy = cells_.cy[i];
+  const int cx = s_[i].cx, cy = s_[i].cy;
   int list[3], m = 0;
   if (dir == EventKind::CellLeft || dir == EventKind::CellRight) {
     const int ix = dir == EventKind::CellRight ? cx + 1 : cx - 1;
@@ -281,7 +282,7 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
 void Simulation::finish(std::int32_t i) {
   const double x = s_[i].x_at(now_), y = s_[i].y_at(now_);
   const double vx = s_[i].vx, vy = s_[i].vy;
-  const int cx = cells_.cx[i], cy = cells_.cy[i];
+  const int cx = s_[i].cx, cy = s_[i].cy;
   double best_t = slot_[i].cand_t;
   EventKind best_kind = EventKind::Collision;
   auto consider = [&](double dt, EventKind kind) {
@@ -319,7 +320,7 @@ double Simulation::max_overlap() const {
   double worst = -kNever;
   for (std::size_t i = 0; i < s_.size(); ++i) {
     const double xi = s_[i].x_at(now_), yi = s_[i].y_at(now_);
-    const int cx = cells_.cx[i], cy = cells_.cy[i];
+    const int cx = s_[i].cx, cy = s_[i].cy;
     for (int dy = -1; dy <= 1; ++dy) {
       int iy = cy + dy;
       if (iy < 0 || iy >= cells_.ny) {
