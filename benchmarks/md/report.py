@@ -12,6 +12,10 @@ CASES = {
     "b": "equilibrium dense, N = 30,000, η = 0.3 (goal ≥ 2e6 collisions/s)",
     "c": "paper case u_p = 20, ε = 0.95, u* = 10, N = 30,000, t_therm = 20, to t = 6",
     "d": "dilute, N = 10^6, η = 0.012 (goal: cost per collision within 1.5x of (a))",
+    "e10": "paper case u_p = 10, ε = 0.95 (as (c) otherwise)",
+    "e15": "paper case u_p = 15, ε = 0.95",
+    "e090": "paper case u_p = 20, ε = 0.90",
+    "e080": "paper case u_p = 20, ε = 0.80",
 }
 
 
@@ -39,7 +43,8 @@ def main(work, out):
         rows.append(f"| ({case}) | {title} | {a['n_collisions']:.4g} | {a['n_events']:.4g} | "
                     f"{a['n_events'] / a['n_collisions']:.2f} | {a['simulation_seconds']:.1f} | "
                     f"{a['simulation_cpu_seconds']:.1f} | {a['collisions_per_second']:.3g} | "
-                    f"{a['collisions_per_cpu_second']:.3g} | {ns_per_coll:.0f} | {a['cell_size']:.3g} |")
+                    f"{a['collisions_per_cpu_second']:.3g} | {ns_per_coll:.0f} | {a['cell_size']:.3g} → "
+                    f"{a.get('cell_size_final', a['cell_size']):.3g} |")
     lines = [
         "# granular-md benchmarks",
         "",
@@ -51,7 +56,7 @@ def main(work, out):
         "the better figure on a machine shared with other jobs); set-up and file writing are excluded.",
         "",
         "| case | what | collisions | events | events/coll. | wall s | CPU s | coll./s (wall) | coll./s (CPU) "
-        "| ns/coll. (CPU) | cell size |",
+        "| ns/coll. (CPU) | cell size (start → end) |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
         *rows,
         "",
@@ -60,14 +65,16 @@ def main(work, out):
         ratio = (stats["d"]["simulation_cpu_seconds"] / stats["d"]["n_collisions"]) / (
             stats["a"]["simulation_cpu_seconds"] / stats["a"]["n_collisions"])
         lines += [f"Cost per collision of (d) relative to (a): {ratio:.2f}x (goal ≤ 1.5x).", ""]
-    if "c" in stats:
-        c = stats["c"]
-        per_run = c["simulation_cpu_seconds"] + c.get("setup_seconds", 0.0)
-        total = 5 * 25 * per_run / 2  # 5 cases x 25 seeds, two runs at a time on two cores
+    paper = [k for k in ("c", "e10", "e15", "e090", "e080") if k in stats]
+    if paper:
+        # whole-run wall time of one seed per case (set-up, event loop, output), 25 seeds, 2 at a time
+        per_case = {k: stats[k]["wall_seconds"] for k in paper}
+        total = 25 * sum(per_case.values()) / 2
+        what = ", ".join(f"({k}) {v:.1f} s" for k, v in per_case.items())
         lines += [
-            f"Paper ensemble projection from (c): {per_run:.0f} s per run x 5 cases x 25 seeds / 2 cores "
-            f"= {total / 3600:.1f} h (the u_p = 10 and 15 cases and lower ε have other collision counts; "
-            "this scales the u_p = 20 case).",
+            f"Paper ensemble projection: one run per case takes {what} (whole program, wall clock); "
+            f"25 seeds of these {len(paper)} cases, two runs at a time on the two cores: "
+            f"{total / 60:.0f} min" + ("" if len(paper) == 5 else f" (only {len(paper)} of the 5 cases measured)") + ".",
             "",
         ]
     Path(out).write_text("\n".join(lines))

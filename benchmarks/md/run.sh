@@ -5,14 +5,18 @@
 #   (b) equilibrium dense gas,  N = 30,000, eta = 0.3
 #   (c) the paper case u_p = 20, eps = 0.95, u* = 10, N = 30,000, to t = 6 (takes minutes)
 #   (d) N = 10^6 dilute, a short run (cost per collision against (a))
-# Usage: benchmarks/md/run.sh [a b c d]   (default: all; cases not rerun keep their old output)
+#   e10 e15 e090 e080: the other paper cases (u_p = 10, 15 at eps = 0.95; eps = 0.90, 0.80 at
+#   u_p = 20), one seed each, for the projection of the whole paper ensemble
+# Usage: benchmarks/md/run.sh [a b c d e10 e15 e090 e080]   (default: all; cases not rerun keep
+# their old output)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin="$root/build/bin/granular-md"
 work="${MD_BENCH_DIR:-$root/build/benchmarks/md}"  # outputs (not in git)
 mkdir -p "$work"
 cases=("$@")
-[ ${#cases[@]} -eq 0 ] && cases=(a b c d)
+[ ${#cases[@]} -eq 0 ] && cases=(a b c d e10 e15 e090 e080)
+paper=(--n 30000 --eta 0.012 --ly 17.2 --ustar 10 --t-therm 20 --t-end 6 --dt-out 0.05 --dx 0.5 --snapshots 0.3,1.5,2.7,3.9)
 common=(--walls reflective --seed 1 --progress on)
 for c in "${cases[@]}"; do
   case "$c" in
@@ -21,6 +25,10 @@ for c in "${cases[@]}"; do
     c) args=(--n 30000 --eta 0.012 --ly 17.2 --eps 0.95 --ustar 10 --up 20 --t-therm 20 --t-end 6 --dt-out 0.05
              --dx 0.5 --snapshots 0.3,1.5,2.7,3.9) ;;
     d) args=(--n 1000000 --eta 0.012 --ly 100 --eps 1 --up 0 --t-therm 1 --t-end 1 --dt-out 1 --dx 5 --snapshots 100) ;;
+    e10) args=("${paper[@]}" --up 10 --eps 0.95) ;;
+    e15) args=("${paper[@]}" --up 15 --eps 0.95) ;;
+    e090) args=("${paper[@]}" --up 20 --eps 0.90) ;;
+    e080) args=("${paper[@]}" --up 20 --eps 0.80) ;;
     *) echo "unknown case $c" >&2; exit 2 ;;
   esac
   echo "== case $c: granular-md ${args[*]}" >&2
