@@ -41,8 +41,8 @@ def format_uncertain(value: float, error: float | None = None, digits: int = 3) 
 
 
 def _significant(value: float, digits: int) -> str:
-    if value == 0:
-        return "0"
+    if float(value).is_integer():  # counts and exact parameters print as integers
+        return f"{int(value)}"
     magnitude = int(math.floor(math.log10(abs(value))))
     decimals = max(0, digits - 1 - magnitude)
     return f"{value:.{decimals}f}" if decimals else f"{round(value, decimals):.0f}"
