@@ -11,7 +11,6 @@
 
 namespace granular::md {
 
-
 Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double cell_size, Disks disks, double t0)
     : rule(r), box_(box), up_(up), now_(t0), radius_(0.5 * box.d), d2_(box.d * box.d), s_(std::move(disks)) {
   const std::size_t n = s_.size();
