@@ -131,3 +131,28 @@ def test_huge_threshold_is_exactly_elastic(bin_dir, tmp_path):
     with h5py.File(a) as fa, h5py.File(b) as fb:
         for name in ("count", "sum_vx", "sum_vxx", "sum_virial_xx"):
             assert np.array_equal(fa["profiles"][name][:], fb["profiles"][name][:])
+
+
+@pytest.mark.parametrize("ustar", [0.0, 1.0, 2.0])
+def test_homogeneous_cooling_follows_threshold_corrected_rate(bin_dir, tmp_path, ustar):
+    """Piston at rest, periodic y, ε = 0.8: T(t) from the kinetic energy against the integrated
+    dT/dt = ζ*/ρ of SPEC section 2 (Brilliantov & Pöschel cooling times the threshold fraction
+    F = e^{-s}(1 + s), s = u*²/(4T)). Measured within 2 % after the gas has cooled by up to 45 %
+    (the residue is the known non-Maxwellian/correlation correction); 4 % allowed."""
+    from scipy.integrate import solve_ivp
+
+    out = run_md(bin_dir, tmp_path / "cool.h5", n=6000, ly=24, eps=0.8, ustar=ustar, up=0, t_therm=5, t_end=4,
+                 dt_out=0.25, walls="periodic", snapshots="100", seed=3)
+    with h5py.File(out) as f:
+        a, d = f.attrs, f["diagnostics"]
+        t, T = d["time"][:], d["kinetic_energy"][:] / a["n"]  # 2D: KE = N T
+        eta, diam, eps = a["eta"], a["d"], a["eps"]
+
+    def rate(_, y):
+        s = ustar**2 / (4 * y[0])
+        fraction = math.exp(-s) * (1 + s)
+        return [-(4 / (diam * math.sqrt(math.pi))) * (1 - eps**2) * eta * g2(eta) * y[0] ** 1.5 * fraction]
+
+    theory = solve_ivp(rate, (0, t[-1]), [T[0]], t_eval=t, rtol=1e-10).y[0]
+    assert T[-1] < 0.85 * T[0]  # it does cool
+    np.testing.assert_allclose(T, theory, rtol=0.04)
