@@ -195,35 +195,39 @@ def fig3_xt_density_pressure(md, d_md, fam_md, style_name="screen"):
 
 def fig4_morphology(md_snapshots, cont_snapshots, ly, x_max=25.0, style_name="screen"):
     """Disk positions from one MD member (top) and continuum 2D ρ/ρ1 (bottom) at the snapshot times."""
-    n = max(len(md_snapshots), len(cont_snapshots))
+    n = max(len(md_snapshots), len(cont_snapshots), 1)
+    cont_ly = float(cont_snapshots[0]["y"].max() + cont_snapshots[0]["y"].min()) if cont_snapshots else ly
     with style(style_name):
         w, _ = STYLES[style_name]["panel"]
-        fig, ax = plt.subplots(2, n, figsize=(w * n * 0.75, w * 1.15), squeeze=False, constrained_layout=True)
+        col = 2 * w / n  # the row of n panels spans two panel widths
+        fig, ax = plt.subplots(2, n, figsize=(2 * w + 0.8, col * (ly + cont_ly) / x_max + 1.6), squeeze=False,
+                               constrained_layout=True, gridspec_kw={"height_ratios": [ly, cont_ly]})
         data = {}
         for j, s in enumerate(md_snapshots):
             keep = s["x"].values <= x_max
-            ax[0, j].scatter(s["x"].values[keep], s["y"].values[keep], s=0.05 if style_name == "screen" else 0.02,
+            ax[0, j].scatter(s["x"].values[keep], s["y"].values[keep], s=0.3 if style_name == "screen" else 0.05,
                              c="k", linewidths=0, rasterized=True)
             ax[0, j].set_title(f"MD, t = {float(s.attrs['time']):g}")
+            ax[0, j].set_ylim(0, ly)
             data[f"md_x_{j}"] = xr.DataArray(s["x"].values[keep], dims=f"disk_{j}")
             data[f"md_y_{j}"] = xr.DataArray(s["y"].values[keep], dims=f"disk_{j}")
         mesh = None
+        vmax = float(max(c["density"].sel(x=slice(None, x_max)).max() for c in cont_snapshots)) if cont_snapshots else 1
         for j, s in enumerate(cont_snapshots):
             f = s["density"].sel(x=slice(None, x_max)).transpose("y", "x")
-            mesh = ax[1, j].pcolormesh(f.x, f.y, f.values, shading="nearest", cmap="viridis",
-                                       vmin=0, vmax=float(max(c["density"].max() for c in cont_snapshots)),
+            mesh = ax[1, j].pcolormesh(f.x, f.y, f.values, shading="nearest", cmap="viridis", vmin=0, vmax=vmax,
                                        rasterized=True)
             ax[1, j].set_title(f"continuum, t = {float(s.attrs['time']):g}")
+            ax[1, j].set_ylim(0, cont_ly)
             data[f"cont_density_{j}"] = f.rename(x=f"x_{j}", y=f"y_{j}")
         for a in ax.flat:
             a.set_xlim(0, x_max)
-            a.set_ylim(0, ly)
             a.set_aspect("equal")
             a.set_xlabel(r"$x/\lambda_1$")
         ax[0, 0].set_ylabel(r"$y/\lambda_1$")
         ax[1, 0].set_ylabel(r"$y/\lambda_1$")
         if mesh is not None:
-            fig.colorbar(mesh, ax=ax[1, :].tolist(), label=LABELS["density"], shrink=0.8)
+            fig.colorbar(mesh, ax=ax[1, :].tolist(), label=LABELS["density"], shrink=0.9)
     return fig, xr.Dataset(data)
 
 
@@ -335,7 +339,7 @@ def fig8_instability(md_diags, cont_diags, style_name="screen"):
                     se = d.get("instability_se")
                     if se is not None:
                         e = se.sel(band=b)
-                        a.fill_between(s.time, s - e, s + e, color=colour, alpha=0.25, lw=0)
+                        a.fill_between(s.time, (s - e).clip(min=0.5 * s), s + e, color=colour, alpha=0.25, lw=0)
                     onset = inst["onset"].get(int(b), np.nan)
                     if np.isfinite(onset):
                         a.axvline(onset, color=colour, ls=":", lw=1)

@@ -47,7 +47,7 @@ inelastic_1d:
     - {up: 20, eps: 0.95}
 analysis:
   sound_speed: eos            # eos (SPEC section 2) or paper (the printed formula)
-  xi_paths: {start: 4, stop: 100, step: 4}   # particle paths drawn on the x-t maps, ξ = x(t=0)
+  xi_paths: {start: 4, stop: 100, step: 8}   # particle paths drawn on the x-t maps, ξ = x(t=0)
   relaxation_paths: 24          # particle paths fitted for τ_R, spread over the ξ that cross the front
   characteristic_interval: 0.25                # C+ from the piston and C- from the front, every Δt
   instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0]]
