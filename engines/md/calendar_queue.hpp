@@ -14,6 +14,11 @@
 
 namespace granular::md {
 
+struct NoExtra {};
+
+// Extra: data the user keeps per id (the scheduler's pending-event record), stored in the same
+// cache line as the queue's own entry, so that processing an event touches one line.
+template <class Extra = NoExtra>
 class CalendarQueue {
  public:
   // n ids, all at +inf; width: initial bucket width (re-tuned automatically); no event will be
@@ -23,7 +28,7 @@ class CalendarQueue {
     while (b < 2 * n) b <<= 1;  // window of about two mean event times per disk
     mask_ = static_cast<std::int64_t>(b) - 1;
     head_.assign(b + 1, -1);  // buckets, then the overflow list
-    e_.assign(n, Entry{});
+    e_.assign(n, Entry{});  // (extra data reset too)
     set_width(width);
     cur_ = bucket_of(t0);
     year_start_time_ = t0;
@@ -31,6 +36,8 @@ class CalendarQueue {
     pops_ = 0;
   }
   std::size_t size() const { return e_.size(); }
+  Extra& extra(std::int32_t id) { return e_[id].extra; }
+  const Extra& extra(std::int32_t id) const { return e_[id].extra; }
   double time(std::int32_t id) const { return e_[id].t; }
 
   std::int32_t top() {
@@ -53,9 +60,10 @@ class CalendarQueue {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
   static constexpr std::int32_t kNone = -2, kOverflow = -1;
   // Per id, in one place: time, list links, and where it is (bucket slot, overflow, or nowhere).
-  struct Entry {
+  struct alignas(64) Entry {
     double t = kInf;
     std::int32_t next = -1, prev = -1, where = kNone;
+    Extra extra{};
   };
 
   void set_width(double w) {

@@ -24,7 +24,6 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   }
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
-  slot_.assign(n, Slot{kNever, kNever, -1, 0, EventKind::None});
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
   started_ = last_report_ = std::chrono::steady_clock::now();
 }
@@ -92,7 +91,7 @@ void Simulation::report_progress() {
 }
 
 void Simulation::process(std::int32_t i) {
-  const Slot e = slot_[i];
+  const Slot e = queue_.extra(i);
   switch (e.kind) {
     case EventKind::Collision:
       if (e.partner < 0 || s_[e.partner].count != e.partner_count) {  // partner changed since prediction: stale
@@ -282,7 +281,8 @@ void Simulation::finish(std::int32_t i) {
   const double x = s_[i].x_at(now_), y = s_[i].y_at(now_);
   const double vx = s_[i].vx, vy = s_[i].vy;
   const int cx = s_[i].cx, cy = s_[i].cy;
-  double best_t = slot_[i].cand_t;
+  Slot& slot = queue_.extra(i);
+  double best_t = slot.cand_t;
   EventKind best_kind = EventKind::Collision;
   auto consider = [&](double dt, EventKind kind) {
     const double t = now_ + dt;
@@ -310,8 +310,7 @@ void Simulation::finish(std::int32_t i) {
     else if (box_.periodic) consider(crossing_time(y, vy, 0.0), EventKind::CellDown);
     else consider(wall_time_down(y, vy, 0.0, radius_), EventKind::BottomWall);
   }
-  slot_[i].t = best_t;
-  slot_[i].kind = best_kind;
+  slot.kind = best_kind;
   queue_.set(i, best_t);
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -24,16 +25,14 @@ enum class EventKind : std::uint8_t {
   None, Collision, CellLeft, CellRight, CellDown, CellUp, FarWall, BottomWall, TopWall, Piston
 };
 
-// The pending event of a disk and its earliest predicted collision ("candidate"), in half a cache
-// line. A Collision event is the candidate itself.
-struct alignas(32) Slot {
-  double t = 0;                     // time of the pending event
-  double cand_t = 0;                // time of the candidate collision (+inf: none)
+// What a disk's pending event is (its time is the queue key), and the disk's earliest predicted
+// collision ("candidate"); kept by the queue next to the key. A Collision event is the candidate.
+struct Slot {
+  double cand_t = std::numeric_limits<double>::infinity();  // candidate collision time (+inf: none)
   std::int32_t partner = -1;        // the candidate's other disk
   std::uint32_t partner_count = 0;  // its event counter when predicted
   EventKind kind = EventKind::None;
 };
-static_assert(sizeof(Slot) == 32);
 
 // Per-strip collision tallies of one output interval, strips of width dx in the piston frame
 // (SPEC section 3): virial sums Σ J_a r_a, collisions, inelastic collisions, energy dissipated.
@@ -67,7 +66,7 @@ struct Counters {
 
 // The event queue used by the scheduler: the calendar queue (O(1)); EventQueue (binary-heap
 // family, O(log N)) has the same interface and gives identical runs.
-using Queue = CalendarQueue;
+using Queue = CalendarQueue<Slot>;
 
 class Simulation {
  public:
@@ -108,11 +107,15 @@ class Simulation {
     std::uint32_t partner_count;
   };
   void set_candidate(std::int32_t i, const Candidate& c) {
-    slot_[i].cand_t = c.t;
-    slot_[i].partner = c.partner;
-    slot_[i].partner_count = c.partner_count;
+    Slot& e = queue_.extra(i);
+    e.cand_t = c.t;
+    e.partner = c.partner;
+    e.partner_count = c.partner_count;
   }
-  Candidate candidate(std::int32_t i) const { return {slot_[i].cand_t, slot_[i].partner, slot_[i].partner_count}; }
+  Candidate candidate(std::int32_t i) const {
+    const Slot& e = queue_.extra(i);
+    return {e.cand_t, e.partner, e.partner_count};
+  }
   void process(std::int32_t i);
   void collide(std::int32_t i, std::int32_t j);
   void predict(std::int32_t i);                        // full: 3 x 3 cells
@@ -132,8 +135,7 @@ class Simulation {
   double radius_, d2_;
   Disks s_;
   CellGrid cells_;
-  Queue queue_;
-  std::vector<Slot> slot_;
+  Queue queue_;  // pending events, with each disk's Slot
   std::uint64_t same_time_events_ = 0;
   double last_event_time_ = -1e300;
   std::chrono::steady_clock::time_point started_, last_report_;
