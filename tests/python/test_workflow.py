@@ -116,21 +116,24 @@ def test_offline_html_report(ci_run):
 
 
 def test_editing_a_source_reruns_exactly_its_dependents(ci_run):
-    def dry_run_after_touching(path):
+    def dry_run_after_editing(path, comment):
+        # A real edit (Snakemake ignores a bare touch of a file whose checksum it recorded), then undone.
         path = ROOT / path
-        st = path.stat()
+        text, st = path.read_bytes(), path.stat()
         try:
+            path.write_bytes(text + comment.encode())
             os.utime(path, (st.st_atime, time.time() + 5))
             return job_counts(snakemake(ci_run.parent, "-n").stdout)
         finally:
+            path.write_bytes(text)
             os.utime(path, (st.st_atime, st.st_mtime))
 
     assert job_counts(snakemake(ci_run.parent, "-n").stdout) == {}  # up to date
-    engine = dry_run_after_touching("engines/continuum/main.cpp")
+    engine = dry_run_after_editing("engines/continuum/main.cpp", "// edited by a test\n")
     assert engine.get("build_engine") == 1 and engine.get("continuum") == 8
     assert "md_member" not in engine
-    analysis = dry_run_after_touching("analysis/relaxation.py")
-    assert analysis.get("diagnose") == 13
+    analysis = dry_run_after_editing("analysis/relaxation.py", "# edited by a test\n")
+    assert analysis.get("diagnose") == 13, analysis
     assert not {"md_member", "continuum", "reduce", "build_engine"} & set(analysis)
 
 
@@ -139,19 +142,24 @@ def test_interrupted_workflow_resumes_without_redoing_members(tmp_path):
     members = [f"{results}/ci/runs/md/up20_eps0.95/member{m}.h5" for m in range(2)] + \
               [f"{results}/ci/runs/md/up15_eps0.95/member{m}.h5" for m in range(2)] + \
               [f"{results}/ci/runs/md/up10_eps0.95/member{m}.h5" for m in range(2)]
-    cmd = ["snakemake", "--cores", "1", "--config", "profile=ci", f"results={results}", *members]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    cmd = ["snakemake", *members, "--cores", "1", "--config", "profile=ci", f"results={results}"]
+    log = open(tmp_path / "snakemake.log", "w")
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=log, start_new_session=True)
     deadline = time.time() + 120
-    while time.time() < deadline and not any(Path(m).exists() for m in members):
+    while time.time() < deadline and proc.poll() is None and not any(Path(m).exists() for m in members):
         time.sleep(0.005)
-    os.killpg(proc.pid, signal.SIGKILL)  # the hardest interruption: no clean-up at all
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGKILL)  # the hardest interruption: no clean-up at all
     proc.wait()
     done = {m: Path(m).stat().st_mtime for m in members if Path(m).exists()}
-    assert 0 < len(done) < len(members), "the kill did not land mid-run"
+    assert 0 < len(done) < len(members), "the kill did not land mid-run: " + (tmp_path / "snakemake.log").read_text()[-2000:]
     for m in done:  # what exists under a final name is complete
         with h5py.File(m, "r") as f:
             assert f["profiles/time"].shape[0] == 21
-    r = subprocess.run(cmd[:2] + ["2"] + cmd[3:] + ["--rerun-incomplete"], cwd=ROOT, capture_output=True, text=True)
+    resume = ["snakemake", *members, "--cores", "2", "--rerun-incomplete", "--config", "profile=ci", f"results={results}"]
+    # A SIGKILL leaves Snakemake's lock behind (a Ctrl-C does not): release it as its message says.
+    subprocess.run(resume + ["--unlock"], cwd=ROOT, capture_output=True, check=True)
+    r = subprocess.run(resume, cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
     assert all(Path(m).exists() for m in members)
     assert all(Path(m).stat().st_mtime == t for m, t in done.items()), "a finished member was redone"
