@@ -179,7 +179,10 @@ def write_reduced(ds: xr.Dataset, path: str | Path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
-    ds.to_netcdf(tmp, engine="h5netcdf")
+    # Compressed (the 2D count field dominates the size): the paper's reduced files are committed.
+    encoding = {name: {"zlib": True, "complevel": 4} for name, v in ds.variables.items()
+                if v.ndim >= 1 and v.dtype.kind in "fiu"}
+    ds.to_netcdf(tmp, engine="h5netcdf", encoding=encoding)
     tmp.replace(path)
     return path
 
