@@ -12,6 +12,8 @@
 #include <limits>
 #include <vector>
 
+#include "huge_pages.hpp"
+
 namespace granular::md {
 
 struct NoExtra {};
@@ -173,8 +175,8 @@ class CalendarQueue {
     }
   }
 
-  std::vector<Entry> e_;
-  std::vector<std::int32_t> head_;
+  std::vector<Entry, HugePageAllocator<Entry>> e_;
+  std::vector<std::int32_t, HugePageAllocator<std::int32_t>> head_;
   std::int64_t mask_ = 0, cur_ = 0;
   double w_ = 1.0, inv_w_ = 1.0, year_start_time_ = 0.0;
   bool min_valid_ = false;

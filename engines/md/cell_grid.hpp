@@ -24,7 +24,7 @@ class CellGrid {
   int column_of(double x) const { return clamp(static_cast<int>(x / wx), nx); }
   int row_of(double y) const { return clamp(static_cast<int>(y / wy), ny); }
 
-  void insert(std::vector<Disk>& s, std::int32_t i, int ix, int iy) {
+  void insert(DiskVector& s, std::int32_t i, int ix, int iy) {
     s[i].cx = ix;
     s[i].cy = iy;
     const int c = index(ix, iy);
@@ -34,12 +34,12 @@ class CellGrid {
     if (head[c] >= 0) s[head[c]].prev = i;
     head[c] = i;
   }
-  void remove(std::vector<Disk>& s, std::int32_t i) {
+  void remove(DiskVector& s, std::int32_t i) {
     if (s[i].prev >= 0) s[s[i].prev].next = s[i].next;
     else head[s[i].cell] = s[i].next;
     if (s[i].next >= 0) s[s[i].next].prev = s[i].prev;
   }
-  void move(std::vector<Disk>& s, std::int32_t i, int ix, int iy) {
+  void move(DiskVector& s, std::int32_t i, int ix, int iy) {
     remove(s, i);
     insert(s, i, ix, iy);
   }

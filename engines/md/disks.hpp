@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "huge_pages.hpp"
+
 namespace granular::md {
 
 struct alignas(64) Disk {
@@ -30,8 +32,10 @@ struct alignas(64) Disk {
 };
 static_assert(sizeof(Disk) == 64);
 
+using DiskVector = std::vector<Disk, HugePageAllocator<Disk>>;
+
 struct Disks {
-  std::vector<Disk> disk;
+  DiskVector disk;
   std::vector<double> last;  // time of each disk's previous disk-disk collision (TC model only)
 
   std::size_t size() const { return disk.size(); }
