@@ -35,6 +35,7 @@ class CalendarQueue {
     cur_ = bucket_of(t0);
     year_start_time_ = t0;
     min_valid_ = false;
+    hint_ = -1;
     pops_ = 0;
   }
   std::size_t size() const { return e_.size(); }
@@ -47,6 +48,8 @@ class CalendarQueue {
     return min_id_;
   }
   double top_time() { return e_[top()].t; }
+  // An id likely to be popped soon (first of the next non-empty bucket), or -1: a prefetch hint.
+  std::int32_t hint() const { return hint_; }
 
   void set(std::int32_t id, double t) {
     if (e_[id].where != kNone) unlink(id);
@@ -130,6 +133,16 @@ class CalendarQueue {
         min_id_ = best;
         min_valid_ = true;
         ++pops_;
+        // The next pops come from the following buckets: start fetching their first entries now,
+        // while the caller processes this event (prefetches only, no effect on the order).
+        hint_ = -1;
+        for (std::int64_t k = 2; k >= 1; --k) {
+          const std::int32_t h = head_[static_cast<std::size_t>((cur_ + k) & mask_)];
+          if (h >= 0) {
+            __builtin_prefetch(&e_[h]);
+            hint_ = h;
+          }
+        }
         return;
       }
       ++cur_;
@@ -181,6 +194,7 @@ class CalendarQueue {
   double w_ = 1.0, inv_w_ = 1.0, year_start_time_ = 0.0;
   bool min_valid_ = false;
   std::int32_t min_id_ = 0;
+  std::int32_t hint_ = -1;
   std::uint64_t pops_ = 0;
 };
 

@@ -74,6 +74,7 @@ void Simulation::advance_to(double t) {
       last_event_time_ = te;
     }
     now_ = te;
+    if (const std::int32_t h = queue_.hint(); h >= 0) __builtin_prefetch(&s_[h]);  // the next event's disk
     process(i);
     if ((++counters.events & 0xFFFF) == 0 && progress) report_progress();
   }
