@@ -179,9 +179,10 @@ def write_reduced(ds: xr.Dataset, path: str | Path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
-    # Compressed (the 2D count field dominates the size): the paper's reduced files are committed.
-    encoding = {name: {"zlib": True, "complevel": 4} for name, v in ds.variables.items()
-                if v.ndim >= 1 and v.dtype.kind in "fiu"}
+    # Compressed, fields in single precision (7 significant digits, far below the ensemble's standard
+    # errors): the paper's reduced files are committed. Coordinates stay double.
+    encoding = {name: {"zlib": True, "complevel": 4, **({"dtype": "float32"} if v.dtype.kind == "f" else {})}
+                for name, v in ds.data_vars.items() if v.ndim >= 1 and v.dtype.kind in "fiu"}
     ds.to_netcdf(tmp, engine="h5netcdf", encoding=encoding)
     tmp.replace(path)
     return path

@@ -205,7 +205,7 @@ def fig4_morphology(md_snapshots, cont_snapshots, ly, x_max=25.0, style_name="sc
         data = {}
         for j, s in enumerate(md_snapshots):
             keep = s["x"].values <= x_max
-            ax[0, j].scatter(s["x"].values[keep], s["y"].values[keep], s=0.3 if style_name == "screen" else 0.05,
+            ax[0, j].scatter(s["x"].values[keep], s["y"].values[keep], s=0.08 if style_name == "screen" else 0.02,
                              c="k", linewidths=0, rasterized=True)
             ax[0, j].set_title(f"MD, t = {float(s.attrs['time']):g}")
             ax[0, j].set_ylim(0, ly)
