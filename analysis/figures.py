@@ -39,8 +39,11 @@ def style(name: str):
 
 
 def panels(nrows: int, ncols: int, style_name: str, **kw):
+    """A grid of panels; at the manuscript's layout a row never exceeds the line width."""
     w, h = STYLES[style_name]["panel"]
-    return plt.subplots(nrows, ncols, figsize=(w * ncols, h * nrows), squeeze=False, constrained_layout=True, **kw)
+    scale = min(1.0, LINE_WIDTH_IN / (w * ncols)) if style_name == "manuscript" else 1.0
+    return plt.subplots(nrows, ncols, figsize=(w * ncols * scale, h * nrows * scale), squeeze=False,
+                        constrained_layout=True, **kw)
 
 
 def xt_map(ax, field: xr.DataArray, name: str, log: bool = False, vmin=None, vmax=None, cmap="inferno",
@@ -199,8 +202,9 @@ def fig4_morphology(md_snapshots, cont_snapshots, ly, x_max=25.0, style_name="sc
     cont_ly = float(cont_snapshots[0]["y"].max() + cont_snapshots[0]["y"].min()) if cont_snapshots else ly
     with style(style_name):
         w, _ = STYLES[style_name]["panel"]
-        col = 2 * w / n  # the row of n panels spans two panel widths
-        fig, ax = plt.subplots(2, n, figsize=(2 * w + 0.8, col * (ly + cont_ly) / x_max + 1.6), squeeze=False,
+        width = min(2 * w + 0.8, LINE_WIDTH_IN) if style_name == "manuscript" else 2 * w + 0.8
+        col = (width - 0.8) / n
+        fig, ax = plt.subplots(2, n, figsize=(width, col * (ly + cont_ly) / x_max + 1.6), squeeze=False,
                                constrained_layout=True, gridspec_kw={"height_ratios": [ly, cont_ly]})
         data = {}
         for j, s in enumerate(md_snapshots):

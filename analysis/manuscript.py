@@ -102,12 +102,14 @@ def claims_tex(claims: list[dict], head: str) -> str:
             "\n\\bottomrule\n\\end{longtable}\n")
 
 
-def figures_tex(figures: list[dict], head: str, width: str = "0.5\\linewidth") -> str:
-    r"""A figure environment per entry {"file", "caption", "label", "width" (optional)}."""
+def figures_tex(figures: list[dict], head: str) -> str:
+    r"""A figure environment per entry {"file", "caption", "label", "width" (optional)}; without a width
+    the figure keeps its natural size (the manuscript figures are drawn at the paper's layout)."""
     parts = [head]
     for f in figures:
+        option = f"[width={f['width']}]" if "width" in f else ""
         parts.append("\\begin{figure}[htbp]\n\\centering\n"
-                     f"\\includegraphics[width={f.get('width', width)}]{{{f['file']}}}\n"
+                     f"\\includegraphics{option}{{{f['file']}}}\n"
                      f"\\caption{{{f['caption']}}}\n\\label{{{f['label']}}}\n\\end{{figure}}\n")
     return "\n".join(parts)
 
@@ -152,8 +154,9 @@ def numbers_from(summary: dict, config: dict, lx: float) -> dict[str, dict]:
 def numbers_table_tex(numbers: dict[str, dict], head: str) -> str:
     """Every macro of numbers.tex with what it is, as a longtable."""
     rows = [f"\\verb|\\{name}| & \\{name} & {escape(numbers[name].get('what', ''))} \\\\" for name in sorted(numbers)]
-    return (head + "\\begin{longtable}{lll}\n\\toprule\nMacro & Value & Meaning \\\\\n\\midrule\n\\endhead\n" +
-            "\n".join(rows) + "\n\\bottomrule\n\\end{longtable}\n")
+    return (head + "{\\footnotesize\n\\begin{longtable}{p{0.42\\linewidth}lp{0.33\\linewidth}}\n\\toprule\n"
+            "Macro & Value & Meaning \\\\\n\\midrule\n\\endhead\n" +
+            "\n".join(rows) + "\n\\bottomrule\n\\end{longtable}}\n")
 
 
 # Captions written from the paper's, with the run's own parameters; figure 8 and S1 go beyond the paper.

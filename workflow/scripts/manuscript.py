@@ -23,5 +23,5 @@ Path(sm.output.claims).write_text(manuscript.claims_tex(
      for c in claims], head))
 captions = manuscript.figure_captions(config)
 Path(sm.output.figures).write_text(manuscript.figures_tex(
-    [{"file": f"figures/{name}.pdf", "caption": captions[name], "label": f"fig:{name}",
-      "width": "\\linewidth"} for name in sm.params.figures], head))
+    [{"file": f"figures/{name}.pdf", "caption": captions[name], "label": f"fig:{name}"}
+     for name in sm.params.figures], head))
