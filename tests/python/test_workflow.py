@@ -164,3 +164,11 @@ def test_interrupted_workflow_resumes_without_redoing_members(tmp_path):
     assert all(Path(m).exists() for m in members)
     assert all(Path(m).stat().st_mtime == t for m, t in done.items()), "a finished member was redone"
     assert not list((results / "ci" / "runs").rglob("*.tmp-*")), "a temporary file was left behind"
+
+
+def test_slurm_profile_plans_one_job_per_member(tmp_path):
+    r = subprocess.run(["snakemake", "--profile", "workflow/profiles/slurm", "-n", "--config", "profile=ci",
+                        f"results={tmp_path}"], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-2000:]
+    counts = job_counts(r.stdout)
+    assert counts["md_member"] == 10 and counts["continuum"] == 8

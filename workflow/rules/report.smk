@@ -49,3 +49,7 @@ rule manifest:
         f"{R}/manifest.json",
     script:
         "../scripts/manifest.py"
+
+
+# On a cluster (workflow/profiles/slurm) these light jobs run where Snakemake runs, not as batch jobs.
+localrules: build_engine, claims, summary, manifest, manuscript_tex, reproduction_pdf
