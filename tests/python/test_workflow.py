@@ -143,22 +143,29 @@ def test_interrupted_workflow_resumes_without_redoing_members(tmp_path):
               [f"{results}/ci/runs/md/up15_eps0.95/member{m}.h5" for m in range(2)] + \
               [f"{results}/ci/runs/md/up10_eps0.95/member{m}.h5" for m in range(2)]
     cmd = ["snakemake", *members, "--cores", "1", "--config", "profile=ci", f"results={results}"]
-    log = open(tmp_path / "snakemake.log", "w")
+    log_path = tmp_path / "snakemake.log"
+    log = open(log_path, "w")
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=log, start_new_session=True)
     deadline = time.time() + 120
-    while time.time() < deadline and proc.poll() is None and not any(Path(m).exists() for m in members):
+    # Kill once Snakemake has recorded a finished member (a member whose file exists but whose job
+    # Snakemake had not yet closed is rightly redone as incomplete).
+    while time.time() < deadline and proc.poll() is None and "Finished job" not in log_path.read_text():
         time.sleep(0.005)
     if proc.poll() is None:
         os.killpg(proc.pid, signal.SIGKILL)  # the hardest interruption: no clean-up at all
     proc.wait()
-    done = {m: Path(m).stat().st_mtime for m in members if Path(m).exists()}
-    assert 0 < len(done) < len(members), "the kill did not land mid-run: " + (tmp_path / "snakemake.log").read_text()[-2000:]
-    for m in done:  # what exists under a final name is complete
-        with h5py.File(m, "r") as f:
-            assert f["profiles/time"].shape[0] == 21
     resume = ["snakemake", *members, "--cores", "2", "--rerun-incomplete", "--config", "profile=ci", f"results={results}"]
     # A SIGKILL leaves Snakemake's lock behind (a Ctrl-C does not): release it as its message says.
     subprocess.run(resume + ["--unlock"], cwd=ROOT, capture_output=True, check=True)
+    text = log_path.read_text()
+    outputs = dict(re.findall(r"output: (\S+)\n(?:.*\n)*?\s+jobid: (\d+)", text))
+    jobs = {jobid: out for out, jobid in outputs.items()}
+    finished = [jobs[j] for j in re.findall(r"Finished job (\d+)\.", text) if j in jobs]
+    done = {m: Path(m).stat().st_mtime for m in finished}
+    assert 0 < len(done) < len(members), "the kill did not land mid-run: " + text[-2000:]
+    for m in done:  # what exists under a final name is complete
+        with h5py.File(m, "r") as f:
+            assert f["profiles/time"].shape[0] == 21
     r = subprocess.run(resume, cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
     assert all(Path(m).exists() for m in members)
