@@ -52,7 +52,7 @@ class CalendarQueue {
   std::int32_t hint() const { return hint_; }
 
   void set(std::int32_t id, double t) {
-    if (e_[id].where != kNone) unlink(id);
+    if (e_[id].next != kUnlinked) unlink(id);
     e_[id].t = t;
     link(id);
     if (min_valid_) {
@@ -63,11 +63,13 @@ class CalendarQueue {
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-  static constexpr std::int32_t kNone = -2, kOverflow = -1;
-  // Per id, in one place: time, list links, and where it is (bucket slot, overflow, or nowhere).
-  struct alignas(64) Entry {
+  // next == kUnlinked: in no list. prev < 0: first of list -prev - 1 (a bucket slot, or the
+  // overflow list, the last slot), so that no separate field is needed to unlink it.
+  static constexpr std::int32_t kUnlinked = -2;
+  // Per id, in one place: time, list links and the user's data (32 bytes with a 16-byte Extra).
+  struct alignas(32) Entry {
     double t = kInf;
-    std::int32_t next = -1, prev = -1, where = kNone;
+    std::int32_t next = kUnlinked, prev = -1;
     Extra extra{};
   };
 
@@ -81,31 +83,25 @@ class CalendarQueue {
     Entry& e = e_[id];
     const double t = e.t;
     if (!(t < kInf)) {
-      e.where = kNone;
+      e.next = kUnlinked;
       return;
     }
     std::int64_t a = bucket_of(t);
     if (a < cur_) a = cur_;  // earlier than the current bucket (clock set back by a sample): keep it first
     std::size_t slot;
-    if (a - cur_ <= mask_) {
-      slot = static_cast<std::size_t>(a & mask_);
-      e.where = static_cast<std::int32_t>(slot);
-    } else {
-      slot = head_.size() - 1;
-      e.where = kOverflow;
-    }
-    e.prev = -1;
+    if (a - cur_ <= mask_) slot = static_cast<std::size_t>(a & mask_);
+    else slot = head_.size() - 1;
+    e.prev = -static_cast<std::int32_t>(slot) - 1;
     e.next = head_[slot];
     if (e.next >= 0) e_[e.next].prev = id;
     head_[slot] = id;
   }
   void unlink(std::int32_t id) {
     Entry& e = e_[id];
-    const std::size_t slot = e.where == kOverflow ? head_.size() - 1 : static_cast<std::size_t>(e.where);
     if (e.prev >= 0) e_[e.prev].next = e.next;
-    else head_[slot] = e.next;
+    else head_[static_cast<std::size_t>(-e.prev - 1)] = e.next;
     if (e.next >= 0) e_[e.next].prev = e.prev;
-    e.where = kNone;
+    e.next = kUnlinked;
   }
   // Moves every overflow event now inside the calendar window [cur, cur + B) into its bucket.
   void spill_overflow() {
@@ -113,7 +109,7 @@ class CalendarQueue {
     head_.back() = -1;
     while (id >= 0) {
       const std::int32_t nx = e_[id].next;
-      e_[id].where = kNone;
+      e_[id].next = kUnlinked;
       link(id);
       id = nx;
     }
@@ -183,7 +179,7 @@ class CalendarQueue {
     pops_ = 0;
     std::fill(head_.begin(), head_.end(), -1);
     for (std::size_t id = 0; id < e_.size(); ++id) {
-      e_[id].where = kNone;
+      e_[id].next = kUnlinked;
       link(static_cast<std::int32_t>(id));
     }
   }

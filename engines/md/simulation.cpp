@@ -24,6 +24,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   }
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
+  kind_.assign(n, EventKind::None);
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
   started_ = last_report_ = std::chrono::steady_clock::now();
 }
@@ -93,7 +94,8 @@ void Simulation::report_progress() {
 
 void Simulation::process(std::int32_t i) {
   const Slot e = queue_.extra(i);
-  switch (e.kind) {
+  const EventKind kind = kind_[i];
+  switch (kind) {
     case EventKind::Collision:
       if (e.partner < 0 || s_[e.partner].count != e.partner_count) {  // partner changed since prediction: stale
         ++counters.stale;
@@ -109,15 +111,15 @@ void Simulation::process(std::int32_t i) {
       ++counters.cell_crossings;
       s_[i].advance(now_);
       int ix = s_[i].cx, iy = s_[i].cy;
-      if (e.kind == EventKind::CellLeft) --ix;
-      else if (e.kind == EventKind::CellRight) ++ix;
-      else if (e.kind == EventKind::CellDown) {
+      if (kind == EventKind::CellLeft) --ix;
+      else if (kind == EventKind::CellRight) ++ix;
+      else if (kind == EventKind::CellDown) {
         if (--iy < 0) { iy = cells_.ny - 1; s_[i].y += box_.ly; }  // periodic wrap
       } else {
         if (++iy >= cells_.ny) { iy = 0; s_[i].y -= box_.ly; }
       }
       cells_.move(s_.disk, i, ix, iy);
-      predict_after_crossing(i, e.kind);
+      predict_after_crossing(i, kind);
       return;
     }
     case EventKind::FarWall:
@@ -311,7 +313,7 @@ void Simulation::finish(std::int32_t i) {
     else if (box_.periodic) consider(crossing_time(y, vy, 0.0), EventKind::CellDown);
     else consider(wall_time_down(y, vy, 0.0, radius_), EventKind::BottomWall);
   }
-  slot.kind = best_kind;
+  kind_[i] = best_kind;
   queue_.set(i, best_t);
 }
 

@@ -25,14 +25,15 @@ enum class EventKind : std::uint8_t {
   None, Collision, CellLeft, CellRight, CellDown, CellUp, FarWall, BottomWall, TopWall, Piston
 };
 
-// What a disk's pending event is (its time is the queue key), and the disk's earliest predicted
-// collision ("candidate"); kept by the queue next to the key. A Collision event is the candidate.
+// A disk's earliest predicted collision ("candidate"), kept by the queue next to the key of the
+// disk's pending event (16 bytes, so that a queue entry is half a cache line); the kind of the
+// pending event is in Simulation::kind_. A Collision event is the candidate.
 struct Slot {
   double cand_t = std::numeric_limits<double>::infinity();  // candidate collision time (+inf: none)
   std::int32_t partner = -1;        // the candidate's other disk
   std::uint32_t partner_count = 0;  // its event counter when predicted
-  EventKind kind = EventKind::None;
 };
+static_assert(sizeof(Slot) == 16);
 
 // Per-strip collision tallies of one output interval, strips of width dx in the piston frame
 // (SPEC section 3): virial sums Σ J_a r_a, collisions, inelastic collisions, energy dissipated.
@@ -136,6 +137,7 @@ class Simulation {
   Disks s_;
   CellGrid cells_;
   Queue queue_;  // pending events, with each disk's Slot
+  std::vector<EventKind> kind_;  // kind of each disk's pending event
   std::uint64_t same_time_events_ = 0;
   double last_event_time_ = -1e300;
   std::chrono::steady_clock::time_point started_, last_report_;
