@@ -114,8 +114,8 @@ def figures_tex(figures: list[dict], head: str) -> str:
     return "\n".join(parts)
 
 
-def numbers_from(summary: dict, config: dict, lx: float) -> dict[str, dict]:
-    """Every number the reproduction report quotes, by macro name, from summary.json and the config."""
+def numbers_from(summary: dict, lx: float) -> dict[str, dict]:
+    """Every number the reproduction report quotes, by macro name, from summary.json (and L_x)."""
     p, c = summary["parameters"], summary["compute"]
     n = {
         "NumDisks": dict(value=p["n"], digits=6, what="disks per MD member"),

@@ -25,8 +25,8 @@ CLAIM_IDS = 12
 SNAKEMAKE = ["snakemake", "--cores", "2", "--config", "profile=ci"]
 
 
-def snakemake(results, *args, check=True, **kw):
-    cmd = SNAKEMAKE + [f"results={results}", *args]
+def snakemake(results, *args, config=(), check=True, **kw):
+    cmd = SNAKEMAKE + [f"results={results}", *config, *args]
     r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env={**os.environ, "MPLBACKEND": "Agg"}, **kw)
     if check and r.returncode != 0:
         pytest.fail(f"{' '.join(cmd)} failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}")
@@ -103,6 +103,21 @@ def test_manuscript_numbers_and_figures(ci_run):
     assert sorted(map(int, captions)) == list(range(1, len(FIGURES) + 1))
     n = json.loads((ci_run / "summary.json").read_text())["parameters"]["n"]
     assert re.search(rf"\\newcommand\{{\\NumDisks\}}\{{\\ensuremath\{{{n}\}}\}}", numbers)
+
+
+def test_changed_config_value_changes_its_number(ci_run):
+    from analysis import manuscript
+
+    # The workflow reruns exactly the chain that depends on the value: the 2D runs, not the MD ones ...
+    counts = job_counts(snakemake(ci_run.parent, "-n", config=["continuum_2d={dx: 0.6}"]).stdout)
+    assert counts.get("continuum") == 2 and counts.get("manuscript_tex") == 1
+    assert not {"md_member", "build_engine"} & set(counts)
+    # ... and the number the text quotes follows the value.
+    summary = json.loads((ci_run / "summary.json").read_text())
+    before = manuscript.numbers_from(summary, lx=1.0)["ContDxTwoD"]["value"]
+    summary["parameters"]["cont2d_dx"] = 0.6
+    after = manuscript.numbers_from(summary, lx=1.0)["ContDxTwoD"]["value"]
+    assert before == 0.5 and after == 0.6
 
 
 def test_offline_html_report(ci_run):

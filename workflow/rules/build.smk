@@ -3,7 +3,8 @@ def engine_sources(engine):
     part = {"granular-md": "md", "granular-euler": "continuum"}[engine]
     files = ["CMakeLists.txt"] + glob("cmake/*") + glob("engines/common/*")
     files += glob(f"engines/{part}/**/*", recursive=True)
-    return sorted(f for f in files if Path(f).is_file())
+    # Only what the compiler reads: editing an engine's README reruns nothing.
+    return sorted(f for f in files if Path(f).is_file() and Path(f).suffix in (".cpp", ".hpp", ".txt", ".cmake"))
 
 
 rule build_engine:

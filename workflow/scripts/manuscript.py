@@ -13,7 +13,7 @@ head = manuscript.header(commit, config["profile"], manifest.config_digest(confi
 
 md = config["md"]
 lx = md["n"] / (closures.number_density(config["gas"]["eta"]) * md["ly"])  # the engine's L_x
-numbers = manuscript.numbers_from(summary, config, lx)
+numbers = manuscript.numbers_from(summary, lx)
 text = manuscript.numbers_tex(numbers, head)
 text += f"\\newcommand{{\\ProfileName}}{{{config['profile']}}}\n\\newcommand{{\\CommitShort}}{{{commit[:12]}}}\n"
 Path(sm.output.numbers).write_text(text)
