@@ -27,7 +27,7 @@ import numpy as np
 import xarray as xr
 
 from . import closures, instability
-from .io import open_group
+from .io import open_group, open_netcdf, write_netcdf
 
 MOMENTS = ("count", "sum_vx", "sum_vy", "sum_vxx", "sum_vyy", "sum_vxy")
 KINETIC_FIELDS = ("density", "ux", "uy", "T", "Txx", "Tyy")
@@ -176,22 +176,16 @@ def case_name(attrs: dict) -> str:
 
 def write_reduced(ds: xr.Dataset, path: str | Path) -> Path:
     """Write a reduced case with h5netcdf, through a temporary name renamed when complete."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
     # Compressed, fields in single precision (7 significant digits, far below the ensemble's standard
     # errors): the paper's reduced files are committed. Coordinates stay double.
     encoding = {name: {"zlib": True, "complevel": 4, **({"dtype": "float32"} if v.dtype.kind == "f" else {})}
                 for name, v in ds.data_vars.items() if v.ndim >= 1 and v.dtype.kind in "fiu"}
-    ds.to_netcdf(tmp, engine="h5netcdf", encoding=encoding)
-    tmp.replace(path)
-    return path
+    return write_netcdf(ds, path, encoding=encoding)
 
 
 def open_reduced(path: str | Path) -> xr.Dataset:
     """Read a reduced case file into memory."""
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        return ds.load()
+    return open_netcdf(path)
 
 
 def _subset(ds: xr.Dataset) -> xr.Dataset:

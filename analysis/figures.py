@@ -19,6 +19,8 @@ import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
+from .io import write_netcdf  # noqa: E402
+
 COLOURS = {"particle_path": "white", "c_plus": "black", "c_minus": "tab:blue"}
 LINE_WIDTH_IN = 6.5  # the paper's text width; a panel is half of it
 STYLES = {
@@ -92,11 +94,7 @@ def save(fig, stem: str | Path, data: xr.Dataset, formats=("png", "pdf")) -> lis
         tmp.replace(p)
         out.append(p)
     if data is not None:
-        p = stem.with_name(stem.name + ".nc")
-        tmp = p.with_name(p.name + ".tmp")
-        data.to_netcdf(tmp, engine="h5netcdf", invalid_netcdf=True)
-        tmp.replace(p)
-        out.append(p)
+        out.append(write_netcdf(data, stem.with_name(stem.name + ".nc"), invalid_netcdf=True))
     plt.close(fig)
     return out
 

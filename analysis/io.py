@@ -14,13 +14,29 @@ def provenance(path: str | Path) -> dict:
         return {k: _plain(v) for k, v in f.attrs.items()}
 
 
+def open_netcdf(path: str | Path, group: str | None = None) -> xr.Dataset:
+    """A netCDF/HDF5 file (or one group of it) read into memory through h5netcdf; the file is closed after."""
+    with xr.open_dataset(path, engine="h5netcdf", group=group) as ds:
+        return ds.load()
+
+
+def write_netcdf(ds: xr.Dataset, path: str | Path, **to_netcdf) -> Path:
+    """Write through h5netcdf to a temporary name renamed when complete, so no half-written file ever
+    stands under the final name."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    ds.to_netcdf(tmp, engine="h5netcdf", **to_netcdf)
+    tmp.replace(path)
+    return path
+
+
 def open_group(path: str | Path, group: str = "profiles") -> xr.Dataset:
     """One group of an engine output as a Dataset with named dimensions; the root provenance is in ``attrs``.
 
     The data are loaded into memory and the file is closed, so outputs can be renamed or removed afterwards.
     """
-    with xr.open_dataset(path, engine="h5netcdf", group=group) as ds:
-        ds = ds.load()
+    ds = open_netcdf(path, group)
     ds.attrs = {**provenance(path), **ds.attrs, "source": str(path)}
     return ds
 

@@ -14,6 +14,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from .io import open_netcdf, write_netcdf
+
 GROUPS = {"front": ("shock_front", "shock_front_density", "front_velocity"),
           "particle_paths": ("particle_paths",), "relaxation": (), "repressurisation": ()}
 
@@ -88,8 +90,7 @@ def load_diagnostics(stem: str | Path) -> dict:
     with h5py.File(nc, "r") as f:
         groups = [g for g in f.keys() if isinstance(f[g], h5py.Group)]
     for group in groups:
-        with xr.open_dataset(nc, engine="h5netcdf", group=group) as ds:
-            ds = ds.load()
+        ds = open_netcdf(nc, group)
         if group in ("front", "particle_paths"):
             diag.update({n: ds[n] for n in ds.data_vars})
         elif group == "instability":
@@ -101,13 +102,4 @@ def load_diagnostics(stem: str | Path) -> dict:
 
 def save_families(families: xr.Dataset, path: str | Path) -> Path:
     """The characteristic families of one case (analysis.characteristics.families)."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    families.to_netcdf(tmp, engine="h5netcdf", invalid_netcdf=True)
-    tmp.replace(path)
-    return path
-
-
-def open_dataset(path: str | Path) -> xr.Dataset:
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        return ds.load()
+    return write_netcdf(families, path, invalid_netcdf=True)

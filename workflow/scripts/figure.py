@@ -11,7 +11,7 @@ sys.stderr = open(sm.log[0], "w")
 name, style = sm.wildcards.figure, sm.params.style
 reduced = [ensemble.open_reduced(p) for p in sm.input.get("reduced", [])]
 diags = [products.load_diagnostics(Path(p).with_suffix("")) for p in sm.input.get("diagnostics", [])[::2]]
-fams = [products.open_dataset(p) for p in sm.input.get("families", [])]
+fams = [io.open_netcdf(p) for p in sm.input.get("families", [])]
 
 
 def md_and_continuum(diags):
