@@ -127,7 +127,8 @@ def test_offline_html_report(ci_run):
                        env={**os.environ, "https_proxy": "http://127.0.0.1:9", "http_proxy": "http://127.0.0.1:9"})
     assert r.returncode == 0, r.stderr[-2000:]
     html = out.read_text(errors="replace")
-    assert all(name in html for name in FIGURES)
+    assert all(f"{name}.png" in html for name in FIGURES)
+    assert html.count("data:image/png;") >= len(FIGURES)  # the figures themselves are embedded (base64)
 
 
 def test_editing_a_source_reruns_exactly_its_dependents(ci_run):

@@ -59,7 +59,7 @@ rule figure:
     input:
         unpack(figure_inputs),
     output:
-        png=f"{R}/figures/{{figure}}.png",
+        png=report(f"{R}/figures/{{figure}}.png", category="Figures", caption="../report/figure.rst"),
         pdf=f"{R}/figures/{{figure}}.pdf",
         data=f"{R}/figures/{{figure}}.nc",
     wildcard_constraints:
