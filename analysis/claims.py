@@ -173,22 +173,23 @@ def _monotone(rows):
     return bool(np.all(np.diff(tau) < 0))
 
 
-def claim_tau_vs_up(cases: Cases) -> dict:
-    st = "τ_R decreases with increasing u_p/u* (ε = 0.95)."
-    per_model = {m: _tau_by(cases, m, "up_over_ustar", [1.0, 1.5, 2.0], {"eps": 0.95}) for m in ("md", "cont1d")}
+def _tau_trend(cases: Cases, cid: str, statement: str, key: str, values, fixed: dict) -> dict:
+    """τ_R (median of the well-posed paths) strictly decreasing along ``values`` of ``key``, MD and continuum."""
+    per_model = {m: _tau_by(cases, m, key, values, fixed) for m in ("md", "cont1d")}
     verdicts = {m: _monotone(rows) for m, rows in per_model.items()}
     known = [v for v in verdicts.values() if v is not None]
-    return _record("tau_decreases_with_up", st, all(known) if known else None, verdicts=verdicts,
+    return _record(cid, statement, all(known) if known else None, verdicts=verdicts,
                    median_tau=per_model, criterion="median τ_R of well-posed paths strictly decreasing")
+
+
+def claim_tau_vs_up(cases: Cases) -> dict:
+    return _tau_trend(cases, "tau_decreases_with_up", "τ_R decreases with increasing u_p/u* (ε = 0.95).",
+                      "up_over_ustar", [1.0, 1.5, 2.0], {"eps": 0.95})
 
 
 def claim_tau_vs_eps(cases: Cases) -> dict:
-    st = "τ_R decreases with decreasing ε (u_p = 20)."
-    per_model = {m: _tau_by(cases, m, "eps", [0.95, 0.90, 0.80], {"up": 20.0}) for m in ("md", "cont1d")}
-    verdicts = {m: _monotone(rows) for m, rows in per_model.items()}
-    known = [v for v in verdicts.values() if v is not None]
-    return _record("tau_decreases_with_lower_eps", st, all(known) if known else None, verdicts=verdicts,
-                   median_tau=per_model, criterion="median τ_R of well-posed paths strictly decreasing")
+    return _tau_trend(cases, "tau_decreases_with_lower_eps", "τ_R decreases with decreasing ε (u_p = 20).",
+                      "eps", [0.95, 0.90, 0.80], {"up": 20.0})
 
 
 def claim_tau_plateau(cases: Cases) -> dict:

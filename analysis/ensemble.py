@@ -169,9 +169,14 @@ def reduce_continuum(path: str | Path, bands=instability.DEFAULT_BANDS,
     return out
 
 
+def case_tag(up: float, eps: float) -> str:
+    """The case part of every file name, e.g. ``up20_eps0.95`` (SPEC section 7; ε with two decimals)."""
+    return f"up{float(up):g}_eps{float(eps):.2f}"
+
+
 def case_name(attrs: dict) -> str:
-    """File stem of a reduced case, e.g. ``md_up20_eps0.95`` (SPEC section 7)."""
-    return f"{attrs['model']}_up{float(attrs['up']):g}_eps{float(attrs['eps']):g}"
+    """File stem of a reduced case, e.g. ``md_up20_eps0.95``, as the workflow names it."""
+    return f"{attrs['model']}_{case_tag(attrs['up'], attrs['eps'])}"
 
 
 def write_reduced(ds: xr.Dataset, path: str | Path) -> Path:

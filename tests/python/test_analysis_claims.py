@@ -80,4 +80,4 @@ def test_a_claim_fails_when_the_data_contradict_it():
 
 
 def test_reduced_case_file_name():
-    assert ensemble.case_name({"model": "cont1d", "up": 20.0, "eps": 0.9}) == "cont1d_up20_eps0.9"
+    assert ensemble.case_name({"model": "cont1d", "up": 20.0, "eps": 0.9}) == "cont1d_up20_eps0.90"

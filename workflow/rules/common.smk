@@ -19,9 +19,12 @@ R = f"{config['results']}/{PROFILE}"  # every output of this profile lands here
 PY = "/usr/bin/python3"            # Debian's interpreter (the one on PATH cannot see numpy & co.)
 
 
+from analysis.ensemble import case_tag
+
+
 def case_name(case):
-    """File-name form of a case, as in SPEC section 7: up20_eps0.95."""
-    return f"up{case['up']:g}_eps{case['eps']:.2f}"
+    """File-name form of a configured case, as in SPEC section 7: up20_eps0.95."""
+    return case_tag(case["up"], case["eps"])
 
 
 MD_CASES = {case_name(c): c for c in config["md"]["cases"]}
