@@ -132,12 +132,10 @@ class CalendarQueue {
         // The next pops come from the following buckets: start fetching their first entries now,
         // while the caller processes this event (prefetches only, no effect on the order).
         hint_ = -1;
-        for (std::int64_t k = 2; k >= 1; --k) {
+        for (std::int64_t k = 2; k >= 1; --k) {  // (no branches: whether a bucket is empty is a coin flip)
           const std::int32_t h = head_[static_cast<std::size_t>((cur_ + k) & mask_)];
-          if (h >= 0) {
-            __builtin_prefetch(&e_[h]);
-            hint_ = h;
-          }
+          __builtin_prefetch(&e_[h >= 0 ? h : 0]);
+          hint_ = h >= 0 ? h : hint_;
         }
         return;
       }

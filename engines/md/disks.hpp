@@ -1,8 +1,8 @@
 // Disk state of the event-driven MD engine (SPEC section 3): each disk with its own local time (lazy
 // update, Pöschel & Schwager, "Computational Granular Dynamics", ch. 3) and an event counter that
 // invalidates events predicted with an older trajectory. The data touched when a neighbour is
-// examined or processed (position, velocity, local time, counter, cell and cell-list links) sit in
-// one 64-byte cache line per disk: a neighbour check costs one memory access.
+// examined or processed (position, velocity, local time, counter, cell) sit in one 64-byte cache
+// line per disk: a neighbour check costs one memory access.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -16,7 +16,6 @@ struct alignas(64) Disk {
   double vx = 0, vy = 0;  // velocity (lab frame)
   double t = 0;           // local time
   std::uint32_t count = 0;  // incremented whenever the velocity changes
-  std::int32_t next = -1, prev = -1;  // cell list links
   std::int32_t cx = 0, cy = 0;        // cell column and row
   std::int32_t cell = 0;              // cell index
 

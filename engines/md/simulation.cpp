@@ -22,6 +22,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
     s_[i].t = t0;
     cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(s_[i].x), cells_.row_of(s_[i].y));
   }
+  size_scan_buffer();
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
   kind_.assign(n, EventKind::None);
@@ -45,6 +46,7 @@ void Simulation::regrid(double cell_size) {
     }
     cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(di.x), iy);
   }
+  size_scan_buffer();
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
 }
 
@@ -119,6 +121,7 @@ void Simulation::process(std::int32_t i) {
         if (++iy >= cells_.ny) { iy = 0; s_[i].y -= box_.ly; }
       }
       cells_.move(s_.disk, i, ix, iy);
+      size_scan_buffer();
       predict_after_crossing(i, kind);
       return;
     }
@@ -191,58 +194,73 @@ void Simulation::collide(std::int32_t i, std::int32_t j) {
   predict(j);
 }
 
+namespace {
+// Four doubles (one AVX register, two SSE2 ones): GCC/Clang vector extensions, element-wise IEEE
+// arithmetic, so the results are bit for bit those of the scalar formulas.
+using Double4 = double __attribute__((vector_size(32)));
+using Mask4 = std::int64_t __attribute__((vector_size(32)));
+}  // namespace
+
 template <bool Periodic>
-[[gnu::always_inline]] inline void Simulation::scan_list(std::int32_t i, std::int32_t k, Candidate& best) {
+void Simulation::scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Candidate& best) {
   const Disk& di = s_[i];
   const double xi = di.x, yi = di.y, vxi = di.vx, vyi = di.vy, now = now_, d2 = d2_, ly = box_.ly;
-  for (; k >= 0; k = s_[k].next) {
-    if (k == i) continue;
-    const Disk& dk = s_[k];
-    const double dtk = now - dk.t;
-    const double rx = dk.x + dk.vx * dtk - xi;
-    double ry = dk.y + dk.vy * dtk - yi;
+  for (int g = 0; g < len; g += 4) {
+    // (1) Four disks at once, branch-free: separation r and relative velocity v at now, and the
+    // terms of |r + v t|² = d² (pair_time()).
+    const Disk& d0 = s_[ids[g]];
+    const Disk& d1 = s_[ids[g + 1]];
+    const Disk& d2k = s_[ids[g + 2]];
+    const Disk& d3 = s_[ids[g + 3]];
+    const Double4 vx = Double4{d0.vx, d1.vx, d2k.vx, d3.vx};
+    const Double4 vy = Double4{d0.vy, d1.vy, d2k.vy, d3.vy};
+    const Double4 dt = now - Double4{d0.t, d1.t, d2k.t, d3.t};
+    const Double4 rx = Double4{d0.x, d1.x, d2k.x, d3.x} + vx * dt - xi;
+    Double4 ry = Double4{d0.y, d1.y, d2k.y, d3.y} + vy * dt - yi;
     if constexpr (Periodic) {
-      if (ry > 0.5 * ly) ry -= ly;
-      else if (ry < -0.5 * ly) ry += ly;
+      const Double4 zero = Double4{} , up = zero + ly;
+      ry -= ry > 0.5 * ly ? up : zero;
+      ry += ry < -0.5 * ly ? up : zero;
     }
-    const double dt = pair_time(rx, ry, dk.vx - vxi, dk.vy - vyi, d2);
-    if (dt == kNever) continue;
-    const double t = now + dt;
-    // Only disk i records the event: also handing it to the partner (when earlier than the
-    // partner's own) was measured to cost more than it saves, as it multiplies stale events.
-    if (t < best.t) best = {t, k, dk.count};
+    const Double4 wx = vx - vxi, wy = vy - vyi;
+    const Double4 b = rx * wx + ry * wy;
+    const Double4 c = rx * rx + ry * ry - d2;
+    const Double4 disc = b * b - (wx * wx + wy * wy) * c;
+    // approaching and meeting (never i itself: r = v = 0, so b = 0)
+    const Mask4 m = (b < 0.0) & (disc > 0.0);
+    int meet = static_cast<int>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+    // (2) The rare pairs that meet: contact time (without cancellation; c < 0, a round-off
+    // overlap, gives 0), the earliest is disk i's candidate. Only disk i records it: also handing
+    // it to the partner was measured to cost more than it saves, as it multiplies stale events.
+    while (meet) {
+      const int u = __builtin_ctz(static_cast<unsigned>(meet));
+      meet &= meet - 1;
+      const double t = now + std::max(c[u] / (-b[u] + std::sqrt(disc[u])), 0.0);
+      if (t < best.t) best = {t, ids[g + u], s_[ids[g + u]].count};
+    }
   }
 }
 
-void Simulation::scan_cells(std::int32_t i, const int* cells, int count, Candidate& best) {
-  const std::int32_t* head = cells_.head.data();
-  // Fetch the first disk of every cell at once, so that their memory latencies overlap.
-  for (int c = 0; c < count; ++c)
-    if (head[cells[c]] >= 0) __builtin_prefetch(&s_[head[cells[c]]]);
-  if (box_.periodic) {
-    for (int c = 0; c < count; ++c)
-      if (head[cells[c]] >= 0) scan_list<true>(i, head[cells[c]], best);
-  } else {
-    for (int c = 0; c < count; ++c)
-      if (head[cells[c]] >= 0) scan_list<false>(i, head[cells[c]], best);
-  }
+template <int Count>
+void Simulation::scan_cells(std::int32_t i, const int* cells, Candidate& best) {
+  // The ids of the cells' disks in one buffer (whole rows copied, no branch on the counts),
+  // padded with i itself to a multiple of four (a disk never meets itself).
+  std::int32_t* ids = scan_ids_.data();
+  int len = 0;
+  for (int c = 0; c < Count; ++c) len += cells_.copy_members(cells[c], ids + len);
+  for (int u = 0; u < 4; ++u) ids[len + u] = i;
+  if (box_.periodic) scan_pairs<true>(i, ids, len, best);
+  else scan_pairs<false>(i, ids, len, best);
 }
 
 void Simulation::predict(std::int32_t i) {
   s_[i].advance(now_);
   Candidate best{kNever, -1, 0};
   const int cx = s_[i].cx, cy = s_[i].cy;
-  const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, cells_.nx - 1);
-  int list[9], m = 0;
-  for (int dy = -1; dy <= 1; ++dy) {
-    int iy = cy + dy;
-    if (iy < 0 || iy >= cells_.ny) {
-      if (!box_.periodic) continue;
-      iy = (iy + cells_.ny) % cells_.ny;
-    }
-    for (int ix = x0; ix <= x1; ++ix) list[m++] = cells_.index(ix, iy);
-  }
-  scan_cells(i, list, m, best);
+  int list[9];
+  for (int dy = -1, m = 0; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) list[m++] = cells_.cell_at(cx + dx, cy + dy, box_.periodic);
+  scan_cells<9>(i, list, best);
   set_candidate(i, best);
   finish(i);
 }
@@ -252,67 +270,50 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
   // candidate bounds every collision with the old neighbours: only the new row/column is scanned.
   Candidate best = candidate(i);
   const int cx = s_[i].cx, cy = s_[i].cy;
-  int list[3], m = 0;
-  if (dir == EventKind::CellLeft || dir == EventKind::CellRight) {
-    const int ix = dir == EventKind::CellRight ? cx + 1 : cx - 1;
-    if (ix >= 0 && ix < cells_.nx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        int iy = cy + dy;
-        if (iy < 0 || iy >= cells_.ny) {
-          if (!box_.periodic) continue;
-          iy = (iy + cells_.ny) % cells_.ny;
-        }
-        list[m++] = cells_.index(ix, iy);
-      }
-    }
-  } else {
-    int iy = dir == EventKind::CellUp ? cy + 1 : cy - 1;
-    bool ok = iy >= 0 && iy < cells_.ny;
-    if (!ok && box_.periodic) {
-      iy = (iy + cells_.ny) % cells_.ny;
-      ok = true;
-    }
-    if (ok)
-      for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, cells_.nx - 1); ++ix) list[m++] = cells_.index(ix, iy);
-  }
-  scan_cells(i, list, m, best);
+  const bool horizontal = dir == EventKind::CellLeft || dir == EventKind::CellRight;
+  const int ahead = (dir == EventKind::CellRight || dir == EventKind::CellUp) ? 1 : -1;
+  // the column (or row) ahead, from one side of the disk's row (column) to the other
+  const int ix = horizontal ? cx + ahead : cx - 1, iy = horizontal ? cy - 1 : cy + ahead;
+  const int sx = horizontal ? 0 : 1, sy = horizontal ? 1 : 0;
+  int list[3];
+  for (int k = 0; k < 3; ++k) list[k] = cells_.cell_at(ix + k * sx, iy + k * sy, box_.periodic);
+  scan_cells<3>(i, list, best);
   set_candidate(i, best);
   finish(i);
 }
 
 void Simulation::finish(std::int32_t i) {
-  const double x = s_[i].x_at(now_), y = s_[i].y_at(now_);
-  const double vx = s_[i].vx, vy = s_[i].vy;
-  const int cx = s_[i].cx, cy = s_[i].cy;
-  Slot& slot = queue_.extra(i);
+  // Written with selects rather than branches: the signs of vx and vy are coin flips.
+  const Disk& di = s_[i];
+  const double x = di.x_at(now_), y = di.y_at(now_), vx = di.vx, vy = di.vy;
+  const int cx = di.cx, cy = di.cy;
+  const Slot& slot = queue_.extra(i);
   double best_t = slot.cand_t;
   EventKind best_kind = EventKind::Collision;
   auto consider = [&](double dt, EventKind kind) {
     const double t = now_ + dt;
-    if (t < best_t) {
-      best_t = t;
-      best_kind = kind;
-    }
+    best_kind = t < best_t ? kind : best_kind;
+    best_t = t < best_t ? t : best_t;
   };
-  // x: cell boundary or far wall
-  if (vx > 0.0) {
-    if (cx < cells_.nx - 1) consider(crossing_time(x, vx, (cx + 1) * cells_.wx), EventKind::CellRight);
-    else consider(wall_time_up(x, vx, box_.lx, radius_), EventKind::FarWall);
-  } else if (vx < 0.0 && cx > 0) {
-    consider(crossing_time(x, vx, cx * cells_.wx), EventKind::CellLeft);
-  }
+  auto ahead = [](double boundary, double s, double v) {  // time to reach boundary (>= 0), or never
+    const double t = (boundary - s) / v;
+    return v == 0.0 ? kNever : (t > 0.0 ? t : 0.0);
+  };
+  // x: the next cell boundary, or the far wall (x = L_x - r) from the last column; nothing on the
+  // left of the first column but the piston
+  const bool right = vx > 0.0, last_column = cx == cells_.nx - 1;
+  const double bx = right ? (last_column ? box_.lx - radius_ : (cx + 1) * cells_.wx)
+                          : (cx > 0 ? cx * cells_.wx : -kNever);
+  consider(ahead(bx, x, vx), right ? (last_column ? EventKind::FarWall : EventKind::CellRight) : EventKind::CellLeft);
   // the piston (the left wall, at rest at x = 0 until it starts)
   consider(piston_time(x, vx, piston_position(now_), piston_velocity(), radius_), EventKind::Piston);
-  // y: cell boundary, reflective wall, or periodic wrap
-  if (vy > 0.0) {
-    if (cy < cells_.ny - 1) consider(crossing_time(y, vy, (cy + 1) * cells_.wy), EventKind::CellUp);
-    else if (box_.periodic) consider(crossing_time(y, vy, box_.ly), EventKind::CellUp);
-    else consider(wall_time_up(y, vy, box_.ly, radius_), EventKind::TopWall);
-  } else if (vy < 0.0) {
-    if (cy > 0) consider(crossing_time(y, vy, cy * cells_.wy), EventKind::CellDown);
-    else if (box_.periodic) consider(crossing_time(y, vy, 0.0), EventKind::CellDown);
-    else consider(wall_time_down(y, vy, 0.0, radius_), EventKind::BottomWall);
-  }
+  // y: the next cell boundary, or from the first/last row the wrap (periodic) or the wall (y = r, L_y - r)
+  const bool up = vy > 0.0, edge_row = up ? cy == cells_.ny - 1 : cy == 0;
+  const double edge = up ? (box_.periodic ? box_.ly : box_.ly - radius_) : (box_.periodic ? 0.0 : radius_);
+  const double by = edge_row ? edge : (up ? cy + 1 : cy) * cells_.wy;
+  const EventKind wall = up ? EventKind::TopWall : EventKind::BottomWall;
+  const EventKind cross = up ? EventKind::CellUp : EventKind::CellDown;
+  consider(ahead(by, y, vy), edge_row && !box_.periodic ? wall : cross);
   kind_[i] = best_kind;
   queue_.set(i, best_t);
 }
@@ -329,7 +330,8 @@ double Simulation::max_overlap() const {
         iy = (iy + cells_.ny) % cells_.ny;
       }
       for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, cells_.nx - 1); ++ix)
-        for (std::int32_t k = cells_.head[cells_.index(ix, iy)]; k >= 0; k = s_[k].next) {
+        for (int m = 0, c = cells_.index(ix, iy); m < cells_.count(c); ++m) {
+          const std::int32_t k = cells_.members(c)[m];
           if (static_cast<std::size_t>(k) == i) continue;
           const double rx = s_[k].x_at(now_) - xi;
           double ry = s_[k].y_at(now_) - yi;

@@ -122,9 +122,15 @@ class Simulation {
   void predict(std::int32_t i);                        // full: 3 x 3 cells
   void predict_after_crossing(std::int32_t i, EventKind dir);  // newly adjacent cells only
   // Pair predictions of disk i (at now_) against the disks of the given cells.
-  void scan_cells(std::int32_t i, const int* cells, int count, Candidate& best);
+  template <int Count>
+  void scan_cells(std::int32_t i, const int* cells, Candidate& best);
   template <bool Periodic>
-  void scan_list(std::int32_t i, std::int32_t k, Candidate& best);
+  void scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
+  // Room for the ids of 9 whole cell rows and the padding (the rows widen when a cell fills up).
+  void size_scan_buffer() {
+    const std::size_t need = 9 * static_cast<std::size_t>(cells_.capacity() + 1) + 8;
+    if (scan_ids_.size() < need) scan_ids_.resize(need);
+  }
   void finish(std::int32_t i);  // slot = min(candidate, crossing, walls, piston)
   void report_progress();
 
@@ -137,6 +143,7 @@ class Simulation {
   Disks s_;
   CellGrid cells_;
   Queue queue_;  // pending events, with each disk's Slot
+  std::vector<std::int32_t> scan_ids_;  // ids of the disks of the cells being scanned
   std::vector<EventKind> kind_;  // kind of each disk's pending event
   std::uint64_t same_time_events_ = 0;
   double last_event_time_ = -1e300;
