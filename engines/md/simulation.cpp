@@ -258,8 +258,14 @@ void Simulation::predict(std::int32_t i) {
   Candidate best{kNever, -1, 0};
   const int cx = s_[i].cx, cy = s_[i].cy;
   int list[9];
-  for (int dy = -1, m = 0; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) list[m++] = cells_.cell_at(cx + dx, cy + dy, box_.periodic);
+  if (cx > 0 && cx < cells_.nx - 1 && cy > 0 && cy < cells_.ny - 1) {  // inside: fixed offsets
+    const int c = cells_.index(cx, cy), nx = cells_.nx;
+    for (int dy = -1, m = 0; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) list[m++] = c + dy * nx + dx;
+  } else {
+    for (int dy = -1, m = 0; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) list[m++] = cells_.cell_at(cx + dx, cy + dy, box_.periodic);
+  }
   scan_cells<9>(i, list, best);
   set_candidate(i, best);
   finish(i);
@@ -276,19 +282,25 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
   const int ix = horizontal ? cx + ahead : cx - 1, iy = horizontal ? cy - 1 : cy + ahead;
   const int sx = horizontal ? 0 : 1, sy = horizontal ? 1 : 0;
   int list[3];
-  for (int k = 0; k < 3; ++k) list[k] = cells_.cell_at(ix + k * sx, iy + k * sy, box_.periodic);
+  const int ex = ix + 2 * sx, ey = iy + 2 * sy;  // the far end of the row
+  if (ix >= 0 && iy >= 0 && ex < cells_.nx && ey < cells_.ny) {  // inside: fixed offsets
+    const int c = cells_.index(ix, iy), step = sx + sy * cells_.nx;
+    for (int k = 0; k < 3; ++k) list[k] = c + k * step;
+  } else {
+    for (int k = 0; k < 3; ++k) list[k] = cells_.cell_at(ix + k * sx, iy + k * sy, box_.periodic);
+  }
   scan_cells<3>(i, list, best);
   set_candidate(i, best);
   finish(i);
 }
 
 void Simulation::finish(std::int32_t i) {
-  // Written with selects rather than branches: the signs of vx and vy are coin flips.
+  // The signs of vx and vy are coin flips: both sides are computed and one is picked by indexing
+  // (compilers turn a ternary into a branch here), so that no branch depends on them.
   const Disk& di = s_[i];
   const double x = di.x_at(now_), y = di.y_at(now_), vx = di.vx, vy = di.vy;
   const int cx = di.cx, cy = di.cy;
-  const Slot& slot = queue_.extra(i);
-  double best_t = slot.cand_t;
+  double best_t = queue_.extra(i).cand_t;
   EventKind best_kind = EventKind::Collision;
   auto consider = [&](double dt, EventKind kind) {
     const double t = now_ + dt;
@@ -301,19 +313,21 @@ void Simulation::finish(std::int32_t i) {
   };
   // x: the next cell boundary, or the far wall (x = L_x - r) from the last column; nothing on the
   // left of the first column but the piston
-  const bool right = vx > 0.0, last_column = cx == cells_.nx - 1;
-  const double bx = right ? (last_column ? box_.lx - radius_ : (cx + 1) * cells_.wx)
-                          : (cx > 0 ? cx * cells_.wx : -kNever);
-  consider(ahead(bx, x, vx), right ? (last_column ? EventKind::FarWall : EventKind::CellRight) : EventKind::CellLeft);
+  const int right = vx > 0.0;
+  const bool last_column = cx == cells_.nx - 1;
+  const double bx[2] = {cx > 0 ? cx * cells_.wx : -kNever, last_column ? box_.lx - radius_ : (cx + 1) * cells_.wx};
+  const EventKind kx[2] = {EventKind::CellLeft, last_column ? EventKind::FarWall : EventKind::CellRight};
+  consider(ahead(bx[right], x, vx), kx[right]);
   // the piston (the left wall, at rest at x = 0 until it starts)
   consider(piston_time(x, vx, piston_position(now_), piston_velocity(), radius_), EventKind::Piston);
   // y: the next cell boundary, or from the first/last row the wrap (periodic) or the wall (y = r, L_y - r)
-  const bool up = vy > 0.0, edge_row = up ? cy == cells_.ny - 1 : cy == 0;
-  const double edge = up ? (box_.periodic ? box_.ly : box_.ly - radius_) : (box_.periodic ? 0.0 : radius_);
-  const double by = edge_row ? edge : (up ? cy + 1 : cy) * cells_.wy;
-  const EventKind wall = up ? EventKind::TopWall : EventKind::BottomWall;
-  const EventKind cross = up ? EventKind::CellUp : EventKind::CellDown;
-  consider(ahead(by, y, vy), edge_row && !box_.periodic ? wall : cross);
+  const int up = vy > 0.0;
+  const bool first_row = cy == 0, last_row = cy == cells_.ny - 1, periodic = box_.periodic;
+  const double by[2] = {first_row ? (periodic ? 0.0 : radius_) : cy * cells_.wy,
+                        last_row ? (periodic ? box_.ly : box_.ly - radius_) : (cy + 1) * cells_.wy};
+  const EventKind ky[2] = {first_row && !periodic ? EventKind::BottomWall : EventKind::CellDown,
+                           last_row && !periodic ? EventKind::TopWall : EventKind::CellUp};
+  consider(ahead(by[up], y, vy), ky[up]);
   kind_[i] = best_kind;
   queue_.set(i, best_t);
 }
