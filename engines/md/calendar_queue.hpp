@@ -16,11 +16,6 @@
 
 namespace granular::md {
 
-struct NoExtra {};
-
-// Extra: data the user keeps per id (the scheduler's pending-event record), stored in the same
-// cache line as the queue's own entry, so that processing an event touches one line.
-template <class Extra = NoExtra>
 class CalendarQueue {
  public:
   // n ids, all at +inf; width: initial bucket width (re-tuned automatically); no event will be
@@ -30,7 +25,7 @@ class CalendarQueue {
     while (b < 2 * n) b <<= 1;  // window of about two mean event times per disk
     mask_ = static_cast<std::int64_t>(b) - 1;
     head_.assign(b + 1, -1);  // buckets, then the overflow list
-    e_.assign(n, Entry{});  // (extra data reset too)
+    e_.assign(n, Entry{});
     set_width(width);
     cur_ = bucket_of(t0);
     year_start_time_ = t0;
@@ -39,8 +34,6 @@ class CalendarQueue {
     pops_ = 0;
   }
   std::size_t size() const { return e_.size(); }
-  Extra& extra(std::int32_t id) { return e_[id].extra; }
-  const Extra& extra(std::int32_t id) const { return e_[id].extra; }
   double time(std::int32_t id) const { return e_[id].t; }
 
   std::int32_t top() {
@@ -66,12 +59,12 @@ class CalendarQueue {
   // next == kUnlinked: in no list. prev < 0: first of list -prev - 1 (a bucket slot, or the
   // overflow list, the last slot), so that no separate field is needed to unlink it.
   static constexpr std::int32_t kUnlinked = -2;
-  // Per id, in one place: time, list links and the user's data (32 bytes with a 16-byte Extra).
-  struct alignas(32) Entry {
+  // Per id: time and list links, 16 bytes (four to a cache line).
+  struct alignas(16) Entry {
     double t = kInf;
     std::int32_t next = kUnlinked, prev = -1;
-    Extra extra{};
   };
+  static_assert(sizeof(Entry) == 16);
 
   void set_width(double w) {
     w_ = w;

@@ -1,9 +1,10 @@
 // Cell grid of the MD engine: the box cut into nx x ny cells of side >= d (so a disk can only
-// touch disks in its own and the 8 neighbouring cells). Each cell is a small array of the ids of
-// its disks (a count, then the ids; 64 bytes for up to 15 disks), so that a scan reads one cache
-// line per cell and fetches all its disks at once, and a cell crossing touches only the two cells
-// (no list neighbours). A cell that fills up doubles the capacity of all cells. The cell size is
-// tuned to the density by the caller.
+// touch disks in its own and the 8 neighbouring cells). Each cell is a 32-byte row: its count, the
+// head of an overflow list, and the ids of its first six disks; further disks (rare when the cell
+// size is tuned to the density) are chained through an overflow link per disk. A scan thus reads
+// one small row per cell and can fetch all its disks at once, and a cell crossing touches only the
+// two rows (no list neighbours). The cell size is tuned to the density by the caller; at most
+// 32767 cells per side (the column and row of a disk are 16-bit).
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -17,15 +18,21 @@ namespace granular::md {
 
 class CellGrid {
  public:
-  void build(double lx, double ly, double size) {
-    nx = std::max(1, static_cast<int>(lx / size));
-    ny = std::max(1, static_cast<int>(ly / size));
+  static constexpr int kInline = 6;  // disks whose ids sit in the row itself
+
+  void build(double lx, double ly, double size, std::size_t disks) {
+    nx = std::clamp(static_cast<int>(lx / size), 1, kMaxSide);
+    ny = std::clamp(static_cast<int>(ly / size), 1, kMaxSide);
     wx = lx / nx;
     wy = ly / ny;
-    stride_ = kLine;
-    slots_.assign((static_cast<std::size_t>(nx) * ny + 2) * stride_, 0);  // + the empty cell, + 1 read past it
+    // + the always-empty cell, + one row read past it by copy_members
+    rows_.assign(static_cast<std::size_t>(nx) * ny + 2, Row{});
+    overflow_next_.assign(disks, -1);
+    max_count_ = 0;
   }
   int index(int ix, int iy) const { return iy * nx + ix; }
+  int column_of(double x) const { return clamp(static_cast<int>(x / wx), nx); }
+  int row_of(double y) const { return clamp(static_cast<int>(y / wy), ny); }
   // The cell at column ix, row iy (rows wrapped if periodic), or an always-empty cell outside the
   // grid, so that a scan always visits the same number of cells (no branches on the edges).
   int cell_at(int ix, int iy, bool periodic) const {
@@ -34,43 +41,56 @@ class CellGrid {
                         static_cast<unsigned>(iy) < static_cast<unsigned>(ny);
     return inside ? index(ix, iy) : nx * ny;
   }
-  int column_of(double x) const { return clamp(static_cast<int>(x / wx), nx); }
-  int row_of(double y) const { return clamp(static_cast<int>(y / wy), ny); }
 
-  int count(int c) const { return slots_[static_cast<std::size_t>(c) * stride_]; }
-  const std::int32_t* members(int c) const { return &slots_[static_cast<std::size_t>(c) * stride_ + 1]; }
-  // Copies the ids of cell c to out, as a whole row of capacity() + 1 entries (no branch on the
-  // count; the entries beyond the count are garbage for the caller to overwrite), returns the count.
+  int count(int c) const { return rows_[c].count; }
+  int max_count() const { return max_count_; }  // most disks a cell has held since build()
+  // Appends the ids of cell c to out (which has room for kInline + 2 more entries than the count:
+  // the inline ids are copied as a whole, no branch on the count) and returns the count.
   int copy_members(int c, std::int32_t* out) const {
-    const std::int32_t* row = &slots_[static_cast<std::size_t>(c) * stride_];
-    std::memcpy(out, row + 1, kLine * sizeof(std::int32_t));
-    for (int o = kLine; o < stride_; o += kLine) std::memcpy(out + o, row + 1 + o, kLine * sizeof(std::int32_t));
-    return row[0];
+    const Row& row = rows_[c];
+    std::memcpy(out, row.ids, 8 * sizeof(std::int32_t));  // the 6 ids and 2 past them (not counted)
+    if (row.count <= kInline) return row.count;
+    int n = kInline;
+    for (std::int32_t k = row.overflow; k >= 0; k = overflow_next_[k]) out[n++] = k;
+    return n;
   }
-  int capacity() const { return stride_ - 1; }
+  template <class F>
+  void for_each_member(int c, F&& f) const {
+    const Row& row = rows_[c];
+    for (int m = 0; m < std::min<int>(row.count, kInline); ++m) f(row.ids[m]);
+    for (std::int32_t k = row.overflow; k >= 0; k = overflow_next_[k]) f(k);
+  }
 
   void insert(DiskVector& s, std::int32_t i, int ix, int iy) {
-    const int c = index(ix, iy);
-    s[i].cx = ix;
-    s[i].cy = iy;
-    s[i].cell = c;
-    if (count(c) + 1 >= stride_) grow();
-    std::int32_t* cell = &slots_[static_cast<std::size_t>(c) * stride_];
-    cell[1 + cell[0]++] = i;
-  }
-  // Removes disk i from its cell (the last id of the cell takes its place).
-  void remove(const DiskVector& s, std::int32_t i) {
-    std::int32_t* cell = &slots_[static_cast<std::size_t>(s[i].cell) * stride_];
-    std::int32_t* ids = cell + 1;
-    const int n = cell[0];
-    int m = 0;
-    if (n <= kLine - 1) {  // one line: a branch-free search
-      for (int k = 0; k < kLine - 1; ++k) m = (k < n) & (ids[k] == i) ? k : m;
+    s[i].cx = static_cast<std::int16_t>(ix);
+    s[i].cy = static_cast<std::int16_t>(iy);
+    Row& row = rows_[index(ix, iy)];
+    if (row.count < kInline) {
+      row.ids[row.count] = i;
     } else {
-      while (ids[m] != i) ++m;
+      overflow_next_[i] = row.overflow;
+      row.overflow = i;
     }
-    ids[m] = ids[n - 1];
-    cell[0] = n - 1;
+    if (++row.count > max_count_) max_count_ = row.count;
+  }
+  // Removes disk i from its cell.
+  void remove(const DiskVector& s, std::int32_t i) {
+    Row& row = rows_[index(s[i].cx, s[i].cy)];
+    int m = kInline;
+    for (int k = 0; k < kInline; ++k) m = (k < row.count) & (row.ids[k] == i) ? k : m;  // branch-free search
+    if (m < kInline) {  // inline: the last disk takes its place (from the overflow list if any)
+      if (row.count > kInline) {
+        row.ids[m] = row.overflow;
+        row.overflow = overflow_next_[row.overflow];
+      } else {
+        row.ids[m] = row.ids[row.count - 1];
+      }
+    } else {  // in the overflow list
+      std::int32_t* link = &row.overflow;
+      while (*link != i) link = &overflow_next_[*link];
+      *link = overflow_next_[i];
+    }
+    --row.count;
   }
   void move(DiskVector& s, std::int32_t i, int ix, int iy) {
     remove(s, i);
@@ -81,21 +101,18 @@ class CellGrid {
   double wx = 1.0, wy = 1.0;
 
  private:
-  static constexpr int kLine = 16;  // int32 slots per cache line: a count and 15 ids
+  static constexpr int kMaxSide = 32767;
+  struct alignas(32) Row {
+    std::int32_t count = 0;
+    std::int32_t overflow = -1;      // first disk beyond the inline ones
+    std::int32_t ids[kInline] = {};  // the first disks
+  };
+  static_assert(sizeof(Row) == 32 && offsetof(Row, ids) + 8 * sizeof(std::int32_t) == 40);
   static int clamp(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
-  // Doubles every cell's capacity, keeping the contents.
-  void grow() {
-    const std::size_t cells = static_cast<std::size_t>(nx) * ny;
-    const int wider = 2 * stride_;
-    std::vector<std::int32_t, HugePageAllocator<std::int32_t>> grown((cells + 2) * wider, 0);
-    for (std::size_t c = 0; c < cells; ++c)
-      std::copy_n(&slots_[c * stride_], stride_, &grown[c * wider]);
-    slots_.swap(grown);
-    stride_ = wider;
-  }
 
-  int stride_ = kLine;
-  std::vector<std::int32_t, HugePageAllocator<std::int32_t>> slots_;  // per cell: count, ids
+  std::vector<Row, HugePageAllocator<Row>> rows_;
+  std::vector<std::int32_t> overflow_next_;  // per disk: next disk of its cell's overflow list
+  int max_count_ = 0;
 };
 
 }  // namespace granular::md

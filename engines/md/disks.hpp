@@ -1,10 +1,11 @@
 // Disk state of the event-driven MD engine (SPEC section 3): each disk with its own local time (lazy
 // update, Pöschel & Schwager, "Computational Granular Dynamics", ch. 3) and an event counter that
 // invalidates events predicted with an older trajectory. The data touched when a neighbour is
-// examined or processed (position, velocity, local time, counter, cell) sit in one 64-byte cache
-// line per disk: a neighbour check costs one memory access.
+// examined or processed (position, velocity, local time, counter, cell, predicted collision) sit in
+// one 64-byte cache line per disk: a neighbour check costs one memory access.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "huge_pages.hpp"
@@ -16,8 +17,12 @@ struct alignas(64) Disk {
   double vx = 0, vy = 0;  // velocity (lab frame)
   double t = 0;           // local time
   std::uint32_t count = 0;  // incremented whenever the velocity changes
-  std::int32_t cx = 0, cy = 0;        // cell column and row
-  std::int32_t cell = 0;              // cell index
+  std::int16_t cx = 0, cy = 0;  // cell column and row
+  // The earliest collision predicted for this disk ("candidate", kept by the scheduler as a lower
+  // bound): time (+inf: none), the other disk, and that disk's event counter when predicted.
+  double cand_t = std::numeric_limits<double>::infinity();
+  std::int32_t partner = -1;
+  std::uint32_t partner_count = 0;
 
   double x_at(double now) const { return x + vx * (now - t); }
   double y_at(double now) const { return y + vy * (now - t); }

@@ -9,18 +9,12 @@
 
 namespace granular::md {
 
-struct NoExtraHeap {};
-
-template <class Extra = struct NoExtraHeap>
 class EventQueue {
  public:
-  Extra& extra(std::int32_t id) { return extra_[id]; }
-  const Extra& extra(std::int32_t id) const { return extra_[id]; }
   void reset(std::size_t n, double /*width*/ = 0, double /*t0*/ = 0) {
     n_ = n;
     store_.assign(n + kOffset + 4, Node{std::numeric_limits<double>::infinity(), -1});
     pos_.resize(n);
-    extra_.assign(n, Extra{});
     for (std::size_t i = 0; i < n; ++i) {
       node(i) = {std::numeric_limits<double>::infinity(), static_cast<std::int32_t>(i)};
       pos_[i] = static_cast<std::int32_t>(i);
@@ -75,7 +69,6 @@ class EventQueue {
   std::size_t n_ = 0;
   std::vector<Node> store_;
   std::vector<std::int32_t> pos_;
-  std::vector<Extra> extra_;
 };
 
 }  // namespace granular::md

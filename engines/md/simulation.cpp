@@ -15,7 +15,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
     : rule(r), box_(box), up_(up), now_(t0), radius_(0.5 * box.d), d2_(box.d * box.d), s_(std::move(disks)) {
   const std::size_t n = s_.size();
   if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
-  cells_.build(box_.lx, box_.ly, cell_size);
+  cells_.build(box_.lx, box_.ly, cell_size, s_.size());
   if (box_.periodic && cells_.ny < 3)
     throw std::invalid_argument("periodic walls need ly >= 3 cells (ly >= 3 d)");
   for (std::size_t i = 0; i < n; ++i) {
@@ -33,7 +33,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
 void Simulation::regrid(double cell_size) {
   if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
   const std::size_t n = s_.size();
-  cells_.build(box_.lx, box_.ly, cell_size);
+  cells_.build(box_.lx, box_.ly, cell_size, s_.size());
   if (box_.periodic && cells_.ny < 3) throw std::invalid_argument("periodic walls need ly >= 3 cells");
   for (std::size_t i = 0; i < n; ++i) {
     Disk& di = s_[i];
@@ -95,7 +95,7 @@ void Simulation::report_progress() {
 }
 
 void Simulation::process(std::int32_t i) {
-  const Slot e = queue_.extra(i);
+  const Candidate e = candidate(i);
   const EventKind kind = kind_[i];
   switch (kind) {
     case EventKind::Collision:
@@ -300,7 +300,7 @@ void Simulation::finish(std::int32_t i) {
   const Disk& di = s_[i];
   const double x = di.x_at(now_), y = di.y_at(now_), vx = di.vx, vy = di.vy;
   const int cx = di.cx, cy = di.cy;
-  double best_t = queue_.extra(i).cand_t;
+  double best_t = di.cand_t;
   EventKind best_kind = EventKind::Collision;
   auto consider = [&](double dt, EventKind kind) {
     const double t = now_ + dt;
@@ -344,14 +344,13 @@ double Simulation::max_overlap() const {
         iy = (iy + cells_.ny) % cells_.ny;
       }
       for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, cells_.nx - 1); ++ix)
-        for (int m = 0, c = cells_.index(ix, iy); m < cells_.count(c); ++m) {
-          const std::int32_t k = cells_.members(c)[m];
-          if (static_cast<std::size_t>(k) == i) continue;
+        cells_.for_each_member(cells_.index(ix, iy), [&](std::int32_t k) {
+          if (static_cast<std::size_t>(k) == i) return;
           const double rx = s_[k].x_at(now_) - xi;
           double ry = s_[k].y_at(now_) - yi;
           if (box_.periodic) ry -= box_.ly * std::round(ry / box_.ly);
           worst = std::max(worst, box_.d - std::sqrt(rx * rx + ry * ry));
-        }
+        });
     }
     // walls and piston
     worst = std::max(worst, piston_position(now_) + radius_ - xi);

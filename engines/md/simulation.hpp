@@ -25,16 +25,6 @@ enum class EventKind : std::uint8_t {
   None, Collision, CellLeft, CellRight, CellDown, CellUp, FarWall, BottomWall, TopWall, Piston
 };
 
-// A disk's earliest predicted collision ("candidate"), kept by the queue next to the key of the
-// disk's pending event (16 bytes, so that a queue entry is half a cache line); the kind of the
-// pending event is in Simulation::kind_. A Collision event is the candidate.
-struct Slot {
-  double cand_t = std::numeric_limits<double>::infinity();  // candidate collision time (+inf: none)
-  std::int32_t partner = -1;        // the candidate's other disk
-  std::uint32_t partner_count = 0;  // its event counter when predicted
-};
-static_assert(sizeof(Slot) == 16);
-
 // Per-strip collision tallies of one output interval, strips of width dx in the piston frame
 // (SPEC section 3): virial sums Σ J_a r_a, collisions, inelastic collisions, energy dissipated.
 struct StripTally {
@@ -67,7 +57,7 @@ struct Counters {
 
 // The event queue used by the scheduler: the calendar queue (O(1)); EventQueue (binary-heap
 // family, O(log N)) has the same interface and gives identical runs.
-using Queue = CalendarQueue<Slot>;
+using Queue = CalendarQueue;
 
 class Simulation {
  public:
@@ -108,15 +98,12 @@ class Simulation {
     std::uint32_t partner_count;
   };
   void set_candidate(std::int32_t i, const Candidate& c) {
-    Slot& e = queue_.extra(i);
-    e.cand_t = c.t;
-    e.partner = c.partner;
-    e.partner_count = c.partner_count;
+    Disk& d = s_[i];
+    d.cand_t = c.t;
+    d.partner = c.partner;
+    d.partner_count = c.partner_count;
   }
-  Candidate candidate(std::int32_t i) const {
-    const Slot& e = queue_.extra(i);
-    return {e.cand_t, e.partner, e.partner_count};
-  }
+  Candidate candidate(std::int32_t i) const { return {s_[i].cand_t, s_[i].partner, s_[i].partner_count}; }
   void process(std::int32_t i);
   void collide(std::int32_t i, std::int32_t j);
   void predict(std::int32_t i);                        // full: 3 x 3 cells
@@ -128,7 +115,7 @@ class Simulation {
   void scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
   // Room for the ids of 9 whole cell rows and the padding (the rows widen when a cell fills up).
   void size_scan_buffer() {
-    const std::size_t need = 9 * static_cast<std::size_t>(cells_.capacity() + 1) + 8;
+    const std::size_t need = 9 * static_cast<std::size_t>(std::max(cells_.max_count(), CellGrid::kInline) + 2) + 8;
     if (scan_ids_.size() < need) scan_ids_.resize(need);
   }
   void finish(std::int32_t i);  // slot = min(candidate, crossing, walls, piston)
@@ -142,7 +129,7 @@ class Simulation {
   double radius_, d2_;
   Disks s_;
   CellGrid cells_;
-  Queue queue_;  // pending events, with each disk's Slot
+  Queue queue_;  // pending events
   std::vector<std::int32_t> scan_ids_;  // ids of the disks of the cells being scanned
   std::vector<EventKind> kind_;  // kind of each disk's pending event
   std::uint64_t same_time_events_ = 0;
