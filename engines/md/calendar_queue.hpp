@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "huge_pages.hpp"
+#include "select.hpp"
 
 namespace granular::md {
 
@@ -25,7 +26,7 @@ class CalendarQueue {
     while (b < 2 * n) b <<= 1;  // window of about two mean event times per disk
     mask_ = static_cast<std::int64_t>(b) - 1;
     head_.assign(b + 1, -1);  // buckets, then the overflow list
-    e_.assign(n, Entry{});
+    e_.assign(n + 1, Entry{});  // + the scratch entry
     set_width(width);
     cur_ = bucket_of(t0);
     year_start_time_ = t0;
@@ -33,7 +34,7 @@ class CalendarQueue {
     hint_ = -1;
     pops_ = 0;
   }
-  std::size_t size() const { return e_.size(); }
+  std::size_t size() const { return e_.size() - 1; }
   double time(std::int32_t id) const { return e_[id].t; }
 
   std::int32_t top() {
@@ -81,21 +82,22 @@ class CalendarQueue {
     }
     std::int64_t a = bucket_of(t);
     if (a < cur_) a = cur_;  // earlier than the current bucket (clock set back by a sample): keep it first
-    std::size_t slot;
-    if (a - cur_ <= mask_) slot = static_cast<std::size_t>(a & mask_);
-    else slot = head_.size() - 1;
+    // (selects, not branches: whether a bucket is empty, or an entry first in it, is a coin flip;
+    // writes that would go to no entry go to the scratch entry)
+    const std::size_t slot = select(a - cur_ <= mask_, static_cast<std::uint64_t>(a & mask_), head_.size() - 1);
     e.prev = -static_cast<std::int32_t>(slot) - 1;
     e.next = head_[slot];
-    if (e.next >= 0) e_[e.next].prev = id;
+    e_[select(e.next >= 0, e.next, scratch())].prev = id;
     head_[slot] = id;
   }
   void unlink(std::int32_t id) {
     Entry& e = e_[id];
-    if (e.prev >= 0) e_[e.prev].next = e.next;
-    else head_[static_cast<std::size_t>(-e.prev - 1)] = e.next;
-    if (e.next >= 0) e_[e.next].prev = e.prev;
+    const std::int32_t prev = e.prev, next = e.next;
+    *select(prev >= 0, &e_[prev & ~(prev >> 31)].next, &head_[static_cast<std::size_t>(select(prev < 0, -prev - 1, 0))]) = next;
+    e_[select(next >= 0, next, scratch())].prev = prev;
     e.next = kUnlinked;
   }
+  std::int32_t scratch() const { return static_cast<std::int32_t>(e_.size() - 1); }
   // Moves every overflow event now inside the calendar window [cur, cur + B) into its bucket.
   void spill_overflow() {
     std::int32_t id = head_.back();
@@ -169,7 +171,7 @@ class CalendarQueue {
     year_start_time_ = cur_ * w_;
     pops_ = 0;
     std::fill(head_.begin(), head_.end(), -1);
-    for (std::size_t id = 0; id < e_.size(); ++id) {
+    for (std::size_t id = 0; id < size(); ++id) {
       e_[id].next = kUnlinked;
       link(static_cast<std::int32_t>(id));
     }

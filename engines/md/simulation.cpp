@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "prediction.hpp"
+#include "select.hpp"
 
 namespace granular::md {
 
@@ -77,7 +78,8 @@ void Simulation::advance_to(double t) {
       last_event_time_ = te;
     }
     now_ = te;
-    if (const std::int32_t h = queue_.hint(); h >= 0) __builtin_prefetch(&s_[h]);  // the next event's disk
+    const std::int32_t h = queue_.hint();
+    __builtin_prefetch(&s_[h & ~(h >> 31)]);  // the next event's disk (or disk 0: no branch)
     process(i);
     if ((++counters.events & 0xFFFF) == 0 && progress) report_progress();
   }
@@ -112,14 +114,13 @@ void Simulation::process(std::int32_t i) {
     case EventKind::CellUp: {
       ++counters.cell_crossings;
       s_[i].advance(now_);
-      int ix = s_[i].cx, iy = s_[i].cy;
-      if (kind == EventKind::CellLeft) --ix;
-      else if (kind == EventKind::CellRight) ++ix;
-      else if (kind == EventKind::CellDown) {
-        if (--iy < 0) { iy = cells_.ny - 1; s_[i].y += box_.ly; }  // periodic wrap
-      } else {
-        if (++iy >= cells_.ny) { iy = 0; s_[i].y -= box_.ly; }
-      }
+      // one cell left, right, down or up (table lookups: the direction is a coin flip)
+      static constexpr int kStepX[4] = {-1, 1, 0, 0}, kStepY[4] = {0, 0, -1, 1};
+      const int dir = static_cast<int>(kind) - static_cast<int>(EventKind::CellLeft);
+      const int ix = s_[i].cx + kStepX[dir];
+      int iy = s_[i].cy + kStepY[dir];
+      if (iy < 0) { iy = cells_.ny - 1; s_[i].y += box_.ly; }  // periodic wrap
+      else if (iy >= cells_.ny) { iy = 0; s_[i].y -= box_.ly; }
       cells_.move(s_.disk, i, ix, iy);
       size_scan_buffer();
       predict_after_crossing(i, kind);
@@ -304,8 +305,8 @@ void Simulation::finish(std::int32_t i) {
   EventKind best_kind = EventKind::Collision;
   auto consider = [&](double dt, EventKind kind) {
     const double t = now_ + dt;
-    best_kind = t < best_t ? kind : best_kind;
-    best_t = t < best_t ? t : best_t;
+    best_kind = static_cast<EventKind>(select(t < best_t, static_cast<std::int32_t>(kind), static_cast<std::int32_t>(best_kind)));
+    best_t = std::min(t, best_t);  // (first of equal times kept, as the kind)
   };
   auto ahead = [](double boundary, double s, double v) {  // time to reach boundary (>= 0), or never
     const double t = (boundary - s) / v;
