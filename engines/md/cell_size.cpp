@@ -10,8 +10,10 @@
 namespace granular::md {
 
 namespace {
-// Relative costs (instructions, measured with callgrind): fixed part of an event, one pair check.
-constexpr double kEvent = 250.0, kPair = 30.0;
+// Relative costs (cycles estimated with cachegrind: instructions, mispredicted branches and cache
+// misses, fitted over cell sizes 0.35-0.8 lambda1 in the dilute gas): fixed part of an event, one
+// pair check.
+constexpr double kEvent = 700.0, kPair = 35.0;
 
 double mean_abs_velocity(double u, double T) {  // E|v| for v ~ N(u, T) (m = 1)
   const double s = std::sqrt(std::max(T, 1e-12));
