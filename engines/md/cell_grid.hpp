@@ -1,12 +1,10 @@
 // Cell grid of the MD engine: the box cut into nx x ny cells of side >= d (so a disk can only
-// touch disks in its own and the 8 neighbouring cells). An occupied cell has a 32-byte row from a
-// pool: its count, the head of an overflow list, and the ids of its first six disks; further
-// disks (rare when the cell size is tuned to the density) are chained through an overflow link per
-// disk. An empty cell points at a shared empty row, so memory goes with the disks, not the cells
-// (4 bytes per cell: the piston run's grid gets fine where the gas is dense, and mostly empty
-// elsewhere). A scan reads one small row per cell and can fetch all its disks at once, and a cell
-// crossing touches only the two rows (no list neighbours). The cell size is tuned to the density
-// by the caller; at most 32767 cells per side (the column and row of a disk are 16-bit).
+// touch disks in its own and the 8 neighbouring cells). Each cell is a 32-byte row: its count, the
+// head of an overflow list, and the ids of its first six disks; further disks (rare when the cell
+// size is tuned to the density) are chained through an overflow link per disk. A scan thus reads
+// one small row per cell and can fetch all its disks at once, and a cell crossing touches only the
+// two rows (no list neighbours). The cell size is tuned to the density by the caller; at most
+// 32767 cells per side (the column and row of a disk are 16-bit).
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -27,11 +25,8 @@ class CellGrid {
     ny = std::clamp(static_cast<int>(ly / size), 1, kMaxSide);
     wx = lx / nx;
     wy = ly / ny;
-    row_of_cell_.assign(static_cast<std::size_t>(nx) * ny + 1, kEmptyRow);  // + the always-empty cell
-    // row 0: the empty row; one row per disk at most; + one read past the last by copy_members
-    pool_.assign(disks + 2, Row{});
-    free_rows_.resize(disks);
-    for (std::size_t r = 0; r < disks; ++r) free_rows_[r] = static_cast<std::int32_t>(disks - r);  // row 1 first
+    // + the always-empty cell, + one row read past it by copy_members
+    rows_.assign(static_cast<std::size_t>(nx) * ny + 2, Row{});
     overflow_next_.assign(disks, -1);
     max_count_ = 0;
   }
@@ -47,34 +42,29 @@ class CellGrid {
     return inside ? index(ix, iy) : nx * ny;
   }
 
-  int count(int c) const { return row(c).count; }
+  int count(int c) const { return rows_[c].count; }
   int max_count() const { return max_count_; }  // most disks a cell has held since build()
   // Appends the ids of cell c to out (which has room for kInline + 2 more entries than the count:
   // the inline ids are copied as a whole, no branch on the count) and returns the count.
   int copy_members(int c, std::int32_t* out) const {
-    const Row& r = row(c);
-    std::memcpy(out, r.ids, 8 * sizeof(std::int32_t));  // the 6 ids and 2 past them (not counted)
-    if (r.count <= kInline) return r.count;
+    const Row& row = rows_[c];
+    std::memcpy(out, row.ids, 8 * sizeof(std::int32_t));  // the 6 ids and 2 past them (not counted)
+    if (row.count <= kInline) return row.count;
     int n = kInline;
-    for (std::int32_t k = r.overflow; k >= 0; k = overflow_next_[k]) out[n++] = k;
+    for (std::int32_t k = row.overflow; k >= 0; k = overflow_next_[k]) out[n++] = k;
     return n;
   }
   template <class F>
   void for_each_member(int c, F&& f) const {
-    const Row& r = row(c);
-    for (int m = 0; m < std::min<int>(r.count, kInline); ++m) f(r.ids[m]);
-    for (std::int32_t k = r.overflow; k >= 0; k = overflow_next_[k]) f(k);
+    const Row& row = rows_[c];
+    for (int m = 0; m < std::min<int>(row.count, kInline); ++m) f(row.ids[m]);
+    for (std::int32_t k = row.overflow; k >= 0; k = overflow_next_[k]) f(k);
   }
 
   void insert(DiskVector& s, std::int32_t i, int ix, int iy) {
     s[i].cx = static_cast<std::int16_t>(ix);
     s[i].cy = static_cast<std::int16_t>(iy);
-    const int c = index(ix, iy);
-    if (row_of_cell_[c] == kEmptyRow) {  // the cell's first disk: give it a row
-      row_of_cell_[c] = free_rows_.back();
-      free_rows_.pop_back();
-    }
-    Row& row = pool_[row_of_cell_[c]];
+    Row& row = rows_[index(ix, iy)];
     if (row.count < kInline) {
       row.ids[row.count] = i;
     } else {
@@ -85,8 +75,7 @@ class CellGrid {
   }
   // Removes disk i from its cell.
   void remove(const DiskVector& s, std::int32_t i) {
-    const int c = index(s[i].cx, s[i].cy);
-    Row& row = pool_[row_of_cell_[c]];
+    Row& row = rows_[index(s[i].cx, s[i].cy)];
     int m = kInline;
     for (int k = 0; k < kInline; ++k) m = ((k < row.count) & (row.ids[k] == i)) ? k : m;  // branch-free search
     if (m < kInline) {  // inline: the last disk takes its place (from the overflow list if any)
@@ -101,10 +90,7 @@ class CellGrid {
       while (*link != i) link = &overflow_next_[*link];
       *link = overflow_next_[i];
     }
-    if (--row.count == 0) {  // the cell's last disk: return its row
-      free_rows_.push_back(row_of_cell_[c]);
-      row_of_cell_[c] = kEmptyRow;
-    }
+    --row.count;
   }
   void move(DiskVector& s, std::int32_t i, int ix, int iy) {
     remove(s, i);
@@ -116,7 +102,6 @@ class CellGrid {
 
  private:
   static constexpr int kMaxSide = 32767;
-  static constexpr std::int32_t kEmptyRow = 0;
   struct alignas(32) Row {
     std::int32_t count = 0;
     std::int32_t overflow = -1;      // first disk beyond the inline ones
@@ -124,11 +109,8 @@ class CellGrid {
   };
   static_assert(sizeof(Row) == 32 && offsetof(Row, ids) + 8 * sizeof(std::int32_t) == 40);
   static int clamp(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
-  const Row& row(int c) const { return pool_[row_of_cell_[c]]; }
 
-  std::vector<std::int32_t, HugePageAllocator<std::int32_t>> row_of_cell_;  // per cell: its row in the pool
-  std::vector<Row, HugePageAllocator<Row>> pool_;
-  std::vector<std::int32_t> free_rows_;
+  std::vector<Row, HugePageAllocator<Row>> rows_;
   std::vector<std::int32_t> overflow_next_;  // per disk: next disk of its cell's overflow list
   int max_count_ = 0;
 };
