@@ -54,7 +54,8 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
     out["t_x_s_max"] = float(x_s.idxmax("time")) if x_s.notnull().any() else np.nan
     out["pullback"] = structure.pullback(x_s)
     out["stall"] = structure.stall(x_s)
-    out["developed_speed"] = structure.developed_front_speed(x_s)
+    replicates = ds["shock_front_jackknife"].where(moving) if "shock_front_jackknife" in ds else None
+    out["developed_speed"] = structure.developed_front_speed(x_s, replicates=replicates)
     out["equilibrium"] = structure.equilibrium_zone_start(ds)
 
     field = characteristics.FlowField(ds, sound_speed=sound_speed)

@@ -12,7 +12,8 @@ derived fields, std(ddof=1)/√M (members whose strip is empty are left out). Th
 (kinetic + collisional virial) cannot be rebuilt from the moments, so p and p_xx, and the collision
 statistics, are member means with their standard error. The 2D count field is the member mean.
 The transverse power used by the instability measure (analysis.instability) is computed per member
-and pooled, with a jackknife standard error.
+and pooled, with a jackknife standard error; so is the uncertainty of quantities read off the shock
+front: ``shock_front_jackknife`` (member, time) holds the front of each leave-one-out ensemble.
 
 Continuum runs are reduced to the same variable names (no standard errors: they are deterministic).
 Reduced files: ``reduced/md_up20_eps0.95.nc`` etc., written and read with h5netcdf.
@@ -26,7 +27,7 @@ from typing import Iterable, Sequence
 import numpy as np
 import xarray as xr
 
-from . import closures, instability
+from . import closures, instability, shock
 from .io import open_group, open_netcdf, write_netcdf
 
 MOMENTS = ("count", "sum_vx", "sum_vy", "sum_vxx", "sum_vyy", "sum_vxy")
@@ -112,6 +113,12 @@ def reduce_members(members: Sequence[xr.Dataset] | xr.Dataset, field2d: Sequence
         if name in stacked:
             out[name] = stacked[name].mean("member", skipna=True)
             out[f"{name}_se"] = standard_error(stacked[name])
+    if n_members >= 3:
+        # Jackknife replicates of the front: x_s(t) of the ensemble without member k (summed
+        # moments less that member's), for the member-to-member uncertainty of what is read off
+        # the front (a fit to the ensemble front alone sees only the scatter about its own line).
+        leave_one_out = derive_fields(summed - stacked[list(MOMENTS)], (n_members - 1) * area, n1)
+        out["shock_front_jackknife"] = shock.shock_front(leave_one_out).transpose("member", ...)
     if field2d is not None:
         out = out.merge(reduce_field2d(field2d, bands=bands, walls=attrs.get("walls", "reflective"),
                                        ly=float(attrs["ly"])))

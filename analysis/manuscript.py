@@ -141,7 +141,7 @@ def numbers_from(summary: dict, lx: float) -> dict[str, dict]:
         add("PullbackEnd", pb["t_end"] if occurred else None, what="pullback end time")
         add("PullbackDepth", pb["depth"] if occurred else None, what="pullback depth (lambda1)")
         add("DevelopedSpeed", s["developed_speed"]["value"], s["developed_speed"]["error"],
-            "developed front speed (u_rms1, piston frame)")
+            f"developed front speed (u_rms1, piston frame; error: {s['developed_speed'].get('error_kind', 'fit')})")
         add("EquilibriumStart", s["equilibrium_start"], what="start of the equilibrium zone at the piston")
         add("FrontMax", s["front_max"]["value"], what="largest front distance from the piston (lambda1)")
         if "tau_plateau" in s:

@@ -93,8 +93,16 @@ def stall(x_s: xr.DataArray, fraction: float = STALL_FRACTION, min_duration: flo
                 v_min=float(after.min()), v_max=float(v.max()), fraction=fraction, min_duration=min_duration)
 
 
-def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_fraction: float = 1 / 3) -> dict:
-    """Slope of x_s at late times with its standard error: speed, speed_se, t_from, t_to."""
+def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_fraction: float = 1 / 3,
+                          replicates: xr.DataArray | None = None) -> dict:
+    """Slope of x_s at late times with its standard error: speed, speed_se, t_from, t_to.
+
+    With ``replicates`` (jackknife replicates of x_s on (member, time): the fronts of the
+    leave-one-out ensembles) the standard error is the jackknife one over members,
+    √((M-1)/M Σ_k (s_k - s̄)²) of the replicates' slopes over the same window; without, the least-
+    squares error of the fit, which sees only the scatter of x_s about its own line (correlated in
+    time, so smaller than the member-to-member uncertainty). ``speed_se_kind`` says which.
+    """
     s = x_s.dropna("time")
     if s.sizes["time"] < 3:
         return dict(speed=np.nan, speed_se=np.nan, t_from=np.nan, t_to=np.nan)
@@ -105,8 +113,17 @@ def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_f
     if late.sizes["time"] < 3:
         return dict(speed=np.nan, speed_se=np.nan, t_from=t_from, t_to=t_to)
     fit = stats.linregress(late.time.values, late.values)
-    return dict(speed=float(fit.slope), speed_se=float(fit.stderr), t_from=float(t_from), t_to=t_to,
-                r_squared=float(fit.rvalue**2))
+    out = dict(speed=float(fit.slope), speed_se=float(fit.stderr), t_from=float(t_from), t_to=t_to,
+               r_squared=float(fit.rvalue**2), speed_se_kind="fit", speed_se_fit=float(fit.stderr))
+    if replicates is not None:
+        window = replicates.sel(time=late.time)
+        slopes = np.array([stats.linregress(window.time.values, r.values).slope
+                           for r in window.transpose("member", "time") if np.isfinite(r.values).all()])
+        m = slopes.size
+        if m >= 3:
+            out["speed_se"] = float(np.sqrt((m - 1) / m * np.sum((slopes - slopes.mean()) ** 2)))
+            out["speed_se_kind"] = f"jackknife over {m} members"
+    return out
 
 
 def repressurisation(p_along: xr.DataArray, rise_fraction: float = RISE_FRACTION,

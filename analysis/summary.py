@@ -32,7 +32,8 @@ def case_summary(diag: dict) -> dict:
         "pullback": {"occurred": bool(pb["occurred"]), "t_start": pb["t_start"], "t_end": pb["t_end"],
                      "depth": pb["drop"]},
         "stall": {"stalled": bool(st["stalled"]), "t_start": st["t_start"], "t_end": st["t_end"]},
-        "developed_speed": {"value": dev["speed"], "error": dev["speed_se"], "t_from": dev["t_from"]},
+        "developed_speed": {"value": dev["speed"], "error": dev["speed_se"], "t_from": dev["t_from"],
+                            "error_kind": dev.get("speed_se_kind", "fit")},
         "equilibrium_start": eq["t_start"],
     }
     if "relaxation" in diag:
@@ -92,4 +93,6 @@ def summary_markdown(summary: dict) -> str:
         onset = ", ".join(f"{b}: {_fmt(t)}" for b, t in s.get("instability_onset", {}).items()) or "–"
         lines.append(f"| {name} | {pull} | {_fmt(s['developed_speed']['value'], s['developed_speed']['error'])} | "
                      f"{_fmt(tau.get('value'), tau.get('error'))} | {_fmt(s['equilibrium_start'])} | {onset} |")
+    lines += ["", "Developed speed: slope of the front over the last third of the run; its error is the jackknife "
+              "over members for MD, the least-squares error of the fit for the (deterministic) continuum."]
     return "\n".join(lines) + "\n"

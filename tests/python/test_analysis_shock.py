@@ -85,3 +85,37 @@ def test_pullback_threshold_follows_the_front_noise():
                                                 dims="time")
     pb = structure.pullback(noisy)
     assert pb["occurred"] is False and pb["min_drop"] > 3 * 0.3 * 0.5
+
+
+def _members_with_spread_speeds(speeds, width=2.0, T_hot=40.0, per_strip=200):
+    """Raw strip moments of members whose smooth hot region ends at x0 + v_k t (no mean flow)."""
+    from analysis import closures
+    t = np.arange(0.05, 6.0001, 0.05)
+    x = 0.25 + 0.5 * np.arange(120)
+    members = []
+    for v in speeds:
+        T = 1.0 + (T_hot - 1.0) * 0.5 * (1 - np.tanh((x[None, :] - (2.0 + v * t)[:, None]) / width))
+        c = np.full(T.shape, float(per_strip))
+        second = c * T * closures.T1  # Σv_x² = Σv_y² = c T T1 gives T/T1 = T
+        members.append(xr.Dataset({"count": (("time", "x"), c), "sum_vx": (("time", "x"), 0 * c),
+                                   "sum_vy": (("time", "x"), 0 * c), "sum_vxx": (("time", "x"), second),
+                                   "sum_vyy": (("time", "x"), second), "sum_vxy": (("time", "x"), 0 * c)},
+                                  coords={"time": t, "x": x},
+                                  attrs={"eta": 0.012, "dx": 0.5, "ly": 17.2, "up": 0.0}))
+    return members
+
+
+def test_developed_speed_error_is_the_member_scatter():
+    """The jackknife error of the front speed matches sd(v_k)/√M of the members' own speeds, which
+    the least-squares error of a fit to the ensemble front (smooth in time) misses by far."""
+    from analysis import ensemble
+    rng = np.random.default_rng(3)
+    speeds = rng.normal(1.0, 0.15, 24)
+    red = ensemble.reduce_members(_members_with_spread_speeds(speeds))
+    assert red["shock_front_jackknife"].dims == ("member", "time")
+    fit = structure.developed_front_speed(shock.shock_front(red), t_from=4.0, replicates=red["shock_front_jackknife"])
+    expected = speeds.std(ddof=1) / np.sqrt(speeds.size)
+    assert fit["speed_se_kind"] == "jackknife over 24 members"
+    assert fit["speed_se"] == pytest.approx(expected, rel=0.3)
+    assert fit["speed"] == pytest.approx(speeds.mean(), abs=3 * expected)
+    assert fit["speed_se_fit"] < 0.2 * fit["speed_se"]
