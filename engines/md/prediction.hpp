@@ -10,16 +10,12 @@ namespace granular::md {
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
 
-// Pair with separation r = r_j - r_i and relative velocity v = v_j - v_i, diameter² d2:
-// smallest root of |r + v t|² = d², taken only if the pair approaches (r·v < 0).
-inline double pair_time(double rx, double ry, double vx, double vy, double d2) {
-  const double b = rx * vx + ry * vy;
-  if (b >= 0.0) return kNever;  // separating or tangential: never collide
-  const double v2 = vx * vx + vy * vy;
-  const double c = rx * rx + ry * ry - d2;
-  const double disc = b * b - v2 * c;
-  if (disc <= 0.0) return kNever;  // miss
-  // t = (-b - √disc)/v² written without cancellation; c < 0 (round-off overlap) gives t = 0.
+// Pair with separation r = r_j - r_i and relative velocity v = v_j - v_i, diameter² d2: contact
+// when |r + v t|² = d², i.e. v² t² + 2 b t + c = 0 with b = r·v, c = r² - d²; discriminant
+// disc = b² - v² c. The pair meets only if it approaches (b < 0) and disc > 0 (the scans test this
+// four pairs at a time, Simulation::scan_pairs); then the earlier root, (-b - √disc)/v², written
+// without cancellation; c < 0 (a round-off overlap) gives 0.
+inline double contact_time(double b, double c, double disc) {
   const double t = c / (-b + std::sqrt(disc));
   return t > 0.0 ? t : 0.0;
 }

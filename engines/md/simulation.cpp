@@ -208,7 +208,7 @@ void Simulation::scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Ca
   const double xi = di.x, yi = di.y, vxi = di.vx, vyi = di.vy, now = now_, d2 = d2_, ly = box_.ly;
   for (int g = 0; g < len; g += 4) {
     // (1) Four disks at once, branch-free: separation r and relative velocity v at now, and the
-    // terms of |r + v t|² = d² (pair_time()).
+    // terms b, c, disc of |r + v t|² = d² (prediction.hpp).
     const Disk& d0 = s_[ids[g]];
     const Disk& d1 = s_[ids[g + 1]];
     const Disk& d2k = s_[ids[g + 2]];
@@ -219,7 +219,7 @@ void Simulation::scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Ca
     const Double4 rx = Double4{d0.x, d1.x, d2k.x, d3.x} + vx * dt - xi;
     Double4 ry = Double4{d0.y, d1.y, d2k.y, d3.y} + vy * dt - yi;
     if constexpr (Periodic) {
-      const Double4 zero = Double4{} , up = zero + ly;
+      const Double4 zero = Double4{}, up = zero + ly;
       ry -= ry > 0.5 * ly ? up : zero;
       ry += ry < -0.5 * ly ? up : zero;
     }
@@ -230,13 +230,13 @@ void Simulation::scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Ca
     // approaching and meeting (never i itself: r = v = 0, so b = 0)
     const Mask4 m = (b < 0.0) & (disc > 0.0);
     int meet = static_cast<int>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
-    // (2) The rare pairs that meet: contact time (without cancellation; c < 0, a round-off
-    // overlap, gives 0), the earliest is disk i's candidate. Only disk i records it: also handing
-    // it to the partner was measured to cost more than it saves, as it multiplies stale events.
+    // (2) The rare pairs that meet: their contact time; the earliest is disk i's candidate. Only
+    // disk i records it: also handing it to the partner was measured to cost more than it saves,
+    // as it multiplies stale events.
     while (meet) {
       const int u = __builtin_ctz(static_cast<unsigned>(meet));
       meet &= meet - 1;
-      const double t = now + std::max(c[u] / (-b[u] + std::sqrt(disc[u])), 0.0);
+      const double t = now + contact_time(b[u], c[u], disc[u]);
       if (t < best.t) best = {t, ids[g + u], s_[ids[g + u]].count};
     }
   }
