@@ -44,6 +44,17 @@ class CalendarQueue {
   double top_time() { return e_[top()].t; }
   // An id likely to be popped soon (first of the next non-empty bucket), or -1: a prefetch hint.
   std::int32_t hint() const { return hint_; }
+  // Look-ahead for the caller's prefetches: the current bucket, and the first id of a bucket at or
+  // after it (-1: empty). Bucket cur + k holds events about k events ahead (the width is tuned).
+  std::int64_t current_bucket() const { return cur_; }
+  std::int32_t first_in(std::int64_t bucket) const { return head_[static_cast<std::size_t>(bucket & mask_)]; }
+  void prefetch_entry(std::int32_t id) const { __builtin_prefetch(&e_[id]); }
+  // The list neighbours of id (whose entry should be in cache), which the next set(id) unlinks.
+  void prefetch_links(std::int32_t id) const {
+    const Entry& e = e_[id];
+    __builtin_prefetch(&e_[e.next & ~(e.next >> 31)]);
+    __builtin_prefetch(&e_[e.prev & ~(e.prev >> 31)]);
+  }
 
   void set(std::int32_t id, double t) {
     if (e_[id].next != kUnlinked) unlink(id);

@@ -24,6 +24,12 @@ class EventQueue {
   std::int32_t top() const { return node(0).id; }
   double top_time() const { return node(0).t; }
   double time(std::int32_t id) const { return node(pos_[id]).t; }
+  // No look-ahead in a heap (see CalendarQueue): every bucket looks empty.
+  std::int32_t hint() const { return -1; }
+  std::int64_t current_bucket() const { return 0; }
+  std::int32_t first_in(std::int64_t) const { return -1; }
+  void prefetch_entry(std::int32_t) const {}
+  void prefetch_links(std::int32_t) const {}
 
   // Sets the event time of disk id (up or down).
   void set(std::int32_t id, double t) {

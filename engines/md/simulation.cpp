@@ -27,6 +27,9 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
   kind_.assign(n, EventKind::None);
+  // Prefetching ahead pays where the data are far beyond the L2 (measured: 15 % faster at
+  // N = 10^6, 8 % at 3·10^5, even at 10^5, 5-10 % slower at 3·10^4).
+  look_ahead = n * sizeof(Disk) > (std::size_t{8} << 20);
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
   started_ = last_report_ = std::chrono::steady_clock::now();
 }
@@ -78,12 +81,56 @@ void Simulation::advance_to(double t) {
       last_event_time_ = te;
     }
     now_ = te;
-    const std::int32_t h = queue_.hint();
-    __builtin_prefetch(&s_[h & ~(h >> 31)]);  // the next event's disk (or disk 0: no branch)
+    if (look_ahead) {
+      prefetch_ahead();
+    } else {
+      const std::int32_t h = queue_.hint();
+      __builtin_prefetch(&s_[h & ~(h >> 31)]);  // the next event's disk (or disk 0: no branch)
+    }
     process(i);
     if ((++counters.events & 0xFFFF) == 0 && progress) report_progress();
   }
   now_ = t;
+}
+
+void Simulation::prefetch_ahead() {
+  // Events come in time order from anywhere in the box: each one's data would be a chain of cache
+  // (at large N, DRAM) misses: queue entry, disk, cell rows, the disks in them. The calendar knows
+  // the coming events: a frontier kAhead buckets ahead hands each bucket's first disk, once, to
+  // three stages, each using what the one before brought in. Prefetches only: no effect on results.
+  const std::int64_t cur = queue_.current_bucket();
+  if (swept_ < cur + kNear || swept_ > cur + kAhead) swept_ = cur + kNear;  // after a jump of the clock
+  while (swept_ < cur + kAhead) {
+    const std::int64_t b = ++swept_;
+    // (1) kAhead buckets ahead: the disk, its queue entry and event kind
+    const std::int32_t h = queue_.first_in(b), id = h & ~(h >> 31);  // (disk 0 for none: no branch)
+    ahead_[b & kRing] = id;
+    __builtin_prefetch(&s_[id]);
+    __builtin_prefetch(&kind_[id]);
+    queue_.prefetch_entry(id);
+    // (2) kMid ahead: the rows of the cells around where the event happens, the queue neighbours
+    int cells[9];
+    const std::int32_t mid = ahead_[(b - (kAhead - kMid)) & kRing];
+    around_event(mid, cells);
+    for (int c = 0; c < 9; ++c) cells_.prefetch(cells[c]);
+    queue_.prefetch_links(mid);
+    // (3) kNear ahead: the first disks of those cells
+    const std::int32_t near = ahead_[(b - (kAhead - kNear)) & kRing];
+    around_event(near, cells);
+    for (int c = 0; c < 9; ++c) {
+      __builtin_prefetch(&s_[cells_.first_id(cells[c], 0)]);
+      __builtin_prefetch(&s_[cells_.first_id(cells[c], 1)]);
+    }
+  }
+}
+
+void Simulation::around_event(std::int32_t i, int* cells) const {
+  // The 3 x 3 cells around the cell the disk is in after its pending event (a crossing's new cell).
+  static constexpr int kStepX[10] = {0, 0, -1, 1, 0, 0, 0, 0, 0, 0}, kStepY[10] = {0, 0, 0, 0, -1, 1, 0, 0, 0, 0};
+  const int kind = static_cast<int>(kind_[i]);
+  const int cx = s_[i].cx + kStepX[kind], cy = s_[i].cy + kStepY[kind];
+  for (int dy = -1, m = 0; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) cells[m++] = cells_.cell_at(cx + dx, cy + dy, box_.periodic);
 }
 
 void Simulation::report_progress() {

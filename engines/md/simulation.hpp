@@ -90,6 +90,7 @@ class Simulation {
   StripTally* tally = nullptr;  // collisional sums of the current output interval, if sampling
   CollisionRule rule;
   bool progress = false;        // progress line on stderr, at most every 5 s of wall time
+  bool look_ahead = false;      // prefetch the data of the coming events (set for large N)
 
  private:
   struct Candidate {
@@ -120,6 +121,12 @@ class Simulation {
   }
   void finish(std::int32_t i);  // slot = min(candidate, crossing, walls, piston)
   void report_progress();
+  void prefetch_ahead();
+  void around_event(std::int32_t i, int* cells) const;
+  // Look-ahead of prefetch_ahead(), in buckets (about events): stage 1, 2, 3.
+  static constexpr int kAhead = 12, kMid = 6, kNear = 3, kRing = 15;
+  std::int64_t swept_ = 0;          // last bucket handed to stage 1
+  std::int32_t ahead_[kRing + 1] = {};  // stage 1's disk per bucket (mod kRing + 1)
 
   Box box_;
   double up_;

@@ -1,7 +1,7 @@
 // Many-disk runs of the scheduler: elastic energy conservation (1e-10), the energy balance
 // KE(t) - KE(0) = W_piston - Q_dissipated (1e-9) with the piston and dissipation, no overlap beyond
 // round-off in the dense zone at the piston, the TC model at u* = 0, and the two queues giving
-// identical runs.
+// identical runs; look-ahead prefetching changes nothing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -131,4 +131,30 @@ TEST(CellSize, CostModelFollowsDensityAndIsAtLeastD) {
   // dense equilibrium gas: cells of about one diameter
   const double d3 = diameter(0.3);
   EXPECT_NEAR(default_cell_size(d3, number_density(0.3)), d3, 0.3 * d3);
+}
+
+TEST(Dynamics, LookAheadPrefetchingChangesNothing) {
+  // The look-ahead (on for large N) only prefetches: a piston run with it forced on ends in the
+  // same state, bit for bit, as without (and so do the event counts).
+  const std::size_t n = 3000;
+  for (bool periodic : {false, true}) {
+    const Box box = box_for(n, 0.012, 10.0, periodic);
+    auto run = [&](bool look_ahead) {
+      Simulation sim(box, CollisionRule{0.9, 0.0, 0.0, false}, 5.0, default_cell_size(box.d, number_density(0.012)),
+                     random_disks(box, n, 11), -1.0);
+      sim.look_ahead = look_ahead;
+      sim.advance_to(0.0);
+      sim.start_piston();
+      sim.advance_to(2.0);
+      return sim;
+    };
+    const Simulation with = run(true), without = run(false);
+    ASSERT_EQ(with.counters.events, without.counters.events);
+    EXPECT_GT(with.counters.inelastic, 0u);
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_EQ(with.disks()[i].x_at(2.0), without.disks()[i].x_at(2.0)) << i;
+      ASSERT_EQ(with.disks()[i].vx, without.disks()[i].vx) << i;
+      ASSERT_EQ(with.disks()[i].vy, without.disks()[i].vy) << i;
+    }
+  }
 }
