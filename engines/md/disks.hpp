@@ -12,17 +12,21 @@
 
 namespace granular::md {
 
+// A predicted collision: time (+inf: none), the other disk, and that disk's event counter when
+// predicted (the prediction is stale once the counter has moved on).
+struct Candidate {
+  double t = std::numeric_limits<double>::infinity();
+  std::int32_t partner = -1;
+  std::uint32_t partner_count = 0;
+};
+
 struct alignas(64) Disk {
   double x = 0, y = 0;    // position at the local time t
   double vx = 0, vy = 0;  // velocity (lab frame)
   double t = 0;           // local time
   std::uint32_t count = 0;  // incremented whenever the velocity changes
   std::int16_t cx = 0, cy = 0;  // cell column and row
-  // The earliest collision predicted for this disk ("candidate", kept by the scheduler as a lower
-  // bound): time (+inf: none), the other disk, and that disk's event counter when predicted.
-  double cand_t = std::numeric_limits<double>::infinity();
-  std::int32_t partner = -1;
-  std::uint32_t partner_count = 0;
+  Candidate candidate;  // earliest collision predicted for it (a lower bound for the scheduler)
 
   double x_at(double now) const { return x + vx * (now - t); }
   double y_at(double now) const { return y + vy * (now - t); }

@@ -1,7 +1,8 @@
 // Event prediction of the MD engine (Pöschel & Schwager ch. 3, with a moving wall): times, relative
-// to "now", until the next contact of a pair, a wall, the piston, or a cell boundary. Every function
-// returns +inf for "never" and never a negative time, so round-off cannot schedule an event in the
-// past; an approaching pair already in (round-off) overlap collides at once, a separating pair never.
+// to "now", until the next contact of a pair, the piston, or a boundary (cell edge or wall). Every
+// function returns +inf for "never" and never a negative time, so round-off cannot schedule an
+// event in the past; an approaching pair already in (round-off) overlap collides at once, a
+// separating pair never.
 #pragma once
 #include <cmath>
 #include <limits>
@@ -20,17 +21,12 @@ inline double contact_time(double b, double c, double disc) {
   return t > 0.0 ? t : 0.0;
 }
 
-// A wall at coordinate w, approached from below (v > 0) by a disk at s with radius r.
-inline double wall_time_up(double s, double v, double w, double r) {
-  if (v <= 0.0) return kNever;
-  const double t = (w - r - s) / v;
-  return t > 0.0 ? t : 0.0;
-}
-// A wall at coordinate w approached from above (v < 0).
-inline double wall_time_down(double s, double v, double w, double r) {
-  if (v >= 0.0) return kNever;
-  const double t = (s - r - w) / (-v);
-  return t > 0.0 ? t : 0.0;
+// A boundary at coordinate b ahead (a cell edge, or a wall's contact position w -/+ r; -inf for
+// none) reached by a disk at s moving with v: the time to get there (0 if round-off put the disk
+// just past it), or never for v = 0.
+inline double boundary_time(double b, double s, double v) {
+  const double t = (b - s) / v;
+  return v == 0.0 ? kNever : (t > 0.0 ? t : 0.0);
 }
 
 // The piston face x_p(t) = x_p(now) + u_p (t - now), disk at x with velocity vx: contact when
@@ -39,12 +35,6 @@ inline double piston_time(double x, double vx, double xp, double up, double r) {
   const double rel = vx - up;
   if (rel >= 0.0) return kNever;
   const double t = (x - r - xp) / (-rel);
-  return t > 0.0 ? t : 0.0;
-}
-
-// Crossing of a cell boundary at b (no radius), moving with v toward it.
-inline double crossing_time(double s, double v, double b) {
-  const double t = (b - s) / v;
   return t > 0.0 ? t : 0.0;
 }
 

@@ -125,12 +125,20 @@ void Simulation::prefetch_ahead() {
 }
 
 void Simulation::around_event(std::int32_t i, int* cells) const {
-  // The 3 x 3 cells around the cell the disk is in after its pending event (a crossing's new cell).
-  static constexpr int kStepX[10] = {0, 0, -1, 1, 0, 0, 0, 0, 0, 0}, kStepY[10] = {0, 0, 0, 0, -1, 1, 0, 0, 0, 0};
-  const int kind = static_cast<int>(kind_[i]);
-  const int cx = s_[i].cx + kStepX[kind], cy = s_[i].cy + kStepY[kind];
-  for (int dy = -1, m = 0; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) cells[m++] = cells_.cell_at(cx + dx, cy + dy, box_.periodic);
+  // around the cell the disk is in after its pending event (a crossing's new cell)
+  const CellStep step = cell_step(kind_[i]);
+  neighbourhood(s_[i].cx + step.dx, s_[i].cy + step.dy, cells);
+}
+
+void Simulation::neighbourhood(int cx, int cy, int* cells) const {
+  if (cx > 0 && cx < cells_.nx - 1 && cy > 0 && cy < cells_.ny - 1) {  // inside: fixed offsets
+    const int c = cells_.index(cx, cy), nx = cells_.nx;
+    for (int dy = -1, m = 0; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) cells[m++] = c + dy * nx + dx;
+  } else {
+    for (int dy = -1, m = 0; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) cells[m++] = cells_.cell_at(cx + dx, cy + dy, box_.periodic);
+  }
 }
 
 void Simulation::report_progress() {
@@ -144,7 +152,7 @@ void Simulation::report_progress() {
 }
 
 void Simulation::process(std::int32_t i) {
-  const Candidate e = candidate(i);
+  const Candidate e = s_[i].candidate;
   const EventKind kind = kind_[i];
   switch (kind) {
     case EventKind::Collision:
@@ -161,11 +169,9 @@ void Simulation::process(std::int32_t i) {
     case EventKind::CellUp: {
       ++counters.cell_crossings;
       s_[i].advance(now_);
-      // one cell left, right, down or up (table lookups: the direction is a coin flip)
-      static constexpr int kStepX[4] = {-1, 1, 0, 0}, kStepY[4] = {0, 0, -1, 1};
-      const int dir = static_cast<int>(kind) - static_cast<int>(EventKind::CellLeft);
-      const int ix = s_[i].cx + kStepX[dir];
-      int iy = s_[i].cy + kStepY[dir];
+      const CellStep step = cell_step(kind);
+      const int ix = s_[i].cx + step.dx;
+      int iy = s_[i].cy + step.dy;
       if (iy < 0) { iy = cells_.ny - 1; s_[i].y += box_.ly; }  // periodic wrap
       else if (iy >= cells_.ny) { iy = 0; s_[i].y -= box_.ly; }
       cells_.move(s_.disk, i, ix, iy);
@@ -303,42 +309,32 @@ void Simulation::scan_cells(std::int32_t i, const int* cells, Candidate& best) {
 
 void Simulation::predict(std::int32_t i) {
   s_[i].advance(now_);
-  Candidate best{kNever, -1, 0};
-  const int cx = s_[i].cx, cy = s_[i].cy;
+  Candidate best;
   int list[9];
-  if (cx > 0 && cx < cells_.nx - 1 && cy > 0 && cy < cells_.ny - 1) {  // inside: fixed offsets
-    const int c = cells_.index(cx, cy), nx = cells_.nx;
-    for (int dy = -1, m = 0; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) list[m++] = c + dy * nx + dx;
-  } else {
-    for (int dy = -1, m = 0; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) list[m++] = cells_.cell_at(cx + dx, cy + dy, box_.periodic);
-  }
+  neighbourhood(s_[i].cx, s_[i].cy, list);
   scan_cells<9>(i, list, best);
-  set_candidate(i, best);
+  s_[i].candidate = best;
   finish(i);
 }
 
 void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
   // Disk i is at now_ on the boundary of its new cell; its trajectory is unchanged, so its old
   // candidate bounds every collision with the old neighbours: only the new row/column is scanned.
-  Candidate best = candidate(i);
-  const int cx = s_[i].cx, cy = s_[i].cy;
-  const bool horizontal = dir == EventKind::CellLeft || dir == EventKind::CellRight;
-  const int ahead = (dir == EventKind::CellRight || dir == EventKind::CellUp) ? 1 : -1;
+  Candidate best = s_[i].candidate;
   // the column (or row) ahead, from one side of the disk's row (column) to the other
-  const int ix = horizontal ? cx + ahead : cx - 1, iy = horizontal ? cy - 1 : cy + ahead;
-  const int sx = horizontal ? 0 : 1, sy = horizontal ? 1 : 0;
+  const CellStep step = cell_step(dir);
+  const int sx = step.dy != 0, sy = step.dx != 0;  // along the row ahead
+  const int ix = s_[i].cx + step.dx - sx, iy = s_[i].cy + step.dy - sy;
   int list[3];
   const int ex = ix + 2 * sx, ey = iy + 2 * sy;  // the far end of the row
   if (ix >= 0 && iy >= 0 && ex < cells_.nx && ey < cells_.ny) {  // inside: fixed offsets
-    const int c = cells_.index(ix, iy), step = sx + sy * cells_.nx;
-    for (int k = 0; k < 3; ++k) list[k] = c + k * step;
+    const int c = cells_.index(ix, iy), stride = sx + sy * cells_.nx;
+    for (int k = 0; k < 3; ++k) list[k] = c + k * stride;
   } else {
     for (int k = 0; k < 3; ++k) list[k] = cells_.cell_at(ix + k * sx, iy + k * sy, box_.periodic);
   }
   scan_cells<3>(i, list, best);
-  set_candidate(i, best);
+  s_[i].candidate = best;
   finish(i);
 }
 
@@ -348,16 +344,12 @@ void Simulation::finish(std::int32_t i) {
   const Disk& di = s_[i];
   const double x = di.x_at(now_), y = di.y_at(now_), vx = di.vx, vy = di.vy;
   const int cx = di.cx, cy = di.cy;
-  double best_t = di.cand_t;
+  double best_t = di.candidate.t;
   EventKind best_kind = EventKind::Collision;
   auto consider = [&](double dt, EventKind kind) {
     const double t = now_ + dt;
     best_kind = static_cast<EventKind>(select(t < best_t, static_cast<std::int32_t>(kind), static_cast<std::int32_t>(best_kind)));
     best_t = std::min(t, best_t);  // (first of equal times kept, as the kind)
-  };
-  auto ahead = [](double boundary, double s, double v) {  // time to reach boundary (>= 0), or never
-    const double t = (boundary - s) / v;
-    return v == 0.0 ? kNever : (t > 0.0 ? t : 0.0);
   };
   // x: the next cell boundary, or the far wall (x = L_x - r) from the last column; nothing on the
   // left of the first column but the piston
@@ -365,7 +357,7 @@ void Simulation::finish(std::int32_t i) {
   const bool last_column = cx == cells_.nx - 1;
   const double bx[2] = {cx > 0 ? cx * cells_.wx : -kNever, last_column ? box_.lx - radius_ : (cx + 1) * cells_.wx};
   const EventKind kx[2] = {EventKind::CellLeft, last_column ? EventKind::FarWall : EventKind::CellRight};
-  consider(ahead(bx[right], x, vx), kx[right]);
+  consider(boundary_time(bx[right], x, vx), kx[right]);
   // the piston (the left wall, at rest at x = 0 until it starts)
   consider(piston_time(x, vx, piston_position(now_), piston_velocity(), radius_), EventKind::Piston);
   // y: the next cell boundary, or from the first/last row the wrap (periodic) or the wall (y = r, L_y - r)
@@ -375,7 +367,7 @@ void Simulation::finish(std::int32_t i) {
                         last_row ? (periodic ? box_.ly : box_.ly - radius_) : (cy + 1) * cells_.wy};
   const EventKind ky[2] = {first_row && !periodic ? EventKind::BottomWall : EventKind::CellDown,
                            last_row && !periodic ? EventKind::TopWall : EventKind::CellUp};
-  consider(ahead(by[up], y, vy), ky[up]);
+  consider(boundary_time(by[up], y, vy), ky[up]);
   kind_[i] = best_kind;
   queue_.set(i, best_t);
 }
@@ -384,22 +376,16 @@ double Simulation::max_overlap() const {
   double worst = -kNever;
   for (std::size_t i = 0; i < s_.size(); ++i) {
     const double xi = s_[i].x_at(now_), yi = s_[i].y_at(now_);
-    const int cx = s_[i].cx, cy = s_[i].cy;
-    for (int dy = -1; dy <= 1; ++dy) {
-      int iy = cy + dy;
-      if (iy < 0 || iy >= cells_.ny) {
-        if (!box_.periodic) continue;
-        iy = (iy + cells_.ny) % cells_.ny;
-      }
-      for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, cells_.nx - 1); ++ix)
-        cells_.for_each_member(cells_.index(ix, iy), [&](std::int32_t k) {
-          if (static_cast<std::size_t>(k) == i) return;
-          const double rx = s_[k].x_at(now_) - xi;
-          double ry = s_[k].y_at(now_) - yi;
-          if (box_.periodic) ry -= box_.ly * std::round(ry / box_.ly);
-          worst = std::max(worst, box_.d - std::sqrt(rx * rx + ry * ry));
-        });
-    }
+    int cells[9];
+    neighbourhood(s_[i].cx, s_[i].cy, cells);
+    for (const int c : cells)
+      cells_.for_each_member(c, [&](std::int32_t k) {
+        if (static_cast<std::size_t>(k) == i) return;
+        const double rx = s_[k].x_at(now_) - xi;
+        double ry = s_[k].y_at(now_) - yi;
+        if (box_.periodic) ry -= box_.ly * std::round(ry / box_.ly);
+        worst = std::max(worst, box_.d - std::sqrt(rx * rx + ry * ry));
+      });
     // walls and piston
     worst = std::max(worst, piston_position(now_) + radius_ - xi);
     worst = std::max(worst, xi + radius_ - box_.lx);

@@ -25,6 +25,16 @@ enum class EventKind : std::uint8_t {
   None, Collision, CellLeft, CellRight, CellDown, CellUp, FarWall, BottomWall, TopWall, Piston
 };
 
+// The cell step of an event (a crossing's direction; 0, 0 for the others), by table lookup: the
+// direction of a crossing is a coin flip, a branch on it would be mispredicted half the time.
+struct CellStep {
+  int dx, dy;
+};
+inline CellStep cell_step(EventKind kind) {
+  static constexpr CellStep kSteps[10] = {{0, 0}, {0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}, {0, 0}, {0, 0}, {0, 0}, {0, 0}};
+  return kSteps[static_cast<int>(kind)];
+}
+
 // Per-strip collision tallies of one output interval, strips of width dx in the piston frame
 // (SPEC section 3): virial sums Σ J_a r_a, collisions, inelastic collisions, energy dissipated.
 struct StripTally {
@@ -93,18 +103,6 @@ class Simulation {
   bool look_ahead = false;      // prefetch the data of the coming events (set for large N)
 
  private:
-  struct Candidate {
-    double t;
-    std::int32_t partner;
-    std::uint32_t partner_count;
-  };
-  void set_candidate(std::int32_t i, const Candidate& c) {
-    Disk& d = s_[i];
-    d.cand_t = c.t;
-    d.partner = c.partner;
-    d.partner_count = c.partner_count;
-  }
-  Candidate candidate(std::int32_t i) const { return {s_[i].cand_t, s_[i].partner, s_[i].partner_count}; }
   void process(std::int32_t i);
   void collide(std::int32_t i, std::int32_t j);
   void predict(std::int32_t i);                        // full: 3 x 3 cells
@@ -122,6 +120,8 @@ class Simulation {
   void finish(std::int32_t i);  // slot = min(candidate, crossing, walls, piston)
   void report_progress();
   void prefetch_ahead();
+  // The 3 x 3 cells around cell (cx, cy), the empty cell for those outside the grid.
+  void neighbourhood(int cx, int cy, int* cells) const;
   void around_event(std::int32_t i, int* cells) const;
   // Look-ahead of prefetch_ahead(), in buckets (about events): stage 1, 2, 3.
   static constexpr int kAhead = 12, kMid = 6, kNear = 3, kRing = 15;
