@@ -36,6 +36,8 @@ import scipy.fft
 import scipy.stats
 import xarray as xr
 
+from .statistics import jackknife_error
+
 DEFAULT_BANDS = ((0.0, 1.5), (1.5, 3.0), (3.0, 5.0))
 LONG_WAVELENGTH = 4.0
 SHORT_WAVELENGTH = 1.0
@@ -151,7 +153,7 @@ def pooled_ratio(power: xr.Dataset, dim: str = "member") -> xr.Dataset:
         out = xr.Dataset({"ratio": ratio, "ratio_se": xr.full_like(ratio, np.nan)})
     else:
         loo = (sl - power["power_long"]) / (ss - power["power_short"])  # leave-one-out ratios
-        se = np.sqrt((m - 1) / m * ((loo - loo.mean(dim)) ** 2).sum(dim))
+        se = jackknife_error(loo, dim)
         out = xr.Dataset({"ratio": ratio, "ratio_se": se})
     out.attrs = attrs
     return out

@@ -26,6 +26,7 @@ import xarray as xr
 from scipy import stats
 
 from .shock import front_velocity
+from .statistics import jackknife_error
 
 MIN_DROP_FLOOR = 0.1
 JITTER_FACTOR = 3.0
@@ -117,11 +118,12 @@ def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_f
                r_squared=float(fit.rvalue**2), speed_se_kind="fit", speed_se_fit=float(fit.stderr))
     if replicates is not None:
         window = replicates.sel(time=late.time)
-        slopes = np.array([stats.linregress(window.time.values, r.values).slope
-                           for r in window.transpose("member", "time") if np.isfinite(r.values).all()])
-        m = slopes.size
+        slopes = xr.DataArray([stats.linregress(window.time.values, r.values).slope
+                               for r in window.transpose("member", "time") if np.isfinite(r.values).all()],
+                              dims="member")
+        m = slopes.sizes["member"]
         if m >= 3:
-            out["speed_se"] = float(np.sqrt((m - 1) / m * np.sum((slopes - slopes.mean()) ** 2)))
+            out["speed_se"] = float(jackknife_error(slopes))
             out["speed_se_kind"] = f"jackknife over {m} members"
     return out
 
