@@ -2,6 +2,7 @@
 import hashlib
 import json
 import os
+import re
 import sys
 from glob import glob
 from pathlib import Path
@@ -54,8 +55,19 @@ def flags(values):
 
 
 def analysis_code(*modules):
-    """The analysis modules a script imports: inputs, so that editing one reruns what depends on it."""
-    return ["analysis/__init__.py", "analysis/io.py"] + [f"analysis/{m}.py" for m in modules]
+    """The analysis modules a script imports, and those they import in turn (read from their
+    `from . import` / `from .x import` lines): inputs, so that editing one reruns what depends on it."""
+    seen, todo = set(), ["io", *modules]
+    while todo:
+        m = todo.pop()
+        if m in seen:
+            continue
+        seen.add(m)
+        text = Path(f"analysis/{m}.py").read_text()
+        todo += re.findall(r"^from \.(\w+) import", text, flags=re.M)
+        for names in re.findall(r"^from \. import ([\w, ]+)", text, flags=re.M):
+            todo += [n.strip() for n in names.split(",")]
+    return ["analysis/__init__.py"] + [f"analysis/{m}.py" for m in sorted(seen)]
 
 
 def final_targets():
