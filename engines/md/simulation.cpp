@@ -24,6 +24,9 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
     cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(s_[i].x), cells_.row_of(s_[i].y));
   }
   size_scan_buffer();
+  extent_ = std::max(box_.lx, box_.ly) + box_.d;
+  tracks_.resize(n);
+  rebase();
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
   kind_.assign(n, EventKind::None);
@@ -51,7 +54,14 @@ void Simulation::regrid(double cell_size) {
     cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(di.x), iy);
   }
   size_scan_buffer();
+  rebase();
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
+}
+
+void Simulation::rebase() {
+  t_ref_ = now_;
+  vmax_ = -1.0;  // (the first track sets the bounds)
+  for (std::size_t i = 0; i < s_.size(); ++i) update_track(static_cast<std::int32_t>(i));
 }
 
 double Simulation::kinetic_energy() const {
@@ -81,6 +91,7 @@ void Simulation::advance_to(double t) {
       last_event_time_ = te;
     }
     now_ = te;
+    if ((now_ - t_ref_) * vmax_ > extent_) rebase();  // (rarely: keeps the pre-test's bounds tight)
     if (look_ahead) {
       prefetch_ahead();
     } else {
@@ -172,8 +183,8 @@ void Simulation::process(std::int32_t i) {
       const CellStep step = cell_step(kind);
       const int ix = s_[i].cx + step.dx;
       int iy = s_[i].cy + step.dy;
-      if (iy < 0) { iy = cells_.ny - 1; s_[i].y += box_.ly; }  // periodic wrap
-      else if (iy >= cells_.ny) { iy = 0; s_[i].y -= box_.ly; }
+      if (iy < 0) { iy = cells_.ny - 1; s_[i].y += box_.ly; update_track(i); }  // periodic wrap
+      else if (iy >= cells_.ny) { iy = 0; s_[i].y -= box_.ly; update_track(i); }
       cells_.move(s_.disk, i, ix, iy);
       size_scan_buffer();
       predict_after_crossing(i, kind);
@@ -184,6 +195,7 @@ void Simulation::process(std::int32_t i) {
       s_[i].advance(now_);
       s_[i].vx = -s_[i].vx;
       ++s_[i].count;
+      update_track(i);
       predict(i);
       return;
     case EventKind::BottomWall:
@@ -192,6 +204,7 @@ void Simulation::process(std::int32_t i) {
       s_[i].advance(now_);
       s_[i].vy = -s_[i].vy;
       ++s_[i].count;
+      update_track(i);
       predict(i);
       return;
     case EventKind::Piston: {
@@ -203,6 +216,7 @@ void Simulation::process(std::int32_t i) {
       s_[i].vx = v1;
       piston_work += 0.5 * (v1 * v1 - v0 * v0);  // work of the piston on the gas (m = 1)
       ++s_[i].count;
+      update_track(i);
       predict(i);
       return;
     }
@@ -244,53 +258,46 @@ void Simulation::collide(std::int32_t i, std::int32_t j) {
   if (rule.tc > 0) s_.last[i] = s_.last[j] = now_;
   ++s_[i].count;
   ++s_[j].count;
+  update_track(i);
+  update_track(j);
   predict(i);
   predict(j);
 }
-
-namespace {
-// Four doubles (one AVX register, two SSE2 ones): GCC/Clang vector extensions, element-wise IEEE
-// arithmetic, so the results are bit for bit those of the scalar formulas.
-using Double4 = double __attribute__((vector_size(32)));
-using Mask4 = std::int64_t __attribute__((vector_size(32)));
-}  // namespace
 
 template <bool Periodic>
 void Simulation::scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Candidate& best) {
   const Disk& di = s_[i];
   const double xi = di.x, yi = di.y, vxi = di.vx, vyi = di.vy, now = now_, d2 = d2_, ly = box_.ly;
-  for (int g = 0; g < len; g += 4) {
-    // (1) Four disks at once, branch-free: separation r and relative velocity v at now, and the
-    // terms b, c, disc of |r + v t|² = d² (prediction.hpp).
-    const Disk& d0 = s_[ids[g]];
-    const Disk& d1 = s_[ids[g + 1]];
-    const Disk& d2k = s_[ids[g + 2]];
-    const Disk& d3 = s_[ids[g + 3]];
-    const Double4 vx = Double4{d0.vx, d1.vx, d2k.vx, d3.vx};
-    const Double4 vy = Double4{d0.vy, d1.vy, d2k.vy, d3.vy};
-    const Double4 dt = now - Double4{d0.t, d1.t, d2k.t, d3.t};
-    const Double4 rx = Double4{d0.x, d1.x, d2k.x, d3.x} + vx * dt - xi;
-    Double4 ry = Double4{d0.y, d1.y, d2k.y, d3.y} + vy * dt - yi;
-    if constexpr (Periodic) {
-      const Double4 zero = Double4{}, up = zero + ly;
-      ry -= ry > 0.5 * ly ? up : zero;
-      ry += ry < -0.5 * ly ? up : zero;
-    }
-    const Double4 wx = vx - vxi, wy = vy - vyi;
-    const Double4 b = rx * wx + ry * wy;
-    const Double4 c = rx * rx + ry * ry - d2;
-    const Double4 disc = b * b - (wx * wx + wy * wy) * c;
-    // approaching and meeting (never i itself: r = v = 0, so b = 0)
-    const Mask4 m = (b < 0.0) & (disc > 0.0);
-    int meet = static_cast<int>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
-    // (2) The rare pairs that meet: their contact time; the earliest is disk i's candidate. Only
-    // disk i records it: also handing it to the partner was measured to cost more than it saves,
-    // as it multiplies stale events.
+  const Track ti = tracks_[i];
+  const float tau = static_cast<float>(now_ - t_ref_);
+  for (int g = 0; g < len; g += 8) {
+    // (1) Eight disks at once, in single precision on their tracks: which may meet disk i
+    // (pair_filter.hpp; never i itself). Most do not.
+    unsigned meet = may_meet8<Periodic>(tracks_.data(), ids + g, ti, tau, bounds_);
+    // (2) Those that may: the test of prediction.hpp in double precision on the disks' own data
+    // (approaching, b < 0, and meeting, disc > 0), then their contact time; the earliest is disk
+    // i's candidate. Only disk i records it: also handing it to the partner was measured to cost
+    // more than it saves, as it multiplies stale events.
     while (meet) {
-      const int u = __builtin_ctz(static_cast<unsigned>(meet));
+      const int u = __builtin_ctz(meet);
       meet &= meet - 1;
-      const double t = now + contact_time(b[u], c[u], disc[u]);
-      if (t < best.t) best = {t, ids[g + u], s_[ids[g + u]].count};
+      const std::int32_t j = ids[g + u];
+      const Disk& dj = s_[j];
+      const double dt = now - dj.t;
+      const double rx = dj.x + dj.vx * dt - xi;
+      double ry = dj.y + dj.vy * dt - yi;
+      if constexpr (Periodic) {
+        if (ry > 0.5 * ly) ry -= ly;
+        if (ry < -0.5 * ly) ry += ly;
+      }
+      const double wx = dj.vx - vxi, wy = dj.vy - vyi;
+      const double b = rx * wx + ry * wy;
+      const double c = rx * rx + ry * ry - d2;
+      const double disc = b * b - (wx * wx + wy * wy) * c;
+      if (b < 0.0 && disc > 0.0) {
+        const double t = now + contact_time(b, c, disc);
+        if (t < best.t) best = {t, j, dj.count};
+      }
     }
   }
 }
@@ -298,11 +305,11 @@ void Simulation::scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Ca
 template <int Count>
 void Simulation::scan_cells(std::int32_t i, const int* cells, Candidate& best) {
   // The ids of the cells' disks in one buffer (whole rows copied, no branch on the counts),
-  // padded with i itself to a multiple of four (a disk never meets itself).
+  // padded with i itself to a multiple of eight (a disk never meets itself).
   std::int32_t* ids = scan_ids_.data();
   int len = 0;
   for (int c = 0; c < Count; ++c) len += cells_.copy_members(cells[c], ids + len);
-  for (int u = 0; u < 4; ++u) ids[len + u] = i;
+  for (int u = 0; u < 8; ++u) ids[len + u] = i;
   if (box_.periodic) scan_pairs<true>(i, ids, len, best);
   else scan_pairs<false>(i, ids, len, best);
 }

@@ -8,6 +8,7 @@
 // needs to look at the newly adjacent cells.
 #pragma once
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "calendar_queue.hpp"
 #include "cell_size.hpp"
 #include "event_queue.hpp"
+#include "pair_filter.hpp"
 
 namespace granular::md {
 
@@ -91,6 +93,12 @@ class Simulation {
   double kinetic_energy() const;
   // Rebuilds the cell grid with another side (>= d) at the current time and re-predicts every disk.
   void regrid(double cell_size);
+  // Widens the error bounds of the single-precision pre-test of the scans by a factor (tests: a
+  // huge one lets every pair through to the double-precision test, which alone decides).
+  void set_filter_margin(double margin) {
+    filter_margin_ = margin;
+    rebase();
+  }
   // Largest overlap d - |r_ij| over all pairs at the current time (<= 0: none), for tests.
   double max_overlap() const;
 
@@ -118,6 +126,21 @@ class Simulation {
     if (scan_ids_.size() < need) scan_ids_.resize(need);
   }
   void finish(std::int32_t i);  // slot = min(candidate, crossing, walls, piston)
+  // The single-precision track of disk i (after its velocity or position changed), and all of
+  // them from a new reference time (now), which keeps the pre-test's error bounds small.
+  void update_track(std::int32_t i) {
+    const Disk& di = s_[i];
+    tracks_[i] = {static_cast<float>(di.x_at(t_ref_)), static_cast<float>(di.y_at(t_ref_)),
+                  static_cast<float>(di.vx), static_cast<float>(di.vy)};
+    const double v = std::abs(di.vx) + std::abs(di.vy);
+    if (v > vmax_) {  // (rare after the first few collisions)
+      if ((now_ - t_ref_) * v > extent_) return rebase();  // (see advance_to)
+      vmax_ = v;
+      // extent: positions now and at the reference time, which is at most extent_ / vmax_ ago
+      bounds_ = FilterBounds(4 * extent_, vmax_, box_.d, box_.ly, filter_margin_);
+    }
+  }
+  void rebase();
   void report_progress();
   void prefetch_ahead();
   // The 3 x 3 cells around cell (cx, cy), the empty cell for those outside the grid.
@@ -138,6 +161,12 @@ class Simulation {
   CellGrid cells_;
   Queue queue_;  // pending events
   std::vector<std::int32_t> scan_ids_;  // ids of the disks of the cells being scanned
+  std::vector<Track, HugePageAllocator<Track>> tracks_;  // per disk, for the pre-test of the scans
+  double t_ref_ = 0.0;   // reference time of the tracks
+  double vmax_ = 0.0;    // bound of |vx| + |vy| over the tracks
+  FilterBounds bounds_;  // of the pre-test's round-off, from extent_ and vmax_
+  double filter_margin_ = 1.0;
+  double extent_ = 0.0;  // bound of |x|, |y| in the box
   std::vector<EventKind> kind_;  // kind of each disk's pending event
   std::uint64_t same_time_events_ = 0;
   double last_event_time_ = -1e300;

@@ -1,7 +1,7 @@
 // Many-disk runs of the scheduler: elastic energy conservation (1e-10), the energy balance
 // KE(t) - KE(0) = W_piston - Q_dissipated (1e-9) with the piston and dissipation, no overlap beyond
 // round-off in the dense zone at the piston, the TC model at u* = 0, and the two queues giving
-// identical runs; look-ahead prefetching changes nothing.
+// identical runs; look-ahead prefetching and the pre-test of the scans change nothing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -155,6 +155,35 @@ TEST(Dynamics, LookAheadPrefetchingChangesNothing) {
       ASSERT_EQ(with.disks()[i].x_at(2.0), without.disks()[i].x_at(2.0)) << i;
       ASSERT_EQ(with.disks()[i].vx, without.disks()[i].vx) << i;
       ASSERT_EQ(with.disks()[i].vy, without.disks()[i].vy) << i;
+    }
+  }
+}
+
+TEST(Dynamics, PairPreTestChangesNothing) {
+  // The single-precision pre-test of the scans only skips pairs that cannot meet: with its bounds
+  // widened so that every pair reaches the double-precision test, a piston run ends in the same
+  // state, bit for bit, in the dilute and the dense gas, reflective and periodic.
+  const std::size_t n = 2000;
+  for (bool periodic : {false, true}) {
+    for (double eta : {0.012, 0.3}) {
+      const Box box = box_for(n, eta, eta < 0.1 ? 10.0 : 40.0, periodic);
+      auto run = [&](double margin) {
+        Simulation sim(box, CollisionRule{0.9, 0.0, 0.0, false}, 5.0, default_cell_size(box.d, number_density(eta)),
+                       random_disks(box, n, 13), -1.0);
+        sim.set_filter_margin(margin);
+        sim.advance_to(0.0);
+        sim.start_piston();
+        sim.advance_to(1.0);
+        return sim;
+      };
+      const Simulation filtered = run(1.0), exact = run(1e30);
+      ASSERT_EQ(filtered.counters.events, exact.counters.events) << "eta " << eta;
+      EXPECT_GT(filtered.counters.collisions, n / 2);
+      for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_EQ(filtered.disks()[i].x_at(1.0), exact.disks()[i].x_at(1.0)) << i;
+        ASSERT_EQ(filtered.disks()[i].vx, exact.disks()[i].vx) << i;
+        ASSERT_EQ(filtered.disks()[i].vy, exact.disks()[i].vy) << i;
+      }
     }
   }
 }
