@@ -60,10 +60,13 @@ class CalendarQueue {
     if (e_[id].next != kUnlinked) unlink(id);
     e_[id].t = t;
     link(id);
-    if (min_valid_) {
-      if (id == min_id_) min_valid_ = false;
-      else if (t < e_[min_id_].t || (t == e_[min_id_].t && id < min_id_)) min_id_ = id;
-    }
+    // the minimum stays known unless it was id itself (re-keyed); id may become it (no branches:
+    // which case applies is a coin flip)
+    const double tm = e_[min_id_].t;
+    const bool known = min_valid_ & (id != min_id_);
+    const bool earlier = (t < tm) | ((t == tm) & (id < min_id_));
+    min_id_ = select(known & earlier, id, min_id_);
+    min_valid_ = known;
   }
 
  private:
@@ -71,6 +74,7 @@ class CalendarQueue {
   // next == kUnlinked: in no list. prev < 0: first of list -prev - 1 (a bucket slot, or the
   // overflow list, the last slot), so that no separate field is needed to unlink it.
   static constexpr std::int32_t kUnlinked = -2;
+  static constexpr double kPerBucket = 2.0;  // events per bucket the width is tuned to
   // Per id: time and list links, 16 bytes (four to a cache line).
   struct alignas(16) Entry {
     double t = kInf;
@@ -166,7 +170,7 @@ class CalendarQueue {
     const double now = cur_ * w_;
     const double span = now - year_start_time_;
     if (pops_ > 64 && span > 0) {
-      const double target = span / static_cast<double>(pops_);
+      const double target = kPerBucket * span / static_cast<double>(pops_);
       if (target < 0.5 * w_ || target > 2.0 * w_) {
         rebuild(target, now);
         return;

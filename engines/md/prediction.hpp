@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "select.hpp"
+
 namespace granular::md {
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
@@ -31,11 +33,11 @@ inline double boundary_time(double b, double s, double v) {
 
 // The piston face x_p(t) = x_p(now) + u_p (t - now), disk at x with velocity vx: contact when
 // x - r = x_p, approaching in the piston frame (vx < u_p).
+// (Both sides computed, no branch: whether a disk approaches the piston is a coin flip.)
 inline double piston_time(double x, double vx, double xp, double up, double r) {
-  const double rel = vx - up;
-  if (rel >= 0.0) return kNever;
-  const double t = (x - r - xp) / (-rel);
-  return t > 0.0 ? t : 0.0;
+  const double closing = up - vx;
+  const double t = (x - r - xp) / closing;
+  return select(closing > 0.0, positive_part(t), kNever);
 }
 
 }  // namespace granular::md

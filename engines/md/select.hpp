@@ -3,6 +3,7 @@
 // sides. Compilers turn a plain ternary into a branch in these places.
 #pragma once
 #include <cstdint>
+#include <emmintrin.h>  // SSE2, part of x86-64
 
 namespace granular::md {
 
@@ -15,6 +16,13 @@ inline std::uint64_t select(bool c, std::uint64_t a, std::uint64_t b) {
   const std::uint64_t mask = -static_cast<std::uint64_t>(c);
   return (a & mask) | (b & ~mask);
 }
+// c ? a : b and max(0, t) = (t > 0 ? t : 0) for doubles, in SSE2 registers: compilers fold the
+// scalar forms back into branches.
+inline double select(bool c, double a, double b) {
+  const __m128d mask = _mm_castsi128_pd(_mm_set1_epi64x(-static_cast<std::int64_t>(c)));
+  return _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(mask, _mm_set_sd(a)), _mm_andnot_pd(mask, _mm_set_sd(b))));
+}
+inline double positive_part(double t) { return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(t), _mm_setzero_pd())); }
 template <class T>
 T* select(bool c, T* a, T* b) {
   return reinterpret_cast<T*>(select(c, reinterpret_cast<std::uintptr_t>(a), reinterpret_cast<std::uintptr_t>(b)));
