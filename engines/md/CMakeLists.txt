@@ -7,7 +7,7 @@ target_link_libraries(granular_md PUBLIC granular_common)
 add_executable(granular-md main.cpp)
 target_link_libraries(granular-md PRIVATE granular_md)
 
-# The pair scans use 4-wide vectors: AVX2 (x86-64-v3) when the build machine has it, else the
+# The pair scans use 8- and 4-wide vectors: AVX2 (x86-64-v3) when the build machine has it, else the
 # baseline ISA. No contraction into FMA, so that the results are bit for bit the same either way.
 include(CheckCXXSourceRuns)
 set(CMAKE_REQUIRED_FLAGS -march=x86-64-v3)
@@ -15,3 +15,8 @@ check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 
 unset(CMAKE_REQUIRED_FLAGS)
 set(GRANULAR_MD_ARCH "$<$<BOOL:${GRANULAR_MD_HAVE_AVX2}>:-march=x86-64-v3>" CACHE STRING "ISA flags of the MD engine")
 target_compile_options(granular_md PRIVATE ${GRANULAR_MD_ARCH} -ffp-contract=off)
+
+# Benchmark tool (benchmarks/md): cost of the event loop against the cell size within one run.
+add_executable(md-cell-size-scan ${CMAKE_SOURCE_DIR}/benchmarks/md/cell_size_scan.cpp)
+target_link_libraries(md-cell-size-scan PRIVATE granular_md)
+target_compile_options(md-cell-size-scan PRIVATE ${GRANULAR_MD_ARCH} -ffp-contract=off)

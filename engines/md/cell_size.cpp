@@ -11,9 +11,10 @@ namespace granular::md {
 
 namespace {
 // Relative costs (cycles estimated with cachegrind: instructions, mispredicted branches and cache
-// misses, fitted over cell sizes 0.35-0.8 lambda1 in the dilute gas): fixed part of an event, one
-// pair check.
-constexpr double kEvent = 700.0, kPair = 35.0;
+// misses, fitted over cell sizes 0.45-0.9 lambda1 in the dilute and 1-3 d in the dense gas, with
+// the single-precision pre-test of the scans): fixed part of an event, one pair checked, and the
+// cache misses of a large grid (per event, in proportion to the cells per disk).
+constexpr double kEvent = 180.0, kPair = 15.0, kGrid = 250.0;
 
 double mean_abs_velocity(double u, double T) {  // E|v| for v ~ N(u, T) (m = 1)
   const double s = std::sqrt(std::max(T, 1e-12));
@@ -30,8 +31,8 @@ double optimal_cell_size(double d, const std::vector<StripState>& strips, double
       const double eta = std::min(s.n * std::numbers::pi * d * d / 4, 0.85);
       const double nu = 2 * s.n * d * g2(eta) * std::sqrt(std::numbers::pi * s.T);  // per disk
       const double crossings = (mean_abs_velocity(s.ux, s.T) + mean_abs_velocity(0.0, s.T)) / L;
-      const double per_cell = s.n * L * L;
-      cost += s.disks * (0.5 * nu * 2 * (kEvent + 9 * per_cell * kPair) + crossings * (kEvent + 3 * per_cell * kPair));
+      const double per_cell = s.n * L * L, event = kEvent + kGrid / per_cell;
+      cost += s.disks * (0.5 * nu * 2 * (event + 9 * per_cell * kPair) + crossings * (event + 3 * per_cell * kPair));
     }
     if (cost < best_cost) {
       best_cost = cost;

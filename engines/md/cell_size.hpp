@@ -1,6 +1,7 @@
 // Choice of the cell-grid side for the MD engine from a cost model of the event loop: per unit time,
 // each collision costs two full predictions (9 cells of n L² disks each) and each cell crossing one
-// partial prediction (3 new cells), every event a fixed overhead. With the collision rate of Enskog
+// partial prediction (3 new cells), every event a fixed overhead and one growing with the number of
+// cells per disk (a large grid misses the cache). With the collision rate of Enskog
 // (ν = 2 n d g2 √(πT)) and the crossing rate (E|v_x| + E|v_y|)/L of a drifting Maxwellian, the side
 // L >= d minimising the summed cost over the strips is returned. The piston run re-chooses it as the
 // dense zone at the piston grows (the optimum moves from ≈ 0.3 λ1 to ≈ 0.07 λ1 there).

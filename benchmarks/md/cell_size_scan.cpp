@@ -1,0 +1,69 @@
+// Cost of the MD event loop against the cell size, measured within one run: an equilibrium gas
+// is re-gridded to each size in turn, segment after segment, so that every size sees the same load
+// of a shared machine (runs of separate processes drift by 20-40 % here). Prints, per size, the
+// median and the lowest CPU ns per collision over the segments, and events per collision.
+// Used to fit the cost model of engines/md/cell_size.cpp.
+// Usage: cell_size_scan N ETA LY SEGMENT ROUNDS SIZE...   (sizes in the units of SPEC section 1)
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <vector>
+
+#include "closures.hpp"
+#include "setup.hpp"
+#include "simulation.hpp"
+
+using namespace granular;
+using namespace granular::md;
+
+namespace {
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 7) {
+    std::fprintf(stderr, "usage: cell_size_scan N ETA LY SEGMENT ROUNDS SIZE...\n");
+    return 2;
+  }
+  const std::size_t n = std::strtoul(argv[1], nullptr, 10);
+  const double eta = std::atof(argv[2]), ly = std::atof(argv[3]), segment = std::atof(argv[4]);
+  const int rounds = std::atoi(argv[5]);
+  std::vector<double> sizes;
+  for (int k = 6; k < argc; ++k) sizes.push_back(std::atof(argv[k]));
+  Box box;
+  box.d = diameter(eta);
+  box.ly = ly;
+  box.lx = static_cast<double>(n) / (number_density(eta) * ly);
+  Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, sizes[0], random_disks(box, n, 1), 0.0);
+  sim.advance_to(5.0);  // relax the initial equal speeds
+  std::vector<std::vector<double>> cost(sizes.size());
+  std::vector<double> events(sizes.size(), 0.0), collisions(sizes.size(), 0.0);
+  double t = sim.now();
+  for (int r = 0; r < rounds; ++r) {
+    for (std::size_t k = 0; k < sizes.size(); ++k) {
+      sim.regrid(sizes[k]);
+      const Counters before = sim.counters;
+      const double c0 = cpu_seconds();
+      sim.advance_to(t += segment);
+      const double c1 = cpu_seconds();
+      const double coll = static_cast<double>(sim.counters.collisions - before.collisions);
+      cost[k].push_back(1e9 * (c1 - c0) / coll);
+      events[k] += static_cast<double>(sim.counters.events - before.events);
+      collisions[k] += coll;
+    }
+  }
+  std::printf("# N %zu eta %g ly %g d %g: %d rounds of %g per size\n# size  size/d  median_ns  lowest_ns  events/collision\n",
+              n, eta, ly, box.d, rounds, segment);
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    std::vector<double> c = cost[k];
+    std::sort(c.begin(), c.end());
+    std::printf("%8.4f %7.2f %10.0f %10.0f %8.2f\n", sizes[k], sizes[k] / box.d, c[c.size() / 2], c.front(),
+                events[k] / collisions[k]);
+  }
+  return 0;
+}
