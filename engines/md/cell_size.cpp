@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "cell_grid.hpp"
 #include "closures.hpp"
 
 namespace granular::md {
@@ -13,8 +14,19 @@ namespace {
 // Relative costs (cycles estimated with cachegrind: instructions, mispredicted branches and cache
 // misses, fitted over cell sizes 0.45-0.9 lambda1 in the dilute and 1-3 d in the dense gas, with
 // the single-precision pre-test of the scans): fixed part of an event, one pair checked, and the
-// cache misses of a large grid (per event, in proportion to the cells per disk).
-constexpr double kEvent = 180.0, kPair = 15.0, kGrid = 250.0;
+// cache misses of a large grid (per event, in proportion to the cells per disk), and a disk in a
+// cell's overflow list (beyond the row's inline ids: a pointer chase and mispredicted loop exits).
+constexpr double kEvent = 180.0, kPair = 15.0, kGrid = 250.0, kOverflow = 150.0;
+
+// E[max(N - k, 0)] for N ~ Poisson(mean): the disks of a cell beyond its k inline ids.
+double mean_excess(double mean, int k) {
+  double p = std::exp(-mean), below = 0.0;  // p = P(N = j)
+  for (int j = 0; j < k; ++j) {
+    below += (k - j) * p;
+    p *= mean / (j + 1);
+  }
+  return mean - k + below;
+}
 
 double mean_abs_velocity(double u, double T) {  // E|v| for v ~ N(u, T) (m = 1)
   const double s = std::sqrt(std::max(T, 1e-12));
@@ -32,7 +44,8 @@ double optimal_cell_size(double d, const std::vector<StripState>& strips, double
       const double nu = 2 * s.n * d * g2(eta) * std::sqrt(std::numbers::pi * s.T);  // per disk
       const double crossings = (mean_abs_velocity(s.ux, s.T) + mean_abs_velocity(0.0, s.T)) / L;
       const double per_cell = s.n * L * L, event = kEvent + kGrid / per_cell;
-      cost += s.disks * (0.5 * nu * 2 * (event + 9 * per_cell * kPair) + crossings * (event + 3 * per_cell * kPair));
+      const double cell = per_cell * kPair + mean_excess(per_cell, CellGrid::kInline) * kOverflow;  // one scanned
+      cost += s.disks * (0.5 * nu * 2 * (event + 9 * cell) + crossings * (event + 3 * cell));
     }
     if (cost < best_cost) {
       best_cost = cost;

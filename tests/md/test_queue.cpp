@@ -64,3 +64,31 @@ TEST(EventQueues, AllInfiniteReturnsInfinity) {
   cal.set(3, std::numeric_limits<double>::infinity());
   EXPECT_EQ(cal.top_time(), std::numeric_limits<double>::infinity());
 }
+
+TEST(EventQueues, CrowdedBucketsSpillAndStillAgree) {
+  // Bursts of events far closer together than the bucket width (dense clusters, exact ties), so
+  // that a bucket holds many of them: the order must stay that of the heap.
+  const std::size_t n = 300;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  EventQueue heap;
+  CalendarQueue cal;
+  heap.reset(n);
+  cal.reset(n, 1e-2, 0.0);
+  double now = 0.0;
+  auto rekey = [&](std::size_t i, double t) {
+    heap.set(static_cast<std::int32_t>(i), t);
+    cal.set(static_cast<std::int32_t>(i), t);
+  };
+  for (std::size_t i = 0; i < n; ++i) rekey(i, 1.0 + 1e-9 * std::floor(10 * u(rng)));  // ten distinct times
+  for (int step = 0; step < 100000; ++step) {
+    ASSERT_EQ(cal.top(), heap.top()) << "step " << step;
+    ASSERT_EQ(cal.top_time(), heap.top_time()) << "step " << step;
+    now = heap.top_time();
+    const std::size_t i = static_cast<std::size_t>(heap.top());
+    // mostly a burst right after now (same bucket), sometimes a normal step, now and then a tie
+    const double r = u(rng);
+    rekey(i, r < 0.7 ? now + 1e-9 * u(rng) : (r < 0.95 ? now + u(rng) : now));
+    if (u(rng) < 0.3) rekey(static_cast<std::size_t>(u(rng) * n), now + 1e-9 * u(rng));
+  }
+}
