@@ -1,7 +1,8 @@
 // Cost of the MD event loop against the cell size, measured within one run: an equilibrium gas
 // is re-gridded to each size in turn, segment after segment, so that every size sees the same load
-// of a shared machine (runs of separate processes drift by 20-40 % here). Prints, per size, the
-// median and the lowest CPU ns per collision over the segments, and events per collision.
+// of a shared machine (runs of separate processes drift by 20-40 % here); each size with the scans'
+// single-precision pre-test and without it. Prints, per size and scan, the median and the lowest
+// CPU ns per collision over the segments, and events per collision.
 // Used to fit the cost model of engines/md/cell_size.cpp.
 // Usage: cell_size_scan N ETA LY SEGMENT ROUNDS SIZE...   (sizes in the units of SPEC section 1)
 #include <algorithm>
@@ -41,12 +42,14 @@ int main(int argc, char** argv) {
   box.lx = static_cast<double>(n) / (number_density(eta) * ly);
   Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, sizes[0], random_disks(box, n, 1), 0.0);
   sim.advance_to(5.0);  // relax the initial equal speeds
-  std::vector<std::vector<double>> cost(sizes.size());
-  std::vector<double> events(sizes.size(), 0.0), collisions(sizes.size(), 0.0);
+  const std::size_t runs = 2 * sizes.size();  // (size, with the pre-test), (size, without)
+  std::vector<std::vector<double>> cost(runs);
+  std::vector<double> events(runs, 0.0), collisions(runs, 0.0);
   double t = sim.now();
   for (int r = 0; r < rounds; ++r) {
-    for (std::size_t k = 0; k < sizes.size(); ++k) {
-      sim.regrid(sizes[k]);
+    for (std::size_t k = 0; k < runs; ++k) {
+      sim.set_prefilter(k % 2 == 0 ? Simulation::Prefilter::On : Simulation::Prefilter::Off);
+      sim.regrid(sizes[k / 2]);
       const Counters before = sim.counters;
       const double c0 = cpu_seconds();
       sim.advance_to(t += segment);
@@ -57,13 +60,13 @@ int main(int argc, char** argv) {
       collisions[k] += coll;
     }
   }
-  std::printf("# N %zu eta %g ly %g d %g: %d rounds of %g per size\n# size  size/d  median_ns  lowest_ns  events/collision\n",
-              n, eta, ly, box.d, rounds, segment);
-  for (std::size_t k = 0; k < sizes.size(); ++k) {
+  std::printf("# N %zu eta %g ly %g d %g: %d rounds of %g per size and scan\n"
+              "# size  size/d  pretest  median_ns  lowest_ns  events/collision\n", n, eta, ly, box.d, rounds, segment);
+  for (std::size_t k = 0; k < runs; ++k) {
     std::vector<double> c = cost[k];
     std::sort(c.begin(), c.end());
-    std::printf("%8.4f %7.2f %10.0f %10.0f %8.2f\n", sizes[k], sizes[k] / box.d, c[c.size() / 2], c.front(),
-                events[k] / collisions[k]);
+    std::printf("%8.4f %7.2f %7s %10.0f %10.0f %8.2f\n", sizes[k / 2], sizes[k / 2] / box.d, k % 2 == 0 ? "on" : "off",
+                c[c.size() / 2], c.front(), events[k] / collisions[k]);
   }
   return 0;
 }

@@ -27,6 +27,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   extent_ = std::max(box_.lx, box_.ly) + box_.d;
   tracks_.resize(n);
   rebase();
+  choose_scan();
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
   kind_.assign(n, EventKind::None);
@@ -55,6 +56,7 @@ void Simulation::regrid(double cell_size) {
   }
   size_scan_buffer();
   rebase();
+  choose_scan();
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
 }
 
@@ -265,7 +267,7 @@ void Simulation::collide(std::int32_t i, std::int32_t j) {
 }
 
 template <bool Periodic>
-void Simulation::scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Candidate& best) {
+void Simulation::scan_prefiltered(std::int32_t i, const std::int32_t* ids, int len, Candidate& best) {
   const Disk& di = s_[i];
   const double xi = di.x, yi = di.y, vxi = di.vx, vyi = di.vy, now = now_, d2 = d2_, ly = box_.ly;
   const Track ti = tracks_[i];
@@ -302,6 +304,51 @@ void Simulation::scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Ca
   }
 }
 
+namespace {
+// Four doubles (one AVX register, two SSE2 ones): GCC/Clang vector extensions, element-wise IEEE
+// arithmetic, so the results are bit for bit those of the scalar formulas.
+using Double4 = double __attribute__((vector_size(32)));
+using Mask4 = std::int64_t __attribute__((vector_size(32)));
+}  // namespace
+
+template <bool Periodic>
+void Simulation::scan_direct(std::int32_t i, const std::int32_t* ids, int len, Candidate& best) {
+  const Disk& di = s_[i];
+  const double xi = di.x, yi = di.y, vxi = di.vx, vyi = di.vy, now = now_, d2 = d2_, ly = box_.ly;
+  for (int g = 0; g < len; g += 4) {
+    // (1) Four disks at once, branch-free, all their lines fetched together: separation r and
+    // relative velocity w at now, and the terms b, c, disc of prediction.hpp.
+    const Disk& d0 = s_[ids[g]];
+    const Disk& d1 = s_[ids[g + 1]];
+    const Disk& d2k = s_[ids[g + 2]];
+    const Disk& d3 = s_[ids[g + 3]];
+    const Double4 vx = Double4{d0.vx, d1.vx, d2k.vx, d3.vx};
+    const Double4 vy = Double4{d0.vy, d1.vy, d2k.vy, d3.vy};
+    const Double4 dt = now - Double4{d0.t, d1.t, d2k.t, d3.t};
+    const Double4 rx = Double4{d0.x, d1.x, d2k.x, d3.x} + vx * dt - xi;
+    Double4 ry = Double4{d0.y, d1.y, d2k.y, d3.y} + vy * dt - yi;
+    if constexpr (Periodic) {
+      const Double4 zero = Double4{}, up = zero + ly;
+      ry -= ry > 0.5 * ly ? up : zero;
+      ry += ry < -0.5 * ly ? up : zero;
+    }
+    const Double4 wx = vx - vxi, wy = vy - vyi;
+    const Double4 b = rx * wx + ry * wy;
+    const Double4 c = rx * rx + ry * ry - d2;
+    const Double4 disc = b * b - (wx * wx + wy * wy) * c;
+    // approaching and meeting (never i itself: r = w = 0, so b = 0)
+    const Mask4 m = (b < 0.0) & (disc > 0.0);
+    int meet = static_cast<int>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+    // (2) those that meet: their contact time; the earliest is disk i's candidate
+    while (meet) {
+      const int u = __builtin_ctz(static_cast<unsigned>(meet));
+      meet &= meet - 1;
+      const double t = now + contact_time(b[u], c[u], disc[u]);
+      if (t < best.t) best = {t, ids[g + u], s_[ids[g + u]].count};
+    }
+  }
+}
+
 template <int Count>
 void Simulation::scan_cells(std::int32_t i, const int* cells, Candidate& best) {
   // The ids of the cells' disks in one buffer (whole rows copied, no branch on the counts),
@@ -310,8 +357,13 @@ void Simulation::scan_cells(std::int32_t i, const int* cells, Candidate& best) {
   int len = 0;
   for (int c = 0; c < Count; ++c) len += cells_.copy_members(cells[c], ids + len);
   for (int u = 0; u < 8; ++u) ids[len + u] = i;
-  if (box_.periodic) scan_pairs<true>(i, ids, len, best);
-  else scan_pairs<false>(i, ids, len, best);
+  if (prefilter_) {
+    if (box_.periodic) scan_prefiltered<true>(i, ids, len, best);
+    else scan_prefiltered<false>(i, ids, len, best);
+  } else {
+    if (box_.periodic) scan_direct<true>(i, ids, len, best);
+    else scan_direct<false>(i, ids, len, best);
+  }
 }
 
 void Simulation::predict(std::int32_t i) {

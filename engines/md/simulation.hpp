@@ -99,6 +99,15 @@ class Simulation {
     filter_margin_ = margin;
     rebase();
   }
+  // Scans with the pre-test: automatically (cells of at least kPrefilterCells diameters), always
+  // or never (benchmarks, tests: the results are the same).
+  enum class Prefilter { Auto, On, Off };
+  void set_prefilter(Prefilter mode) {
+    prefilter_mode_ = mode;
+    choose_scan();
+  }
+  bool prefiltered() const { return prefilter_; }
+  static constexpr double kPrefilterCells = 3.0;  // (measured: the two break even near 3 d)
   // Largest overlap d - |r_ij| over all pairs at the current time (<= 0: none), for tests.
   double max_overlap() const;
 
@@ -118,8 +127,14 @@ class Simulation {
   // Pair predictions of disk i (at now_) against the disks of the given cells.
   template <int Count>
   void scan_cells(std::int32_t i, const int* cells, Candidate& best);
+  // Two ways, identical in their results: a single-precision pre-test on the tracks, then the
+  // double-precision test for the few that pass (when few pairs meet: cells of many diameters),
+  // or the double-precision test on every disk line, fetched together (when many meet: the pre-test
+  // would make their fetches wait for it).
   template <bool Periodic>
-  void scan_pairs(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
+  void scan_prefiltered(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
+  template <bool Periodic>
+  void scan_direct(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
   // Room for the ids of 9 whole cell rows and the padding (the rows widen when a cell fills up).
   void size_scan_buffer() {
     const std::size_t need = 9 * static_cast<std::size_t>(std::max(cells_.max_count(), CellGrid::kInline) + 2) + 8;
@@ -166,6 +181,12 @@ class Simulation {
   double vmax_ = 0.0;    // bound of |vx| + |vy| over the tracks
   FilterBounds bounds_;  // of the pre-test's round-off, from extent_ and vmax_
   double filter_margin_ = 1.0;
+  Prefilter prefilter_mode_ = Prefilter::Auto;
+  bool prefilter_ = true;
+  void choose_scan() {
+    prefilter_ = prefilter_mode_ == Prefilter::On ||
+                 (prefilter_mode_ == Prefilter::Auto && cell_size() >= kPrefilterCells * box_.d);
+  }
   double extent_ = 0.0;  // bound of |x|, |y| in the box
   std::vector<EventKind> kind_;  // kind of each disk's pending event
   std::uint64_t same_time_events_ = 0;

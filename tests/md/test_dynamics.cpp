@@ -161,29 +161,33 @@ TEST(Dynamics, LookAheadPrefetchingChangesNothing) {
 }
 
 TEST(Dynamics, PairPreTestChangesNothing) {
-  // The single-precision pre-test of the scans only skips pairs that cannot meet: with its bounds
-  // widened so that every pair reaches the double-precision test, a piston run ends in the same
-  // state, bit for bit, in the dilute and the dense gas, reflective and periodic.
+  // The single-precision pre-test of the scans only skips pairs that cannot meet: with it, with its
+  // bounds widened so that every pair reaches the double-precision test, and without it (the
+  // direct scan of the dense gas), a piston run ends in the same state, bit for bit, in the dilute
+  // and the dense gas, reflective and periodic.
   const std::size_t n = 2000;
   for (bool periodic : {false, true}) {
     for (double eta : {0.012, 0.3}) {
       const Box box = box_for(n, eta, eta < 0.1 ? 10.0 : 40.0, periodic);
-      auto run = [&](double margin) {
+      auto run = [&](double margin, Simulation::Prefilter mode) {
         Simulation sim(box, CollisionRule{0.9, 0.0, 0.0, false}, 5.0, default_cell_size(box.d, number_density(eta)),
                        random_disks(box, n, 13), -1.0);
         sim.set_filter_margin(margin);
+        sim.set_prefilter(mode);
         sim.advance_to(0.0);
         sim.start_piston();
         sim.advance_to(1.0);
         return sim;
       };
-      const Simulation filtered = run(1.0), exact = run(1e30);
-      ASSERT_EQ(filtered.counters.events, exact.counters.events) << "eta " << eta;
+      const Simulation filtered = run(1.0, Simulation::Prefilter::On);
       EXPECT_GT(filtered.counters.collisions, n / 2);
-      for (std::size_t i = 0; i < n; ++i) {
-        ASSERT_EQ(filtered.disks()[i].x_at(1.0), exact.disks()[i].x_at(1.0)) << i;
-        ASSERT_EQ(filtered.disks()[i].vx, exact.disks()[i].vx) << i;
-        ASSERT_EQ(filtered.disks()[i].vy, exact.disks()[i].vy) << i;
+      for (const Simulation& other : {run(1e30, Simulation::Prefilter::On), run(1.0, Simulation::Prefilter::Off)}) {
+        ASSERT_EQ(filtered.counters.events, other.counters.events) << "eta " << eta;
+        for (std::size_t i = 0; i < n; ++i) {
+          ASSERT_EQ(filtered.disks()[i].x_at(1.0), other.disks()[i].x_at(1.0)) << i;
+          ASSERT_EQ(filtered.disks()[i].vx, other.disks()[i].vx) << i;
+          ASSERT_EQ(filtered.disks()[i].vy, other.disks()[i].vy) << i;
+        }
       }
     }
   }
