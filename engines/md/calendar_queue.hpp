@@ -74,7 +74,7 @@ class CalendarQueue {
   // next == kUnlinked: in no list. prev < 0: first of list -prev - 1 (a bucket slot, or the
   // overflow list, the last slot), so that no separate field is needed to unlink it.
   static constexpr std::int32_t kUnlinked = -2;
-  static constexpr double kPerBucket = 2.0;  // events per bucket the width is tuned to
+  static constexpr double kPerBucket = 1.0;  // events per bucket the width is tuned to
   // Per id: time and list links, 16 bytes (four to a cache line).
   struct alignas(16) Entry {
     double t = kInf;

@@ -44,7 +44,7 @@ class CellGrid {
 
   int count(int c) const { return rows_[c].count; }
   void prefetch(int c) const { __builtin_prefetch(&rows_[c]); }
-  // The first two id slots of cell c (past the count: stale ids, still valid disk indices).
+  // The first id slots of cell c, k < 6 (past the count: stale ids, still valid disk indices).
   std::int32_t first_id(int c, int k) const { return rows_[c].ids[k]; }
   int max_count() const { return max_count_; }  // most disks a cell has held since build()
   // Appends the ids of cell c to out (which has room for kInline + 2 more entries than the count:

@@ -127,12 +127,18 @@ void Simulation::prefetch_ahead() {
     around_event(mid, cells);
     for (int c = 0; c < 9; ++c) cells_.prefetch(cells[c]);
     queue_.prefetch_links(mid);
-    // (3) kNear ahead: the first disks of those cells
+    // (3) kNear ahead: what the scans will read of the first disks of those cells (their tracks,
+    // four to a line, with the pre-test; else their disk lines)
     const std::int32_t near = ahead_[(b - (kAhead - kNear)) & kRing];
     around_event(near, cells);
-    for (int c = 0; c < 9; ++c) {
-      __builtin_prefetch(&s_[cells_.first_id(cells[c], 0)]);
-      __builtin_prefetch(&s_[cells_.first_id(cells[c], 1)]);
+    if (prefilter_) {
+      for (int c = 0; c < 9; ++c)
+        for (int k = 0; k < 3; ++k) __builtin_prefetch(&tracks_[cells_.first_id(cells[c], k)]);
+    } else {
+      for (int c = 0; c < 9; ++c) {
+        __builtin_prefetch(&s_[cells_.first_id(cells[c], 0)]);
+        __builtin_prefetch(&s_[cells_.first_id(cells[c], 1)]);
+      }
     }
   }
 }

@@ -144,6 +144,7 @@ class Simulation {
   // The single-precision track of disk i (after its velocity or position changed), and all of
   // them from a new reference time (now), which keeps the pre-test's error bounds small.
   void update_track(std::int32_t i) {
+    if (!prefilter_) return;  // (the direct scans do not read them: rebuilt when switched on)
     const Disk& di = s_[i];
     tracks_[i] = {static_cast<float>(di.x_at(t_ref_)), static_cast<float>(di.y_at(t_ref_)),
                   static_cast<float>(di.vx), static_cast<float>(di.vy)};
@@ -184,8 +185,10 @@ class Simulation {
   Prefilter prefilter_mode_ = Prefilter::Auto;
   bool prefilter_ = true;
   void choose_scan() {
+    const bool was = prefilter_;
     prefilter_ = prefilter_mode_ == Prefilter::On ||
                  (prefilter_mode_ == Prefilter::Auto && cell_size() >= kPrefilterCells * box_.d);
+    if (prefilter_ && !was) rebase();
   }
   double extent_ = 0.0;  // bound of |x|, |y| in the box
   std::vector<EventKind> kind_;  // kind of each disk's pending event
