@@ -19,6 +19,7 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   cells_.build(box_.lx, box_.ly, cell_size, s_.size());
   if (box_.periodic && cells_.ny < 3)
     throw std::invalid_argument("periodic walls need ly >= 3 cells (ly >= 3 d)");
+  build_edges();
   for (std::size_t i = 0; i < n; ++i) {
     s_[i].t = t0;
     cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(s_[i].x), cells_.row_of(s_[i].y));
@@ -43,6 +44,7 @@ void Simulation::regrid(double cell_size) {
   const std::size_t n = s_.size();
   cells_.build(box_.lx, box_.ly, cell_size, s_.size());
   if (box_.periodic && cells_.ny < 3) throw std::invalid_argument("periodic walls need ly >= 3 cells");
+  build_edges();
   for (std::size_t i = 0; i < n; ++i) {
     Disk& di = s_[i];
     di.advance(now_);
@@ -403,12 +405,34 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
   finish(i);
 }
 
+void Simulation::build_edges() {
+  // Per column (row) and direction of motion: the boundary ahead and the event there. x: the next
+  // cell edge, or the far wall (x = L_x - r) from the last column; nothing on the left of the first
+  // column but the piston. y: the next cell edge, or from the first/last row the wrap (periodic)
+  // or the wall (y = r, L_y - r).
+  const int nx = cells_.nx, ny = cells_.ny;
+  const bool periodic = box_.periodic;
+  x_edges_.resize(2 * static_cast<std::size_t>(nx));
+  y_edges_.resize(2 * static_cast<std::size_t>(ny));
+  for (int cx = 0; cx < nx; ++cx) {
+    const bool last = cx == nx - 1;
+    x_edges_[2 * cx] = {cx > 0 ? cx * cells_.wx : -kNever, EventKind::CellLeft};
+    x_edges_[2 * cx + 1] = {last ? box_.lx - radius_ : (cx + 1) * cells_.wx, last ? EventKind::FarWall : EventKind::CellRight};
+  }
+  for (int cy = 0; cy < ny; ++cy) {
+    const bool first = cy == 0, last = cy == ny - 1;
+    y_edges_[2 * cy] = {first ? (periodic ? 0.0 : radius_) : cy * cells_.wy,
+                        first && !periodic ? EventKind::BottomWall : EventKind::CellDown};
+    y_edges_[2 * cy + 1] = {last ? (periodic ? box_.ly : box_.ly - radius_) : (cy + 1) * cells_.wy,
+                            last && !periodic ? EventKind::TopWall : EventKind::CellUp};
+  }
+}
+
 void Simulation::finish(std::int32_t i) {
-  // The signs of vx and vy are coin flips: both sides are computed and one is picked by indexing
-  // (compilers turn a ternary into a branch here), so that no branch depends on them.
+  // The signs of vx and vy are coin flips: the boundary ahead is picked by indexing, the event by
+  // selects (compilers turn a ternary into a branch here), so that no branch depends on them.
   const Disk& di = s_[i];
   const double x = di.x_at(now_), y = di.y_at(now_), vx = di.vx, vy = di.vy;
-  const int cx = di.cx, cy = di.cy;
   double best_t = di.candidate.t;
   EventKind best_kind = EventKind::Collision;
   auto consider = [&](double dt, EventKind kind) {
@@ -416,23 +440,12 @@ void Simulation::finish(std::int32_t i) {
     best_kind = static_cast<EventKind>(select(t < best_t, static_cast<std::int32_t>(kind), static_cast<std::int32_t>(best_kind)));
     best_t = std::min(t, best_t);  // (first of equal times kept, as the kind)
   };
-  // x: the next cell boundary, or the far wall (x = L_x - r) from the last column; nothing on the
-  // left of the first column but the piston
-  const int right = vx > 0.0;
-  const bool last_column = cx == cells_.nx - 1;
-  const double bx[2] = {cx > 0 ? cx * cells_.wx : -kNever, last_column ? box_.lx - radius_ : (cx + 1) * cells_.wx};
-  const EventKind kx[2] = {EventKind::CellLeft, last_column ? EventKind::FarWall : EventKind::CellRight};
-  consider(boundary_time(bx[right], x, vx), kx[right]);
+  const Edge& ex = x_edges_[2 * static_cast<std::size_t>(di.cx) + (vx > 0.0)];
+  consider(boundary_time(ex.at, x, vx), ex.kind);
   // the piston (the left wall, at rest at x = 0 until it starts)
   consider(piston_time(x, vx, piston_position(now_), piston_velocity(), radius_), EventKind::Piston);
-  // y: the next cell boundary, or from the first/last row the wrap (periodic) or the wall (y = r, L_y - r)
-  const int up = vy > 0.0;
-  const bool first_row = cy == 0, last_row = cy == cells_.ny - 1, periodic = box_.periodic;
-  const double by[2] = {first_row ? (periodic ? 0.0 : radius_) : cy * cells_.wy,
-                        last_row ? (periodic ? box_.ly : box_.ly - radius_) : (cy + 1) * cells_.wy};
-  const EventKind ky[2] = {first_row && !periodic ? EventKind::BottomWall : EventKind::CellDown,
-                           last_row && !periodic ? EventKind::TopWall : EventKind::CellUp};
-  consider(boundary_time(by[up], y, vy), ky[up]);
+  const Edge& ey = y_edges_[2 * static_cast<std::size_t>(di.cy) + (vy > 0.0)];
+  consider(boundary_time(ey.at, y, vy), ey.kind);
   kind_[i] = best_kind;
   queue_.set(i, best_t);
 }

@@ -141,6 +141,13 @@ class Simulation {
     if (scan_ids_.size() < need) scan_ids_.resize(need);
   }
   void finish(std::int32_t i);  // slot = min(candidate, crossing, walls, piston)
+  // The boundary ahead of a disk in a column (row), by direction: coordinate and event.
+  struct Edge {
+    double at;
+    EventKind kind;
+  };
+  void build_edges();
+  std::vector<Edge> x_edges_, y_edges_;  // [2 column + (vx > 0)], [2 row + (vy > 0)]
   // The single-precision track of disk i (after its velocity or position changed), and all of
   // them from a new reference time (now), which keeps the pre-test's error bounds small.
   void update_track(std::int32_t i) {
