@@ -35,17 +35,27 @@ double mean_abs_velocity(double u, double T) {  // E|v| for v ~ N(u, T) (m = 1)
 }  // namespace
 
 double optimal_cell_size(double d, const std::vector<StripState>& strips, double max_size) {
+  // per strip, independent of the side: disks, density, collisions and crossings (times L) per disk
+  struct Rates {
+    double disks, n, nu, crossings_l;
+  };
+  std::vector<Rates> rates;
+  rates.reserve(strips.size());
+  for (const StripState& s : strips) {
+    if (s.disks <= 0 || !(s.T > 0)) continue;
+    const double eta = std::min(s.n * std::numbers::pi * d * d / 4, 0.85);
+    const double nu = 2 * s.n * d * g2(eta) * std::sqrt(std::numbers::pi * s.T);
+    rates.push_back({s.disks, s.n, nu, mean_abs_velocity(s.ux, s.T) + mean_abs_velocity(0.0, s.T)});
+  }
   double best = d, best_cost = HUGE_VAL;
   for (double L = d; L <= max_size; L *= 1.05) {
     double cost = 0.0;
-    for (const StripState& s : strips) {
-      if (s.disks <= 0 || !(s.T > 0)) continue;
-      const double eta = std::min(s.n * std::numbers::pi * d * d / 4, 0.85);
-      const double nu = 2 * s.n * d * g2(eta) * std::sqrt(std::numbers::pi * s.T);  // per disk
-      const double crossings = (mean_abs_velocity(s.ux, s.T) + mean_abs_velocity(0.0, s.T)) / L;
-      const double per_cell = s.n * L * L, event = kEvent + kGrid / per_cell;
-      const double cell = per_cell * kPair + mean_excess(per_cell, CellGrid::kInline) * kOverflow;  // one scanned
-      cost += s.disks * (0.5 * nu * 2 * (event + 9 * cell) + crossings * (event + 3 * cell));
+    for (const Rates& r : rates) {
+      const double per_cell = r.n * L * L, event = kEvent + kGrid / per_cell;
+      // (the overflow term is below 1e-6 of the others under 0.3 disks a cell)
+      const double excess = per_cell > 0.3 ? mean_excess(per_cell, CellGrid::kInline) : 0.0;
+      const double cell = per_cell * kPair + excess * kOverflow;  // one scanned
+      cost += r.disks * (0.5 * r.nu * 2 * (event + 9 * cell) + r.crossings_l / L * (event + 3 * cell));
     }
     if (cost < best_cost) {
       best_cost = cost;
