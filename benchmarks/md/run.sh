@@ -3,12 +3,12 @@
 # each REPS times (default 3; the other paper cases e* once), keeps the fastest run of each (by CPU
 # time of the event loop: the machine is shared and its speed varies by tens of per cent between
 # runs) and writes benchmarks/md/RESULTS.md from the run statistics stored in the output files.
-# Usage: [REPS=3] benchmarks/md/run.sh [a b c d e10 e15 e090 e080]   (default: all; cases not rerun
+# Usage: [REPS=3] [MD_BIN=...] benchmarks/md/run.sh [a b c d e10 e15 e090 e080]   (default: all; cases not rerun
 # keep their old output)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 source "$root/benchmarks/md/cases.sh"
-bin="$root/build/bin/granular-md"
+bin="${MD_BIN:-$root/build/bin/granular-md}"  # (MD_BIN: another build)
 work="${MD_BENCH_DIR:-$root/build/benchmarks/md}"  # outputs (not in git)
 mkdir -p "$work"
 cases=("$@")
