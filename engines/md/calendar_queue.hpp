@@ -56,6 +56,13 @@ class CalendarQueue {
     __builtin_prefetch(&e_[e.prev & ~(e.prev >> 31)]);
   }
 
+  // Fetches the bucket head that set(id, t) will link into (a random line of the calendar).
+  void prefetch_slot(double t) const {
+    if (!(t < kInf)) return;
+    const std::int64_t a = std::max(bucket_of(t), cur_);
+    __builtin_prefetch(&head_[select(a - cur_ <= mask_, static_cast<std::uint64_t>(a & mask_), head_.size() - 1)]);
+  }
+
   void set(std::int32_t id, double t) {
     if (e_[id].next != kUnlinked) unlink(id);
     e_[id].t = t;

@@ -30,6 +30,7 @@ class EventQueue {
   std::int32_t first_in(std::int64_t) const { return -1; }
   void prefetch_entry(std::int32_t) const {}
   void prefetch_links(std::int32_t) const {}
+  void prefetch_slot(double) const {}
 
   // Sets the event time of disk id (up or down).
   void set(std::int32_t id, double t) {

@@ -79,7 +79,7 @@ void Simulation::start_piston() {
   t_start_ = now_;
   rule.elastic_only = false;
   // Only the piston events change: the candidates stay valid lower bounds.
-  for (std::size_t i = 0; i < s_.size(); ++i) finish(static_cast<std::int32_t>(i));
+  for (std::size_t i = 0; i < s_.size(); ++i) schedule(static_cast<std::int32_t>(i), next_boundary(static_cast<std::int32_t>(i)));
 }
 
 void Simulation::advance_to(double t) {
@@ -376,18 +376,23 @@ void Simulation::scan_cells(std::int32_t i, const int* cells, Candidate& best) {
 
 void Simulation::predict(std::int32_t i) {
   s_[i].advance(now_);
+  // the boundary event first: its queue slot (the likely one) is fetched during the scan
+  const Boundary ahead = next_boundary(i);
+  queue_.prefetch_slot(ahead.t);
   Candidate best;
   int list[9];
   neighbourhood(s_[i].cx, s_[i].cy, list);
   scan_cells<9>(i, list, best);
   s_[i].candidate = best;
-  finish(i);
+  schedule(i, ahead);
 }
 
 void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
   // Disk i is at now_ on the boundary of its new cell; its trajectory is unchanged, so its old
   // candidate bounds every collision with the old neighbours: only the new row/column is scanned.
   Candidate best = s_[i].candidate;
+  const Boundary ahead = next_boundary(i);
+  queue_.prefetch_slot(std::min(ahead.t, best.t));  // (see predict)
   // the column (or row) ahead, from one side of the disk's row (column) to the other
   const CellStep step = cell_step(dir);
   const int sx = step.dy != 0, sy = step.dx != 0;  // along the row ahead
@@ -402,7 +407,7 @@ void Simulation::predict_after_crossing(std::int32_t i, EventKind dir) {
   }
   scan_cells<3>(i, list, best);
   s_[i].candidate = best;
-  finish(i);
+  schedule(i, ahead);
 }
 
 void Simulation::build_edges() {
@@ -428,26 +433,31 @@ void Simulation::build_edges() {
   }
 }
 
-void Simulation::finish(std::int32_t i) {
+Simulation::Boundary Simulation::next_boundary(std::int32_t i) const {
   // The signs of vx and vy are coin flips: the boundary ahead is picked by indexing, the event by
   // selects (compilers turn a ternary into a branch here), so that no branch depends on them.
   const Disk& di = s_[i];
   const double x = di.x_at(now_), y = di.y_at(now_), vx = di.vx, vy = di.vy;
-  double best_t = di.candidate.t;
-  EventKind best_kind = EventKind::Collision;
+  const Edge& ex = x_edges_[2 * static_cast<std::size_t>(di.cx) + (vx > 0.0)];
+  Boundary first{now_ + boundary_time(ex.at, x, vx), ex.kind};
   auto consider = [&](double dt, EventKind kind) {
     const double t = now_ + dt;
-    best_kind = static_cast<EventKind>(select(t < best_t, static_cast<std::int32_t>(kind), static_cast<std::int32_t>(best_kind)));
-    best_t = std::min(t, best_t);  // (first of equal times kept, as the kind)
+    first.kind = static_cast<EventKind>(select(t < first.t, static_cast<std::int32_t>(kind), static_cast<std::int32_t>(first.kind)));
+    first.t = std::min(t, first.t);  // (first of equal times kept, as the kind)
   };
-  const Edge& ex = x_edges_[2 * static_cast<std::size_t>(di.cx) + (vx > 0.0)];
-  consider(boundary_time(ex.at, x, vx), ex.kind);
   // the piston (the left wall, at rest at x = 0 until it starts)
   consider(piston_time(x, vx, piston_position(now_), piston_velocity(), radius_), EventKind::Piston);
   const Edge& ey = y_edges_[2 * static_cast<std::size_t>(di.cy) + (vy > 0.0)];
   consider(boundary_time(ey.at, y, vy), ey.kind);
-  kind_[i] = best_kind;
-  queue_.set(i, best_t);
+  return first;
+}
+
+void Simulation::schedule(std::int32_t i, Boundary ahead) {
+  // the predicted collision unless a boundary comes first (at equal times the collision)
+  const double tc = s_[i].candidate.t;
+  const bool boundary = ahead.t < tc;
+  kind_[i] = static_cast<EventKind>(select(boundary, static_cast<std::int32_t>(ahead.kind), static_cast<std::int32_t>(EventKind::Collision)));
+  queue_.set(i, std::min(ahead.t, tc));
 }
 
 double Simulation::max_overlap() const {

@@ -140,7 +140,14 @@ class Simulation {
     const std::size_t need = 9 * static_cast<std::size_t>(std::max(cells_.max_count(), CellGrid::kInline) + 2) + 8;
     if (scan_ids_.size() < need) scan_ids_.resize(need);
   }
-  void finish(std::int32_t i);  // slot = min(candidate, crossing, walls, piston)
+  // The disk's next event other than a collision (cell crossing, wall, piston), and its queue
+  // entry: the earlier of that and its predicted collision.
+  struct Boundary {
+    double t;
+    EventKind kind;
+  };
+  Boundary next_boundary(std::int32_t i) const;
+  void schedule(std::int32_t i, Boundary ahead);
   // The boundary ahead of a disk in a column (row), by direction: coordinate and event.
   struct Edge {
     double at;
