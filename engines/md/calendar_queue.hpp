@@ -154,6 +154,9 @@ class CalendarQueue {
           __builtin_prefetch(&e_[h >= 0 ? h : 0]);
           hint_ = h >= 0 ? h : hint_;
         }
+        // ... unless this bucket holds another entry: that one comes first
+        const std::int32_t other = select(best != first, first, e_[first].next);
+        hint_ = select(other >= 0, other, hint_);
         return;
       }
       ++cur_;
