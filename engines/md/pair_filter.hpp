@@ -1,7 +1,7 @@
 // A conservative single-precision pre-test for the pair scans of the MD engine: "may disks i and j
 // meet?" for eight neighbours at once, on 16-byte tracks (position at a common reference time,
 // velocity) instead of the 64-byte disk lines. Most pairs of a scan do not meet; only those that
-// pass are tested again in double precision (Simulation::scan_pairs), on the disks' own data, so
+// pass are tested again in double precision (Simulation::scan_prefiltered), on the disks' own data, so
 // the events are exactly those of the double-precision test alone (bit for bit).
 //
 // The test (prediction.hpp) is: the pair approaches, b = r·w < 0, and the line of relative motion

@@ -16,7 +16,7 @@ inline constexpr double kNever = std::numeric_limits<double>::infinity();
 // Pair with separation r = r_j - r_i and relative velocity v = v_j - v_i, diameter² d2: contact
 // when |r + v t|² = d², i.e. v² t² + 2 b t + c = 0 with b = r·v, c = r² - d²; discriminant
 // disc = b² - v² c. The pair meets only if it approaches (b < 0) and disc > 0 (the scans test this
-// four pairs at a time, Simulation::scan_pairs); then the earlier root, (-b - √disc)/v², written
+// several pairs at a time, Simulation::scan_direct and scan_prefiltered); then the earlier root, (-b - √disc)/v², written
 // without cancellation; c < 0 (a round-off overlap) gives 0.
 inline double contact_time(double b, double c, double disc) {
   const double t = c / (-b + std::sqrt(disc));

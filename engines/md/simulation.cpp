@@ -27,7 +27,6 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   size_scan_buffer();
   extent_ = std::max(box_.lx, box_.ly) + box_.d;
   tracks_.resize(n);
-  rebase();
   choose_scan();
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
@@ -57,7 +56,6 @@ void Simulation::regrid(double cell_size) {
     cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(di.x), iy);
   }
   size_scan_buffer();
-  rebase();
   choose_scan();
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
 }

@@ -106,7 +106,6 @@ class Simulation {
     prefilter_mode_ = mode;
     choose_scan();
   }
-  bool prefiltered() const { return prefilter_; }
   static constexpr double kPrefilterCells = 3.0;  // (measured: the two break even near 3 d)
   // Largest overlap d - |r_ij| over all pairs at the current time (<= 0: none), for tests.
   double max_overlap() const;
@@ -198,11 +197,11 @@ class Simulation {
   double filter_margin_ = 1.0;
   Prefilter prefilter_mode_ = Prefilter::Auto;
   bool prefilter_ = true;
+  // The scan for the current cell size, and the tracks it reads (none for the direct scan).
   void choose_scan() {
-    const bool was = prefilter_;
     prefilter_ = prefilter_mode_ == Prefilter::On ||
                  (prefilter_mode_ == Prefilter::Auto && cell_size() >= kPrefilterCells * box_.d);
-    if (prefilter_ && !was) rebase();
+    rebase();
   }
   double extent_ = 0.0;  // bound of |x|, |y| in the box
   std::vector<EventKind> kind_;  // kind of each disk's pending event

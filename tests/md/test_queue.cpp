@@ -11,21 +11,36 @@
 
 using namespace granular::md;
 
+namespace {
+// The two queues, given the same keys.
+struct BothQueues {
+  EventQueue heap;
+  CalendarQueue cal;
+  BothQueues(std::size_t n, double width) {
+    heap.reset(n);
+    cal.reset(n, width, 0.0);
+  }
+  void set(std::size_t i, double t) {
+    heap.set(static_cast<std::int32_t>(i), t);
+    cal.set(static_cast<std::int32_t>(i), t);
+  }
+};
+}  // namespace
+
 TEST(EventQueues, AgreeWithBruteForce) {
   const std::size_t n = 500;
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  EventQueue heap;
-  CalendarQueue cal;
-  heap.reset(n);
-  cal.reset(n, 1e-3, 0.0);
+  BothQueues q(n, 1e-3);
+  EventQueue& heap = q.heap;
+  CalendarQueue& cal = q.cal;
   std::vector<double> key(n, std::numeric_limits<double>::infinity());
+  auto rekey = [&](std::size_t i, double t) {
+    key[i] = t;
+    q.set(i, t);
+  };
   double now = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    key[i] = now + u(rng);
-    heap.set(static_cast<std::int32_t>(i), key[i]);
-    cal.set(static_cast<std::int32_t>(i), key[i]);
-  }
+  for (std::size_t i = 0; i < n; ++i) rekey(i, now + u(rng));
   for (int step = 0; step < 200000; ++step) {
     // brute-force minimum, ties by index
     std::size_t best = 0;
@@ -37,11 +52,6 @@ TEST(EventQueues, AgreeWithBruteForce) {
     now = key[best];
     // the event rate changes over the run, so the calendar must re-tune its width
     const double scale = step < 100000 ? 1.0 : 1e-3;
-    auto rekey = [&](std::size_t i, double t) {
-      key[i] = t;
-      heap.set(static_cast<std::int32_t>(i), t);
-      cal.set(static_cast<std::int32_t>(i), t);
-    };
     rekey(best, u(rng) < 0.01 ? std::numeric_limits<double>::infinity() : now + scale * u(rng));
     const std::size_t other = static_cast<std::size_t>(u(rng) * n);
     if (u(rng) < 0.5) rekey(other, now + scale * u(rng) * u(rng));
@@ -65,21 +75,17 @@ TEST(EventQueues, AllInfiniteReturnsInfinity) {
   EXPECT_EQ(cal.top_time(), std::numeric_limits<double>::infinity());
 }
 
-TEST(EventQueues, CrowdedBucketsSpillAndStillAgree) {
+TEST(EventQueues, CrowdedBucketsStillAgree) {
   // Bursts of events far closer together than the bucket width (dense clusters, exact ties), so
   // that a bucket holds many of them: the order must stay that of the heap.
   const std::size_t n = 300;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  EventQueue heap;
-  CalendarQueue cal;
-  heap.reset(n);
-  cal.reset(n, 1e-2, 0.0);
+  BothQueues q(n, 1e-2);
+  const EventQueue& heap = q.heap;
+  CalendarQueue& cal = q.cal;
   double now = 0.0;
-  auto rekey = [&](std::size_t i, double t) {
-    heap.set(static_cast<std::int32_t>(i), t);
-    cal.set(static_cast<std::int32_t>(i), t);
-  };
+  auto rekey = [&](std::size_t i, double t) { q.set(i, t); };
   for (std::size_t i = 0; i < n; ++i) rekey(i, 1.0 + 1e-9 * std::floor(10 * u(rng)));  // ten distinct times
   for (int step = 0; step < 100000; ++step) {
     ASSERT_EQ(cal.top(), heap.top()) << "step " << step;
