@@ -42,7 +42,8 @@ class CalendarQueue {
     return min_id_;
   }
   double top_time() { return e_[top()].t; }
-  // An id likely to be popped soon (first of the next non-empty bucket), or -1: a prefetch hint.
+  // An id likely to be popped soon (another entry of the current bucket, else the first of the next
+  // two buckets), or -1: a prefetch hint.
   std::int32_t hint() const { return hint_; }
   // Look-ahead for the caller's prefetches: the current bucket, and the first id of a bucket at or
   // after it (-1: empty). Bucket cur + k holds events about k events ahead (the width is tuned).
@@ -58,9 +59,7 @@ class CalendarQueue {
 
   // Fetches the bucket head that set(id, t) will link into (a random line of the calendar).
   void prefetch_slot(double t) const {
-    if (!(t < kInf)) return;
-    const std::int64_t a = std::max(bucket_of(t), cur_);
-    __builtin_prefetch(&head_[select(a - cur_ <= mask_, static_cast<std::uint64_t>(a & mask_), head_.size() - 1)]);
+    if (t < kInf) __builtin_prefetch(&head_[slot_of(t)]);
   }
 
   void set(std::int32_t id, double t) {
@@ -94,6 +93,12 @@ class CalendarQueue {
     inv_w_ = 1.0 / w;
   }
   std::int64_t bucket_of(double t) const { return static_cast<std::int64_t>(std::floor(t * inv_w_)); }
+  // The list a finite time t goes to: its bucket within the calendar window, else the overflow list.
+  std::size_t slot_of(double t) const {
+    std::int64_t a = bucket_of(t);
+    if (a < cur_) a = cur_;  // earlier than the current bucket (clock set back by a sample): keep it first
+    return select(a - cur_ <= mask_, static_cast<std::uint64_t>(a & mask_), head_.size() - 1);
+  }
   // Puts id into its bucket (or the overflow list, or nowhere if its time is +inf).
   void link(std::int32_t id) {
     Entry& e = e_[id];
@@ -102,11 +107,9 @@ class CalendarQueue {
       e.next = kUnlinked;
       return;
     }
-    std::int64_t a = bucket_of(t);
-    if (a < cur_) a = cur_;  // earlier than the current bucket (clock set back by a sample): keep it first
     // (selects, not branches: whether a bucket is empty, or an entry first in it, is a coin flip;
     // writes that would go to no entry go to the scratch entry)
-    const std::size_t slot = select(a - cur_ <= mask_, static_cast<std::uint64_t>(a & mask_), head_.size() - 1);
+    const std::size_t slot = slot_of(t);
     e.prev = -static_cast<std::int32_t>(slot) - 1;
     e.next = head_[slot];
     e_[select(e.next >= 0, e.next, scratch())].prev = id;
