@@ -8,23 +8,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <vector>
 
-#include "closures.hpp"
+#include "cpu_time.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
 
 using namespace granular;
 using namespace granular::md;
-
-namespace {
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 7) {
@@ -36,10 +27,7 @@ int main(int argc, char** argv) {
   const int rounds = std::atoi(argv[5]);
   std::vector<double> sizes;
   for (int k = 6; k < argc; ++k) sizes.push_back(std::atof(argv[k]));
-  Box box;
-  box.d = diameter(eta);
-  box.ly = ly;
-  box.lx = static_cast<double>(n) / (number_density(eta) * ly);
+  const Box box = gas_box(n, eta, ly, false);
   Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, sizes[0], random_disks(box, n, 1), 0.0);
   sim.advance_to(5.0);  // relax the initial equal speeds
   const std::size_t runs = 2 * sizes.size();  // (size, with the pre-test), (size, without)
@@ -51,9 +39,9 @@ int main(int argc, char** argv) {
       sim.set_prefilter(k % 2 == 0 ? Simulation::Prefilter::On : Simulation::Prefilter::Off);
       sim.regrid(sizes[k / 2]);
       const Counters before = sim.counters;
-      const double c0 = cpu_seconds();
+      const double c0 = process_cpu_seconds();
       sim.advance_to(t += segment);
-      const double c1 = cpu_seconds();
+      const double c1 = process_cpu_seconds();
       const double coll = static_cast<double>(sim.counters.collisions - before.collisions);
       cost[k].push_back(1e9 * (c1 - c0) / coll);
       events[k] += static_cast<double>(sim.counters.events - before.events);

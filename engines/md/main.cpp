@@ -10,12 +10,12 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <ctime>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
 #include "closures.hpp"
+#include "cpu_time.hpp"
 #include "h5file.hpp"
 #include "sampler.hpp"
 #include "setup.hpp"
@@ -37,11 +37,7 @@ struct Step {
 int main(int argc, char** argv) {
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
-  auto cpu = [] {  // CPU seconds of this process: the work, whatever else shares the cores
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-  };
+  auto cpu = process_cpu_seconds;
 
   // (1) flags of SPEC section 7, plus --tc, --cell-size, --timing, --progress.
   long n = 30000, seed = 1;
@@ -71,7 +67,7 @@ int main(int argc, char** argv) {
       .word("--progress", progress, "progress line on stderr every 5 s", {"on", "off"});
   // (2) geometry in the units of SPEC section 1.
   // (evaluated after parsing: they depend on --eta, --n, --ly)
-  auto lx = [&] { return static_cast<double>(n) / (number_density(eta) * ly); };
+  auto lx = [&] { return gas_box(n, eta, ly, false).lx; };
   cli.rule([&]() -> std::string {
         const double d = diameter(eta);
         if (ly < 3 * d) return "--ly: must be at least 3 disk diameters (" + std::to_string(3 * d) + ")";
@@ -95,11 +91,7 @@ int main(int argc, char** argv) {
   const bool timed = timing == "on";
 
   try {
-    Box box;
-    box.lx = lx();
-    box.ly = ly;
-    box.d = d;
-    box.periodic = walls == "periodic";
+    const Box box = gas_box(n, eta, ly, walls == "periodic");
     // Cell size: tuned to the density (and re-tuned as the dense zone grows) unless given.
     const bool auto_cells = cell_size == 0;
     const double max_cell = box.periodic ? ly / 3 : ly;

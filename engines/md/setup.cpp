@@ -2,6 +2,7 @@
 #include "setup.hpp"
 
 #include "cell_size.hpp"
+#include "closures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,15 @@
 #include <vector>
 
 namespace granular::md {
+
+Box gas_box(std::size_t n, double eta, double ly, bool periodic) {
+  Box box;
+  box.d = diameter(eta);
+  box.ly = ly;
+  box.lx = static_cast<double>(n) / (number_density(eta) * ly);
+  box.periodic = periodic;
+  return box;
+}
 
 Disks random_disks(const Box& box, std::size_t n, std::uint64_t seed) {
   Random rng(seed);

@@ -18,6 +18,10 @@ class Random {
   std::mt19937_64 g_;
 };
 
+// The box of SPEC section 3 for n disks at packing fraction eta and height ly: diameter d(eta),
+// length L_x = n / (n(eta) ly).
+Box gas_box(std::size_t n, double eta, double ly, bool periodic);
+
 // n disks in box; throws std::runtime_error if random addition cannot place them (η too high
 // for random sequential addition, which jams near η = 0.547).
 Disks random_disks(const Box& box, std::size_t n, std::uint64_t seed);

@@ -13,22 +13,11 @@
 using namespace granular;
 using namespace granular::md;
 
-namespace {
-Box box_for(std::size_t n, double eta, double ly, bool periodic) {
-  Box b;
-  b.d = diameter(eta);
-  b.ly = ly;
-  b.lx = static_cast<double>(n) / (number_density(eta) * ly);
-  b.periodic = periodic;
-  return b;
-}
-}  // namespace
-
 TEST(Dynamics, ElasticEquilibriumConservesEnergyAndNeverOverlaps) {
   for (bool periodic : {false, true}) {
     for (double eta : {0.012, 0.3}) {
       const std::size_t n = 1500;
-      const Box box = box_for(n, eta, eta < 0.1 ? 10.0 : 40.0, periodic);
+      const Box box = gas_box(n, eta, eta < 0.1 ? 10.0 : 40.0, periodic);
       Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, default_cell_size(box.d, number_density(eta)),
                      random_disks(box, n, 7), 0.0);
       const double ke0 = sim.kinetic_energy();
@@ -48,7 +37,7 @@ TEST(Dynamics, PistonEnergyBalanceAndDenseZone) {
   // The paper case at small N: u_p = 20, ε = 0.95, u* = 10; the equilibrium zone at the piston
   // becomes dense. Energy balance at every sample, overlaps only at round-off level.
   const std::size_t n = 2000;
-  const Box box = box_for(n, 0.012, 5.0, false);
+  const Box box = gas_box(n, 0.012, 5.0, false);
   CollisionRule rule{0.95, 10.0, 0.0, true};
   Simulation sim(box, rule, 20.0, default_cell_size(box.d, number_density(0.012)), random_disks(box, n, 3), -2.0);
   sim.advance_to(0.0);
@@ -72,7 +61,7 @@ TEST(Dynamics, TcModelPreventsCollapseAtZeroThreshold) {
   // u* = 0, ε = 0.5, periodic box: without the TC model the cooling gas may collapse; with it the
   // run finishes and stays overlap-free.
   const std::size_t n = 1000;
-  const Box box = box_for(n, 0.1, 20.0, true);
+  const Box box = gas_box(n, 0.1, 20.0, true);
   Simulation sim(box, CollisionRule{0.5, 0.0, 1e-3, false}, 0.0, default_cell_size(box.d, number_density(0.1)),
                  random_disks(box, n, 5), 0.0);
   const double ke0 = sim.kinetic_energy();
@@ -83,7 +72,7 @@ TEST(Dynamics, TcModelPreventsCollapseAtZeroThreshold) {
 }
 
 TEST(Dynamics, RandomDisksDoNotOverlapAndAreSeeded) {
-  const Box box = box_for(3000, 0.3, 40.0, false);
+  const Box box = gas_box(3000, 0.3, 40.0, false);
   const Disks a = random_disks(box, 3000, 11), b = random_disks(box, 3000, 11), c = random_disks(box, 3000, 12);
   Simulation sim(box, CollisionRule{}, 0.0, box.d, a, 0.0);
   EXPECT_LT(sim.max_overlap(), 0.0);
@@ -99,7 +88,7 @@ TEST(Dynamics, RandomDisksDoNotOverlapAndAreSeeded) {
 TEST(Dynamics, RegridMidRunKeepsEnergyAndNoOverlap) {
   const std::size_t n = 2000;
   for (bool periodic : {false, true}) {
-    const Box box = box_for(n, 0.05, 10.0, periodic);
+    const Box box = gas_box(n, 0.05, 10.0, periodic);
     Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, default_cell_size(box.d, number_density(0.05)),
                    random_disks(box, n, 9), 0.0);
     const double ke0 = sim.kinetic_energy();
@@ -139,7 +128,7 @@ TEST(Dynamics, LookAheadPrefetchingChangesNothing) {
   // same state, bit for bit, as without (and so do the event counts).
   const std::size_t n = 3000;
   for (bool periodic : {false, true}) {
-    const Box box = box_for(n, 0.012, 10.0, periodic);
+    const Box box = gas_box(n, 0.012, 10.0, periodic);
     auto run = [&](bool look_ahead) {
       Simulation sim(box, CollisionRule{0.9, 0.0, 0.0, false}, 5.0, default_cell_size(box.d, number_density(0.012)),
                      random_disks(box, n, 11), -1.0);
@@ -168,7 +157,7 @@ TEST(Dynamics, PairPreTestChangesNothing) {
   const std::size_t n = 2000;
   for (bool periodic : {false, true}) {
     for (double eta : {0.012, 0.3}) {
-      const Box box = box_for(n, eta, eta < 0.1 ? 10.0 : 40.0, periodic);
+      const Box box = gas_box(n, eta, eta < 0.1 ? 10.0 : 40.0, periodic);
       auto run = [&](double margin, Simulation::Prefilter mode) {
         Simulation sim(box, CollisionRule{0.9, 0.0, 0.0, false}, 5.0, default_cell_size(box.d, number_density(eta)),
                        random_disks(box, n, 13), -1.0);
