@@ -11,12 +11,13 @@
 namespace granular::md {
 
 namespace {
-// Relative costs (cycles estimated with cachegrind: instructions, mispredicted branches and cache
-// misses, fitted over cell sizes 0.45-0.9 lambda1 in the dilute and 1-3 d in the dense gas, with
-// the single-precision pre-test of the scans): fixed part of an event, one pair checked, and the
-// cache misses of a large grid (per event, in proportion to the cells per disk), and a disk in a
-// cell's overflow list (beyond the row's inline ids: a pointer chase and mispredicted loop exits).
-constexpr double kEvent = 180.0, kPair = 15.0, kGrid = 250.0, kOverflow = 150.0;
+// Costs in ns on the benchmark machine, fitted (7 % rms) to `md-cell-size-scan` medians over cell
+// sides 7.7-20 d at eta = 0.012 and 1.2-2.1 d at eta = 0.3, both scans at each (session 4): the
+// fixed part of an event, one cell row copied for a scan, the cache misses of a large grid (per
+// event, in proportion to the cells per disk), one pair checked with the single-precision pre-test
+// and without it (the scan used depends on the side: kPrefilterCells), and a disk in a cell's
+// overflow list (beyond the row's inline ids: a pointer chase and mispredicted loop exits).
+constexpr double kEvent = 27.0, kRow = 13.0, kGrid = 32.0, kPairPrefiltered = 5.4, kPairDirect = 7.0, kOverflow = 50.0;
 
 // E[max(N - k, 0)] for N ~ Poisson(mean): the disks of a cell beyond its k inline ids.
 double mean_excess(double mean, int k) {
@@ -49,12 +50,13 @@ double optimal_cell_size(double d, const std::vector<StripState>& strips, double
   }
   double best = d, best_cost = HUGE_VAL;
   for (double L = d; L <= max_size; L *= 1.05) {
+    const double pair = L >= kPrefilterCells * d ? kPairPrefiltered : kPairDirect;
     double cost = 0.0;
     for (const Rates& r : rates) {
       const double per_cell = r.n * L * L, event = kEvent + kGrid / per_cell;
       // (the overflow term is below 1e-6 of the others under 0.3 disks a cell)
       const double excess = per_cell > 0.3 ? mean_excess(per_cell, CellGrid::kInline) : 0.0;
-      const double cell = per_cell * kPair + excess * kOverflow;  // one scanned
+      const double cell = kRow + per_cell * pair + excess * kOverflow;  // one scanned
       cost += r.disks * (0.5 * r.nu * 2 * (event + 9 * cell) + r.crossings_l / L * (event + 3 * cell));
     }
     if (cost < best_cost) {

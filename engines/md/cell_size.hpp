@@ -1,7 +1,8 @@
 // Choice of the cell-grid side for the MD engine from a cost model of the event loop: per unit time,
 // each collision costs two full predictions (9 cells of n L² disks each) and each cell crossing one
 // partial prediction (3 new cells), every event a fixed overhead and one growing with the number of
-// cells per disk (a large grid misses the cache). With the collision rate of Enskog
+// cells per disk (a large grid misses the cache), every cell scanned a row copy, every pair a check
+// whose cost depends on the scan (pre-tested or direct, by the side). With the collision rate of Enskog
 // (ν = 2 n d g2 √(πT)) and the crossing rate (E|v_x| + E|v_y|)/L of a drifting Maxwellian, the side
 // L >= d minimising the summed cost over the strips is returned. The piston run re-chooses it as the
 // dense zone at the piston grows (the optimum moves from ≈ 0.3 λ1 to ≈ 0.07 λ1 there).
@@ -9,6 +10,10 @@
 #include <vector>
 
 namespace granular::md {
+
+// Cells of at least this many diameters are scanned with the single-precision pre-test of the pairs
+// (few pairs meet), smaller ones directly in double precision (measured: the two break even near 3 d).
+inline constexpr double kPrefilterCells = 3.0;
 
 struct StripState {
   double disks;  // number of disks in the strip

@@ -106,7 +106,6 @@ class Simulation {
     prefilter_mode_ = mode;
     choose_scan();
   }
-  static constexpr double kPrefilterCells = 3.0;  // (measured: the two break even near 3 d)
   // Largest overlap d - |r_ij| over all pairs at the current time (<= 0: none), for tests.
   double max_overlap() const;
 
