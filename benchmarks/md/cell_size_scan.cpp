@@ -4,10 +4,12 @@
 // single-precision pre-test and without it. Prints, per size and scan, the median and the lowest
 // CPU ns per collision over the segments, and events per collision.
 // Used to fit the cost model of engines/md/cell_size.cpp.
-// Usage: cell_size_scan N ETA LY SEGMENT ROUNDS SIZE...   (sizes in the units of SPEC section 1)
+// Usage: cell_size_scan [-L] N ETA LY SEGMENT ROUNDS SIZE...   (sizes in the units of SPEC section 1;
+// -L: each variant also with the look-ahead prefetching of large runs on and off)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "cpu_time.hpp"
@@ -18,8 +20,14 @@ using namespace granular;
 using namespace granular::md;
 
 int main(int argc, char** argv) {
+  // -L: every variant also with the look-ahead prefetching on and off (else as the engine sets it)
+  const bool both_look_ahead = argc > 1 && std::string(argv[1]) == "-L";
+  if (both_look_ahead) {
+    --argc;
+    ++argv;
+  }
   if (argc < 7) {
-    std::fprintf(stderr, "usage: cell_size_scan N ETA LY SEGMENT ROUNDS SIZE...\n");
+    std::fprintf(stderr, "usage: cell_size_scan [-L] N ETA LY SEGMENT ROUNDS SIZE...\n");
     return 2;
   }
   const std::size_t n = std::strtoul(argv[1], nullptr, 10);
@@ -30,14 +38,24 @@ int main(int argc, char** argv) {
   const Box box = gas_box(n, eta, ly, false);
   Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, sizes[0], random_disks(box, n, 1), 0.0);
   sim.advance_to(5.0);  // relax the initial equal speeds
-  const std::size_t runs = 2 * sizes.size();  // (size, with the pre-test), (size, without)
+  struct Variant {
+    double size;
+    bool prefilter, look_ahead;
+  };
+  std::vector<Variant> variants;
+  for (const double size : sizes)
+    for (const bool prefilter : {true, false})
+      for (const bool look_ahead : {sim.look_ahead, !sim.look_ahead})
+        if (both_look_ahead || look_ahead == sim.look_ahead) variants.push_back({size, prefilter, look_ahead});
+  const std::size_t runs = variants.size();
   std::vector<std::vector<double>> cost(runs);
   std::vector<double> events(runs, 0.0), collisions(runs, 0.0);
   double t = sim.now();
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t k = 0; k < runs; ++k) {
-      sim.set_prefilter(k % 2 == 0 ? Simulation::Prefilter::On : Simulation::Prefilter::Off);
-      sim.regrid(sizes[k / 2]);
+      sim.set_prefilter(variants[k].prefilter ? Simulation::Prefilter::On : Simulation::Prefilter::Off);
+      sim.look_ahead = variants[k].look_ahead;
+      sim.regrid(variants[k].size);
       const Counters before = sim.counters;
       const double c0 = process_cpu_seconds();
       sim.advance_to(t += segment);
@@ -48,13 +66,14 @@ int main(int argc, char** argv) {
       collisions[k] += coll;
     }
   }
-  std::printf("# N %zu eta %g ly %g d %g: %d rounds of %g per size and scan\n"
-              "# size  size/d  pretest  median_ns  lowest_ns  events/collision\n", n, eta, ly, box.d, rounds, segment);
+  std::printf("# N %zu eta %g ly %g d %g: %d rounds of %g per variant\n"
+              "# size  size/d  pretest  look-ahead  median_ns  lowest_ns  events/collision\n", n, eta, ly, box.d, rounds, segment);
   for (std::size_t k = 0; k < runs; ++k) {
     std::vector<double> c = cost[k];
     std::sort(c.begin(), c.end());
-    std::printf("%8.4f %7.2f %7s %10.0f %10.0f %8.2f\n", sizes[k / 2], sizes[k / 2] / box.d, k % 2 == 0 ? "on" : "off",
-                c[c.size() / 2], c.front(), events[k] / collisions[k]);
+    const Variant& v = variants[k];
+    std::printf("%8.4f %7.2f %7s %11s %10.0f %10.0f %8.2f\n", v.size, v.size / box.d, v.prefilter ? "on" : "off",
+                v.look_ahead ? "on" : "off", c[c.size() / 2], c.front(), events[k] / collisions[k]);
   }
   return 0;
 }
