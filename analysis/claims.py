@@ -2,7 +2,8 @@
 
 Input: the reduced Datasets of the cases (analysis.ensemble; attrs model, up, eps, ustar), any
 subset. Every verdict is computed from diagnostics of the data (analysis.diagnostics), never from
-constants; ``holds`` is None when a case the claim needs is missing or its diagnostic is undefined.
+constants; ``holds`` is None when a case the claim needs is missing or its diagnostic is undefined,
+or when the data do not decide (a comparison of τ_R within RESOLUTION of its uncertainty).
 The tolerances on the paper's times are stated in each record's evidence (``criterion``):
 times quoted as "t ≈ a" are taken to hold within ±0.5 λ1/u_rms1 (10 output intervals).
 """
@@ -21,6 +22,7 @@ from .diagnostics import case_diagnostics, tau_summary
 TIME_TOLERANCE = 0.5
 SPEED_TOLERANCE = 0.10  # relative spread allowed for "the same developed speed"
 PLATEAU_TOLERANCE = 0.25  # relative change of τ_R over the late half of ξ allowed for "constant"
+RESOLUTION = 2.0  # two τ_R differ when they are this many combined standard errors apart
 
 
 class _Diagnosed:
@@ -226,10 +228,19 @@ def claim_continuum_tau_lower_early(cases: Cases) -> dict:
             continue
         tm, tc = tau_summary(md["relaxation"], "early"), tau_summary(cont["relaxation"], "early")
         if np.isfinite(tm["tau_R"]) and np.isfinite(tc["tau_R"]):
-            rows.append(dict(up=float(a["up"]), eps=float(a["eps"]), md=tm, cont=tc, holds=bool(tc["tau_R"] < tm["tau_R"])))
-    holds = all(r["holds"] for r in rows) if rows else None
+            # (two MD realisations of the paper ensemble differ by about the fit error, so a difference
+            # below a few of those is not a verdict: it flipped with the round-off of the cell size)
+            error = math.hypot(tm["tau_R_se"], tc["tau_R_se"])
+            difference = tm["tau_R"] - tc["tau_R"]
+            resolved = abs(difference) > RESOLUTION * error
+            rows.append(dict(up=float(a["up"]), eps=float(a["eps"]), md=tm, cont=tc, difference=difference,
+                             error=error, holds=bool(difference > 0) if resolved else None))
+    verdicts = [r["holds"] for r in rows]
+    holds = None if not rows else (False if False in verdicts else (None if None in verdicts else True))
     return _record("continuum_tau_lower_early", st, holds, cases=rows,
-                   criterion="median τ_R of the earliest third of well-posed paths")
+                   criterion=f"median τ_R of the earliest third of well-posed paths, MD - continuum beyond "
+                             f"{RESOLUTION:g} combined standard errors (median fit errors of those paths); "
+                             "within them a case does not decide")
 
 
 def claim_lower_eps_earlier_pullback(cases: Cases) -> dict:
@@ -320,7 +331,7 @@ def evaluate_claims(datasets: Iterable[xr.Dataset | dict] | Mapping[str, xr.Data
 
 def claims_markdown(claims: list[dict]) -> str:
     """A readable table of the verdicts with their evidence."""
-    mark = {True: "holds", False: "does not hold", None: "not evaluated"}
+    mark = {True: "holds", False: "does not hold", None: "not decided"}
     lines = ["# Claims of the paper, evaluated from the data", "",
              "| id | statement | verdict |", "| --- | --- | --- |"]
     lines += [f"| {c['id']} | {c['statement']} | {mark[c['holds']]} |" for c in claims]

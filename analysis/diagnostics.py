@@ -83,14 +83,15 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
 
 
 def tau_summary(relax: xr.Dataset, part: str = "all") -> dict:
-    """Median τ_R of the well-posed paths (all, the earliest third, or the latest half of ξ)."""
+    """Median τ_R of the well-posed paths (all, the earliest third, or the latest half of ξ), and the
+    median of their fit standard errors (``tau_R_se``: the scale on which two realisations differ)."""
     good = relax.where(~relax.ill_posed.astype(bool), drop=True)
     n = good.sizes.get("xi", 0)
     if n == 0:
-        return dict(tau_R=np.nan, n=0)
+        return dict(tau_R=np.nan, tau_R_se=np.nan, n=0)
     if part == "early":
         good = good.isel(xi=slice(0, max(n // 3, 1)))
     elif part == "late":
         good = good.isel(xi=slice(n // 2, None))
-    return dict(tau_R=float(good.tau_R.median()), n=int(good.sizes["xi"]),
+    return dict(tau_R=float(good.tau_R.median()), tau_R_se=float(good.tau_R_se.median()), n=int(good.sizes["xi"]),
                 xi=[float(good.xi.min()), float(good.xi.max())])

@@ -95,7 +95,7 @@ def _escape_ascii(text: str) -> str:
 
 def claims_tex(claims: list[dict], head: str) -> str:
     """The claims of SPEC section 6 as a longtable: statement, whether it holds, the evidence."""
-    mark = {True: "yes", False: "\\textbf{no}", None: "n/a"}
+    mark = {True: "yes", False: "\\textbf{no}", None: "undecided"}
     rows = [f"{escape(c['statement'])} & {mark[c['holds']]} & {escape(c['evidence'])} \\\\" for c in claims]
     return (head + "\\begin{longtable}{p{0.36\\linewidth}cp{0.5\\linewidth}}\n\\toprule\n"
             "Claim & Holds & Evidence \\\\\n\\midrule\n\\endhead\n" + "\n".join(rows) +

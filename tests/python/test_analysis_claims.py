@@ -79,5 +79,21 @@ def test_a_claim_fails_when_the_data_contradict_it():
     assert out["weak_no_pullback"]["holds"] is None
 
 
+def test_a_comparison_within_its_error_does_not_decide():
+    # continuum_tau_lower_early: a clearly lower continuum τ_R holds, a clearly higher one does not,
+    # and the same τ_R in both (other noise) leaves the claim undecided instead of a coin flip.
+    def verdict(tau_cont, seed):
+        out = _by_id(claims.evaluate_claims([_case("pullback", 20.0, True, tau=0.85),
+                                             _case("pullback", 20.0, True, tau=tau_cont, model="cont1d", seed=seed)]))
+        return out["continuum_tau_lower_early"]
+    assert verdict(0.5, 1)["holds"] is True
+    assert verdict(1.3, 1)["holds"] is False
+    for seed in (1, 2, 3):
+        same = verdict(0.85, seed)
+        row = same["evidence"]["cases"][0]
+        assert abs(row["difference"]) <= claims.RESOLUTION * row["error"], row
+        assert same["holds"] is None
+
+
 def test_reduced_case_file_name():
     assert ensemble.case_name({"model": "cont1d", "up": 20.0, "eps": 0.9}) == "cont1d_up20_eps0.90"
