@@ -35,30 +35,51 @@ double mean_abs_velocity(double u, double T) {  // E|v| for v ~ N(u, T) (m = 1)
 }
 }  // namespace
 
-double optimal_cell_size(double d, const std::vector<StripState>& strips, double max_size) {
+CellCostModel::CellCostModel(double d, const std::vector<StripState>& strips) : d_(d) {
   // per strip, independent of the side: disks, density, collisions and crossings (times L) per disk
-  struct Rates {
-    double disks, n, nu, crossings_l;
-  };
-  std::vector<Rates> rates;
-  rates.reserve(strips.size());
+  rates_.reserve(strips.size());
   for (const StripState& s : strips) {
     if (s.disks <= 0 || !(s.T > 0)) continue;
     const double eta = std::min(s.n * std::numbers::pi * d * d / 4, 0.85);
     const double nu = 2 * s.n * d * g2(eta) * std::sqrt(std::numbers::pi * s.T);
-    rates.push_back({s.disks, s.n, nu, mean_abs_velocity(s.ux, s.T) + mean_abs_velocity(0.0, s.T)});
+    rates_.push_back({s.disks, s.n, nu, mean_abs_velocity(s.ux, s.T) + mean_abs_velocity(0.0, s.T)});
   }
-  double best = d, best_cost = HUGE_VAL;
+}
+
+double CellCostModel::cost(double L) const {
+  const double pair = L >= kPrefilterCells * d_ ? kPairPrefiltered : kPairDirect;
+  double cost = 0.0;
+  for (const Rates& r : rates_) {
+    const double per_cell = r.n * L * L, event = kEvent + kGrid / per_cell;
+    // (the overflow term is below 1e-6 of the others under 0.3 disks a cell)
+    const double excess = per_cell > 0.3 ? mean_excess(per_cell, CellGrid::kInline) : 0.0;
+    const double cell = kRow + per_cell * pair + excess * kOverflow;  // one scanned
+    cost += r.disks * (0.5 * r.nu * 2 * (event + 9 * cell) + r.crossings_l / L * (event + 3 * cell));
+  }
+  return cost;
+}
+
+double optimal_cell_size(double d, const std::vector<StripState>& strips, double max_size) {
+  // The sides d·1.05^k up to max_size. The cost is unimodal in L on either side of the switch of
+  // the scans (kPrefilterCells), so each of the two pieces is followed only until its cost rises
+  // (the tests check the choice against every side): 2-6x fewer evaluations, which run at every
+  // output time.
+  const CellCostModel model(d, strips);
+  double best = d, best_cost = HUGE_VAL, previous = HUGE_VAL;
+  bool prefiltered = false, rising = false;
   for (double L = d; L <= max_size; L *= 1.05) {
-    const double pair = L >= kPrefilterCells * d ? kPairPrefiltered : kPairDirect;
-    double cost = 0.0;
-    for (const Rates& r : rates) {
-      const double per_cell = r.n * L * L, event = kEvent + kGrid / per_cell;
-      // (the overflow term is below 1e-6 of the others under 0.3 disks a cell)
-      const double excess = per_cell > 0.3 ? mean_excess(per_cell, CellGrid::kInline) : 0.0;
-      const double cell = kRow + per_cell * pair + excess * kOverflow;  // one scanned
-      cost += r.disks * (0.5 * r.nu * 2 * (event + 9 * cell) + r.crossings_l / L * (event + 3 * cell));
+    if ((L >= kPrefilterCells * d) != prefiltered) {  // the second piece begins
+      prefiltered = true;
+      rising = false;
+      previous = HUGE_VAL;
     }
+    if (rising) {
+      if (prefiltered) break;
+      continue;  // (on to the second piece)
+    }
+    const double cost = model.cost(L);
+    rising = cost > previous;
+    previous = cost;
     if (cost < best_cost) {
       best_cost = cost;
       best = L;

@@ -22,7 +22,22 @@ struct StripState {
   double ux;     // mean x velocity in the lab frame (cells are fixed in the lab frame)
 };
 
-// Smallest-cost side in [d, max_size].
+// The model's cost per unit time of the event loop with cells of side L (ns on the benchmark
+// machine), for the given strips and disk diameter d.
+class CellCostModel {
+ public:
+  CellCostModel(double d, const std::vector<StripState>& strips);
+  double cost(double L) const;
+
+ private:
+  struct Rates {
+    double disks, n, nu, crossings_l;  // per strip: disks, density, collision rate, crossing rate times L
+  };
+  double d_;
+  std::vector<Rates> rates_;
+};
+
+// Smallest-cost side among d·1.05^k in [d, max_size].
 double optimal_cell_size(double d, const std::vector<StripState>& strips, double max_size);
 
 // The uniform gas at rest: n, T = T1.

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <random>
 
 #include "closures.hpp"
 #include "setup.hpp"
@@ -121,6 +123,34 @@ TEST(CellSize, CostModelFollowsDensityAndIsAtLeastD) {
   // optimum 1.4-1.6 d, 6 % faster than 2.1 d; session 4's `md-cell-size-scan`)
   const double d3 = diameter(0.3);
   EXPECT_NEAR(default_cell_size(d3, number_density(0.3)), 1.55 * d3, 0.25 * d3);
+}
+
+TEST(CellSize, SearchFindsTheLowestCostSideOfAll) {
+  // optimal_cell_size follows each piece of the cost (direct scans below kPrefilterCells d,
+  // pre-tested above) only until it rises: it must pick the side an exhaustive search over the same
+  // sides picks, for gases from uniform to the piston's dense, hot, moving zone next to a dilute one.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const double eta1 : {0.012, 0.1, 0.3}) {
+    const double d = diameter(eta1), n1 = number_density(eta1), ly = 17.2;
+    for (int trial = 0; trial < 200; ++trial) {
+      std::vector<StripState> strips;
+      const int count = 1 + static_cast<int>(40 * u(rng));
+      for (int k = 0; k < count; ++k) {
+        const double dense = u(rng) < 0.3 ? 1 + 40 * u(rng) : 1.0;  // ρ/ρ1
+        const double n = std::min(dense * n1, 0.8 * 4 / (std::numbers::pi * d * d));
+        strips.push_back({1 + 2000 * u(rng), n, kT1 * (0.05 + 100 * u(rng) * u(rng)), 25 * u(rng) * (dense > 1)});
+      }
+      const CellCostModel model(d, strips);
+      double best = d, best_cost = HUGE_VAL;
+      for (double L = d; L <= ly; L *= 1.05)
+        if (const double c = model.cost(L); c < best_cost) {
+          best_cost = c;
+          best = L;
+        }
+      ASSERT_EQ(optimal_cell_size(d, strips, ly), best) << "eta1 " << eta1 << ", trial " << trial;
+    }
+  }
 }
 
 TEST(Dynamics, LookAheadPrefetchingChangesNothing) {
