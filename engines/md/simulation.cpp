@@ -7,6 +7,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
 #include "prediction.hpp"
 #include "select.hpp"
 
@@ -319,15 +323,16 @@ using Mask4 = std::int64_t __attribute__((vector_size(32)));
 
 template <bool Periodic>
 void Simulation::scan_direct(std::int32_t i, const std::int32_t* ids, int len, Candidate& best) {
-  const Disk& di = s_[i];
+  const Disk* const disks = s_.disk.data();  // (held here: the writes to best could alias the vector's)
+  const Disk& di = disks[i];
   const double xi = di.x, yi = di.y, vxi = di.vx, vyi = di.vy, now = now_, d2 = d2_, ly = box_.ly;
   for (int g = 0; g < len; g += 4) {
     // (1) Four disks at once, branch-free, all their lines fetched together: separation r and
     // relative velocity w at now, and the terms b, c, disc of prediction.hpp.
-    const Disk& d0 = s_[ids[g]];
-    const Disk& d1 = s_[ids[g + 1]];
-    const Disk& d2k = s_[ids[g + 2]];
-    const Disk& d3 = s_[ids[g + 3]];
+    const Disk& d0 = disks[ids[g]];
+    const Disk& d1 = disks[ids[g + 1]];
+    const Disk& d2k = disks[ids[g + 2]];
+    const Disk& d3 = disks[ids[g + 3]];
     const Double4 vx = Double4{d0.vx, d1.vx, d2k.vx, d3.vx};
     const Double4 vy = Double4{d0.vy, d1.vy, d2k.vy, d3.vy};
     const Double4 dt = now - Double4{d0.t, d1.t, d2k.t, d3.t};
@@ -344,13 +349,17 @@ void Simulation::scan_direct(std::int32_t i, const std::int32_t* ids, int len, C
     const Double4 disc = b * b - (wx * wx + wy * wy) * c;
     // approaching and meeting (never i itself: r = w = 0, so b = 0)
     const Mask4 m = (b < 0.0) & (disc > 0.0);
+#if defined(__AVX__)
+    int meet = _mm256_movemask_pd(reinterpret_cast<__m256d>(m));
+#else
     int meet = static_cast<int>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+#endif
     // (2) those that meet: their contact time; the earliest is disk i's candidate
     while (meet) {
       const int u = __builtin_ctz(static_cast<unsigned>(meet));
       meet &= meet - 1;
       const double t = now + contact_time(b[u], c[u], disc[u]);
-      if (t < best.t) best = {t, ids[g + u], s_[ids[g + u]].count};
+      if (t < best.t) best = {t, ids[g + u], disks[ids[g + u]].count};
     }
   }
 }
