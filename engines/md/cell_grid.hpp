@@ -11,6 +11,10 @@
 #include <cstring>
 #include <vector>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include "disks.hpp"
 #include "huge_pages.hpp"
 
@@ -79,8 +83,7 @@ class CellGrid {
   // Removes disk i from its cell.
   void remove(const DiskVector& s, std::int32_t i) {
     Row& row = rows_[index(s[i].cx, s[i].cy)];
-    int m = kInline;
-    for (int k = 0; k < kInline; ++k) m = ((k < row.count) & (row.ids[k] == i)) ? k : m;  // branch-free search
+    const int m = inline_slot(row, i);
     if (m < kInline) {  // inline: the last disk takes its place (from the overflow list if any)
       if (row.count > kInline) {
         row.ids[m] = row.overflow;
@@ -112,6 +115,20 @@ class CellGrid {
   };
   static_assert(sizeof(Row) == 32 && offsetof(Row, ids) + 8 * sizeof(std::int32_t) == 40);
   static int clamp(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
+  // The inline slot of disk i in row, kInline if it is not inline: branch-free (where i sits is a
+  // coin flip), the six ids compared at once when AVX2 is there.
+  static int inline_slot(const Row& row, std::int32_t i) {
+#if defined(__AVX2__)
+    const __m256i lanes = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&row));  // count, overflow, ids
+    const unsigned equal = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(lanes, _mm256_set1_epi32(i)))));
+    const unsigned found = (equal >> 2) & ((1u << std::min(row.count, kInline)) - 1u);
+    return __builtin_ctz(found | (1u << kInline));  // (kInline when not found)
+#else
+    int m = kInline;
+    for (int k = 0; k < kInline; ++k) m = ((k < row.count) & (row.ids[k] == i)) ? k : m;
+    return m;
+#endif
+  }
 
   std::vector<Row, HugePageAllocator<Row>> rows_;
   std::vector<std::int32_t> overflow_next_;  // per disk: next disk of its cell's overflow list

@@ -7,14 +7,27 @@
 
 namespace granular::md {
 
-// c ? a : b, by masking.
+// c ? a : b: a conditional move on x86-64 (written out: the compiler's choice is a branch here),
+// else by masking.
 inline std::int32_t select(bool c, std::int32_t a, std::int32_t b) {
+#if defined(__x86_64__)
+  const std::uint32_t flag = c;
+  asm("testl %1, %1\n\tcmovnzl %2, %0" : "+r"(b) : "r"(flag), "r"(a) : "cc");
+  return b;
+#else
   const std::int32_t mask = -static_cast<std::int32_t>(c);
   return (a & mask) | (b & ~mask);
+#endif
 }
 inline std::uint64_t select(bool c, std::uint64_t a, std::uint64_t b) {
+#if defined(__x86_64__)
+  const std::uint64_t flag = c;
+  asm("testq %1, %1\n\tcmovnzq %2, %0" : "+r"(b) : "r"(flag), "r"(a) : "cc");
+  return b;
+#else
   const std::uint64_t mask = -static_cast<std::uint64_t>(c);
   return (a & mask) | (b & ~mask);
+#endif
 }
 // c ? a : b and max(0, t) = (t > 0 ? t : 0) for doubles, in SSE2 registers: compilers fold the
 // scalar forms back into branches.
