@@ -118,21 +118,22 @@ class Simulation {
   bool look_ahead = false;      // prefetch the data of the coming events (set for large N)
 
  private:
-  void process(std::int32_t i);
+  [[gnu::always_inline]] inline void process(std::int32_t i);
   void collide(std::int32_t i, std::int32_t j);
   void predict(std::int32_t i);                        // full: 3 x 3 cells
-  void predict_after_crossing(std::int32_t i, EventKind dir);  // newly adjacent cells only
+  [[gnu::always_inline]] inline void predict_after_crossing(std::int32_t i, EventKind dir);  // newly adjacent cells only
   // Pair predictions of disk i (at now_) against the disks of the given cells.
   template <int Count>
-  void scan_cells(std::int32_t i, const int* cells, Candidate& best);
+  [[gnu::always_inline]] inline void scan_cells(std::int32_t i, const int* cells, Candidate& best);
   // Two ways, identical in their results: a single-precision pre-test on the tracks, then the
   // double-precision test for the few that pass (when few pairs meet: cells of many diameters),
   // or the double-precision test on every disk line, fetched together (when many meet: the pre-test
   // would make their fetches wait for it).
+  // (these three inlined into the predictions: a call per scan cost 2-3 % of the instructions)
   template <bool Periodic>
-  void scan_prefiltered(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
+  [[gnu::always_inline]] inline void scan_prefiltered(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
   template <bool Periodic>
-  void scan_direct(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
+  [[gnu::always_inline]] inline void scan_direct(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
   // Room for the ids of 9 whole cell rows and the padding (the rows widen when a cell fills up).
   void size_scan_buffer() {
     const std::size_t need = 9 * static_cast<std::size_t>(std::max(cells_.max_count(), CellGrid::kInline) + 2) + 8;
@@ -144,8 +145,8 @@ class Simulation {
     double t;
     EventKind kind;
   };
-  Boundary next_boundary(std::int32_t i) const;
-  void schedule(std::int32_t i, Boundary ahead);
+  [[gnu::always_inline]] inline Boundary next_boundary(std::int32_t i) const;
+  [[gnu::always_inline]] inline void schedule(std::int32_t i, Boundary ahead);
   // The boundary ahead of a disk in a column (row), by direction: coordinate and event.
   struct Edge {
     double at;
