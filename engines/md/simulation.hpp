@@ -118,8 +118,11 @@ class Simulation {
   bool look_ahead = false;      // prefetch the data of the coming events (set for large N)
 
  private:
+  // The steps of the event loop marked always_inline are compiled into it: the loop's state stays in
+  // registers (callgrind: 14 % fewer instructions per event in (a), 14 % in (b); the calendar's
+  // find_min inlined as well was 4 % worse).
   [[gnu::always_inline]] inline void process(std::int32_t i);
-  void collide(std::int32_t i, std::int32_t j);
+  [[gnu::always_inline]] inline void collide(std::int32_t i, std::int32_t j);
   void predict(std::int32_t i);                        // full: 3 x 3 cells
   [[gnu::always_inline]] inline void predict_after_crossing(std::int32_t i, EventKind dir);  // newly adjacent cells only
   // Pair predictions of disk i (at now_) against the disks of the given cells.
@@ -129,7 +132,6 @@ class Simulation {
   // double-precision test for the few that pass (when few pairs meet: cells of many diameters),
   // or the double-precision test on every disk line, fetched together (when many meet: the pre-test
   // would make their fetches wait for it).
-  // (these three inlined into the predictions: a call per scan cost 2-3 % of the instructions)
   template <bool Periodic>
   [[gnu::always_inline]] inline void scan_prefiltered(std::int32_t i, const std::int32_t* ids, int len, Candidate& best);
   template <bool Periodic>
