@@ -27,6 +27,7 @@ class CalendarQueue {
     mask_ = static_cast<std::int64_t>(b) - 1;
     head_.assign(b + 1, -1);  // buckets, then the overflow list
     e_.assign(n + 1, Entry{});  // + the scratch entry
+    scratch_ = static_cast<std::int32_t>(n);
     set_width(width);
     cur_ = bucket_of(t0);
     year_start_time_ = t0;
@@ -122,7 +123,7 @@ class CalendarQueue {
     e_[select(next >= 0, next, scratch())].prev = prev;
     e.next = kUnlinked;
   }
-  std::int32_t scratch() const { return static_cast<std::int32_t>(e_.size() - 1); }
+  std::int32_t scratch() const { return scratch_; }  // (the last entry)
   // Moves every overflow event now inside the calendar window [cur, cur + B) into its bucket.
   void spill_overflow() {
     std::int32_t id = head_.back();
@@ -212,6 +213,7 @@ class CalendarQueue {
   bool min_valid_ = false;
   std::int32_t min_id_ = 0;
   std::int32_t hint_ = -1;
+  std::int32_t scratch_ = 0;
   std::uint64_t pops_ = 0;
 };
 

@@ -175,7 +175,7 @@ class Simulation {
   void report_progress();
   void prefetch_ahead();
   // The 3 x 3 cells around cell (cx, cy), the empty cell for those outside the grid.
-  void neighbourhood(int cx, int cy, int* cells) const;
+  [[gnu::always_inline]] inline void neighbourhood(int cx, int cy, int* cells) const;
   void around_event(std::int32_t i, int* cells) const;
   // Look-ahead of prefetch_ahead(), in buckets (about events): stage 1, 2, 3.
   static constexpr int kAhead = 12, kMid = 6, kNear = 3, kRing = 15;
