@@ -4,6 +4,7 @@
 // examined or processed (position, velocity, local time, counter, cell, predicted collision) sit in
 // one 64-byte cache line per disk: a neighbour check costs one memory access.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -39,6 +40,8 @@ struct alignas(64) Disk {
   }
 };
 static_assert(sizeof(Disk) == 64);
+static_assert(offsetof(Disk, y) == 8 && offsetof(Disk, vx) == 16 && offsetof(Disk, vy) == 24,
+              "the direct scan loads x, y, vx, vy as one vector");
 
 using DiskVector = std::vector<Disk, HugePageAllocator<Disk>>;
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #if defined(__AVX__)
@@ -333,11 +334,19 @@ void Simulation::scan_direct(std::int32_t i, const std::int32_t* ids, int len, C
     const Disk& d1 = disks[ids[g + 1]];
     const Disk& d2k = disks[ids[g + 2]];
     const Disk& d3 = disks[ids[g + 3]];
-    const Double4 vx = Double4{d0.vx, d1.vx, d2k.vx, d3.vx};
-    const Double4 vy = Double4{d0.vy, d1.vy, d2k.vy, d3.vy};
+    // (x, y, vx, vy lie side by side in a disk's line: four whole loads, transposed)
+    Double4 r0, r1, r2, r3;
+    std::memcpy(&r0, &d0.x, sizeof r0);
+    std::memcpy(&r1, &d1.x, sizeof r1);
+    std::memcpy(&r2, &d2k.x, sizeof r2);
+    std::memcpy(&r3, &d3.x, sizeof r3);
+    const Double4 lo01 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6), hi01 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
+    const Double4 lo23 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6), hi23 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
+    const Double4 x = __builtin_shufflevector(lo01, lo23, 0, 1, 4, 5), vx = __builtin_shufflevector(lo01, lo23, 2, 3, 6, 7);
+    const Double4 y = __builtin_shufflevector(hi01, hi23, 0, 1, 4, 5), vy = __builtin_shufflevector(hi01, hi23, 2, 3, 6, 7);
     const Double4 dt = now - Double4{d0.t, d1.t, d2k.t, d3.t};
-    const Double4 rx = Double4{d0.x, d1.x, d2k.x, d3.x} + vx * dt - xi;
-    Double4 ry = Double4{d0.y, d1.y, d2k.y, d3.y} + vy * dt - yi;
+    const Double4 rx = x + vx * dt - xi;
+    Double4 ry = y + vy * dt - yi;
     if constexpr (Periodic) {
       const Double4 zero = Double4{}, up = zero + ly;
       ry -= ry > 0.5 * ly ? up : zero;
