@@ -38,7 +38,10 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
   const double xp = sim.piston_position(t);
   times_.push_back(t);
   // Raw moments per strip (piston-frame velocities), and the 2D counts.
-  std::vector<double> n(ns_, 0.0), sx(ns_, 0.0), sy(ns_, 0.0), sxx(ns_, 0.0), syy(ns_, 0.0), sxy(ns_, 0.0);
+  struct Moments {  // of one strip (one record per strip: one address per disk)
+    double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  };
+  std::vector<Moments> moments(ns_);
   const std::size_t f0 = field_.size();
   field_.resize(f0 + ns_ * ny2_, 0);
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -48,23 +51,25 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     const double vx = s[i].vx - c_.up, vy = s[i].vy;
     const std::size_t k = std::min(static_cast<std::size_t>(std::max(x, 0.0) / c_.dx), ns_ - 1);
     const std::size_t j = std::min(static_cast<std::size_t>(std::max(y, 0.0) / c_.dx), ny2_ - 1);
-    n[k] += 1;
-    sx[k] += vx;
-    sy[k] += vy;
-    sxx[k] += vx * vx;
-    syy[k] += vy * vy;
-    sxy[k] += vx * vy;
+    Moments& a = moments[k];
+    a.n += 1;
+    a.sx += vx;
+    a.sy += vy;
+    a.sxx += vx * vx;
+    a.syy += vy * vy;
+    a.sxy += vx * vy;
     field_[f0 + k * ny2_ + j] += 1;
   }
   const double dt = t - interval_start_;
   states_.assign(ns_, StripState{0, 0, 0, 0});
   for (std::size_t k = 0; k < ns_; ++k) {
-    count_.push_back(static_cast<std::int32_t>(n[k]));
-    sum_vx_.push_back(sx[k]);
-    sum_vy_.push_back(sy[k]);
-    sum_vxx_.push_back(sxx[k]);
-    sum_vyy_.push_back(syy[k]);
-    sum_vxy_.push_back(sxy[k]);
+    const Moments& a = moments[k];
+    count_.push_back(static_cast<std::int32_t>(a.n));
+    sum_vx_.push_back(a.sx);
+    sum_vy_.push_back(a.sy);
+    sum_vxx_.push_back(a.sxx);
+    sum_vyy_.push_back(a.syy);
+    sum_vxy_.push_back(a.sxy);
     collisions_.push_back(tally_.collisions[k]);
     inelastic_.push_back(tally_.inelastic[k]);
     dissipation_.push_back(tally_.dissipation[k]);
@@ -78,21 +83,21 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
       for (auto* v : {&ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_}) v->push_back(kNaN);
       continue;
     }
-    density_.push_back(n[k] / area / c_.n1);
-    if (n[k] == 0) {
+    density_.push_back(a.n / area / c_.n1);
+    if (a.n == 0) {
       for (auto* v : {&ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_}) v->push_back(kNaN);
       continue;
     }
-    const double u = sx[k] / n[k], w = sy[k] / n[k];
-    const double txx = sxx[k] / n[k] - u * u, tyy = syy[k] / n[k] - w * w;  // m <c_x²>, m = 1
+    const double u = a.sx / a.n, w = a.sy / a.n;
+    const double txx = a.sxx / a.n - u * u, tyy = a.syy / a.n - w * w;  // m <c_x²>, m = 1
     ux_.push_back(u);
     uy_.push_back(w);
-    states_[k] = {n[k], n[k] / area, 0.5 * (txx + tyy), u + c_.up};
+    states_[k] = {a.n, a.n / area, 0.5 * (txx + tyy), u + c_.up};
     Txx_.push_back(txx / kT1);
     Tyy_.push_back(tyy / kT1);
     T_.push_back(0.5 * (txx + tyy) / kT1);
     // Pressure tensor: kinetic n<c_a c_a> plus collisional Σ J_a r_a / (A Δt).
-    double Pxx = n[k] * txx / area, Pyy = n[k] * tyy / area;
+    double Pxx = a.n * txx / area, Pyy = a.n * tyy / area;
     if (dt > 0) {
       Pxx += tally_.jxrx[k] / (area * dt);
       Pyy += tally_.jyry[k] / (area * dt);
