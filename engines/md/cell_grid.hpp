@@ -11,7 +11,7 @@
 #include <cstring>
 #include <vector>
 
-#if defined(__AVX2__)
+#if defined(__AVX__)
 #include <immintrin.h>
 #endif
 
@@ -53,13 +53,14 @@ class CellGrid {
   int max_count() const { return max_count_; }  // most disks a cell has held since build()
   // Appends the ids of cell c to out (which has room for kInline + 2 more entries than the count:
   // the inline ids are copied as a whole, no branch on the count) and returns the count.
-  int copy_members(int c, std::int32_t* out) const {
-    const Row& row = rows_[c];
-    std::memcpy(out, row.ids, 8 * sizeof(std::int32_t));  // the 6 ids and 2 past them (not counted)
-    if (row.count <= kInline) return row.count;
-    int n = kInline;
-    for (std::int32_t k = row.overflow; k >= 0; k = overflow_next_[k]) out[n++] = k;
-    return n;
+  int copy_members(int c, std::int32_t* out) const { return copy_row(rows_[c], out); }
+  // The same for Count cells, one after the other; the number of ids.
+  template <int Count>
+  int copy_members(const int* cells, std::int32_t* out) const {
+    const Row* const rows = rows_.data();  // (held here: the stores to out could alias the vector's)
+    int len = 0;
+    for (int c = 0; c < Count; ++c) len += copy_row(rows[cells[c]], out + len);
+    return len;
   }
   template <class F>
   void for_each_member(int c, F&& f) const {
@@ -115,6 +116,18 @@ class CellGrid {
   };
   static_assert(sizeof(Row) == 32 && offsetof(Row, ids) + 8 * sizeof(std::int32_t) == 40);
   static int clamp(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
+  int copy_row(const Row& row, std::int32_t* out) const {
+    // the 6 ids and 2 past them (not counted), as one 32-byte move
+#if defined(__AVX__)
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row.ids)));
+#else
+    std::memcpy(out, row.ids, 8 * sizeof(std::int32_t));
+#endif
+    if (row.count <= kInline) return row.count;
+    int n = kInline;
+    for (std::int32_t k = row.overflow; k >= 0; k = overflow_next_[k]) out[n++] = k;
+    return n;
+  }
   // The inline slot of disk i in row, kInline if it is not inline: branch-free (where i sits is a
   // coin flip), the six ids compared at once when AVX2 is there.
   static int inline_slot(const Row& row, std::int32_t i) {

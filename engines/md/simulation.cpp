@@ -378,8 +378,7 @@ void Simulation::scan_cells(std::int32_t i, const int* cells, Candidate& best) {
   // The ids of the cells' disks in one buffer (whole rows copied, no branch on the counts),
   // padded with i itself to a multiple of eight (a disk never meets itself).
   std::int32_t* ids = scan_ids_.data();
-  int len = 0;
-  for (int c = 0; c < Count; ++c) len += cells_.copy_members(cells[c], ids + len);
+  const int len = cells_.copy_members<Count>(cells, ids);
   for (int u = 0; u < 8; ++u) ids[len + u] = i;
   if (prefilter_) {
     if (box_.periodic) scan_prefiltered<true>(i, ids, len, best);
