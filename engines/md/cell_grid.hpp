@@ -59,6 +59,7 @@ class CellGrid {
   int copy_members(const int* cells, std::int32_t* out) const {
     const Row* const rows = rows_.data();  // (held here: the stores to out could alias the vector's)
     int len = 0;
+#pragma GCC unroll 9
     for (int c = 0; c < Count; ++c) len += copy_row(rows[cells[c]], out + len);
     return len;
   }
