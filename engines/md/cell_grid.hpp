@@ -51,10 +51,9 @@ class CellGrid {
   // The first id slots of cell c, k < 6 (past the count: stale ids, still valid disk indices).
   std::int32_t first_id(int c, int k) const { return rows_[c].ids[k]; }
   int max_count() const { return max_count_; }  // most disks a cell has held since build()
-  // Appends the ids of cell c to out (which has room for kInline + 2 more entries than the count:
-  // the inline ids are copied as a whole, no branch on the count) and returns the count.
-  int copy_members(int c, std::int32_t* out) const { return copy_row(rows_[c], out); }
-  // The same for Count cells, one after the other; the number of ids.
+  // Appends the ids of Count cells to out, one cell after the other, and returns their number (out
+  // has room for kInline + 2 more entries than that: a cell's inline ids are copied as a whole, no
+  // branch on its count).
   template <int Count>
   int copy_members(const int* cells, std::int32_t* out) const {
     const Row* const rows = rows_.data();  // (held here: the stores to out could alias the vector's)

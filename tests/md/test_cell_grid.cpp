@@ -1,6 +1,6 @@
-// The cell grid (rows from a pool, six inline ids and an overflow list) against a brute-force
+// The cell grid (a 32-byte row per cell: six inline ids and an overflow list) against a brute-force
 // model (a set of ids per cell) under random inserts, moves and removals, including crowded cells
-// that overflow and cells that empty and get their row back; and the always-empty cell outside.
+// that overflow and cells that empty and fill again; and the always-empty cell outside.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +15,7 @@ using namespace granular::md;
 namespace {
 std::vector<std::int32_t> members(const CellGrid& g, int c) {
   std::vector<std::int32_t> out(g.count(c) + CellGrid::kInline + 2);
-  out.resize(static_cast<std::size_t>(g.copy_members(c, out.data())));
+  out.resize(static_cast<std::size_t>(g.copy_members<1>(&c, out.data())));
   std::vector<std::int32_t> walked;
   g.for_each_member(c, [&](std::int32_t k) { walked.push_back(k); });
   EXPECT_EQ(walked, out) << "copy_members and for_each_member disagree in cell " << c;
