@@ -20,3 +20,9 @@ target_compile_options(granular_md PRIVATE ${GRANULAR_MD_ARCH} -ffp-contract=off
 add_executable(md-cell-size-scan ${CMAKE_SOURCE_DIR}/benchmarks/md/cell_size_scan.cpp)
 target_link_libraries(md-cell-size-scan PRIVATE granular_md)
 target_compile_options(md-cell-size-scan PRIVATE ${GRANULAR_MD_ARCH} -ffp-contract=off)
+
+# Benchmark tool (benchmarks/md): memory latency and parallelism of the machine, for the bounds of
+# the event loop at large N.
+add_executable(md-memory-chase ${CMAKE_SOURCE_DIR}/benchmarks/md/memory_chase.cpp)
+target_include_directories(md-memory-chase PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(md-memory-chase PRIVATE ${GRANULAR_MD_ARCH})
