@@ -58,9 +58,15 @@ class CalendarQueue {
     __builtin_prefetch(&e_[e.prev & ~(e.prev >> 31)]);
   }
 
-  // Fetches the bucket head that set(id, t) will link into (a random line of the calendar).
+  // The entry after id in its bucket (< 0: none).
+  std::int32_t next_in_bucket(std::int32_t id) const { return e_[id].next; }
+  // The list set(id, t) would link id into (a bucket, or the overflow list), its first entry (< 0:
+  // none), and a fetch of that head (a random line of the calendar).
+  std::size_t slot_for(double t) const { return t < kInf ? slot_of(t) : head_.size() - 1; }
+  std::int32_t head(std::size_t slot) const { return head_[slot]; }
+  void prefetch_head(std::size_t slot) const { __builtin_prefetch(&head_[slot]); }
   void prefetch_slot(double t) const {
-    if (t < kInf) __builtin_prefetch(&head_[slot_of(t)]);
+    if (t < kInf) prefetch_head(slot_of(t));
   }
 
   void set(std::int32_t id, double t) {

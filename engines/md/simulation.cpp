@@ -113,29 +113,46 @@ void Simulation::advance_to(double t) {
 
 void Simulation::prefetch_ahead() {
   // Events come in time order from anywhere in the box: each one's data would be a chain of cache
-  // (at large N, DRAM) misses: queue entry, disk, cell rows, the disks in them. The calendar knows
-  // the coming events: a frontier kAhead buckets ahead hands each bucket's first disk, once, to
-  // three stages, each using what the one before brought in. Prefetches only: no effect on results.
+  // (at large N, DRAM) misses: queue entry, disk, cell rows, the disks in them, the bucket it goes
+  // to next. The calendar knows the coming events: a frontier kAhead buckets ahead hands each
+  // bucket's first two disks, once, to three stages, each using what the one before brought in.
+  // Prefetches only: no effect on results.
   const std::int64_t cur = queue_.current_bucket();
   if (swept_ < cur + kNear || swept_ > cur + kAhead) swept_ = cur + kNear;  // after a jump of the clock
-  while (swept_ < cur + kAhead) {
-    const std::int64_t b = ++swept_;
-    // (1) kAhead buckets ahead: the disk, its queue entry and event kind
-    const std::int32_t h = queue_.first_in(b), id = h & ~(h >> 31);  // (disk 0 for none: no branch)
-    ahead_[b & kRing] = id;
+  auto fetch_event = [this](std::int32_t h) {  // a disk's line, event kind and queue entry
+    const std::int32_t id = h & ~(h >> 31);  // (disk 0 for none: no branch)
     __builtin_prefetch(&s_[id]);
     __builtin_prefetch(&kind_[id]);
     queue_.prefetch_entry(id);
-    // (2) kMid ahead: the rows of the cells around where the event happens, the queue neighbours
+    return id;
+  };
+  while (swept_ < cur + kAhead) {
+    const std::int64_t b = ++swept_;
+    // (1) kAhead buckets ahead: the bucket's first disk; a bucket later, from its entry, the second
+    // (a third of the events are not the first of their bucket)
+    ahead_[b & kRing].first = fetch_event(queue_.first_in(b));
+    Ahead& behind = ahead_[(b - 1) & kRing];
+    behind.second = fetch_event(queue_.next_in_bucket(behind.first));
+    // (2) kMid ahead: the rows of the cells around where the events happen, the queue neighbours;
+    // and the bucket the first disk will go to next (a crossing keeps its velocity and candidate,
+    // so its next event is known but for the new cells' disks)
+    Ahead& mid = ahead_[(b - (kAhead - kMid)) & kRing];
     int cells[9];
-    const std::int32_t mid = ahead_[(b - (kAhead - kMid)) & kRing];
-    around_event(mid, cells);
-    for (int c = 0; c < 9; ++c) cells_.prefetch(cells[c]);
-    queue_.prefetch_links(mid);
-    // (3) kNear ahead: what the scans will read of the first disks of those cells (their tracks,
-    // four to a line, with the pre-test; else their disk lines)
-    const std::int32_t near = ahead_[(b - (kAhead - kNear)) & kRing];
-    around_event(near, cells);
+    for (const std::int32_t m : {mid.first, mid.second}) {
+      around_event(m, cells);
+      for (int c = 0; c < 9; ++c) cells_.prefetch(cells[c]);
+      queue_.prefetch_links(m);
+    }
+    const Disk& dm = s_[mid.first];
+    const CellStep step = cell_step(kind_[mid.first]);
+    const int cx = std::clamp(dm.cx + step.dx, 0, cells_.nx - 1), cy = std::clamp(dm.cy + step.dy, 0, cells_.ny - 1);
+    mid.slot = queue_.slot_for(std::min(boundary_from(dm, cx, cy, queue_.time(mid.first)).t, dm.candidate.t));
+    queue_.prefetch_head(mid.slot);
+    // (3) kNear ahead: what the scans will read of the first disks of the first event's cells (their
+    // tracks, four to a line, with the pre-test; else their disk lines), and the entry its disk
+    // will be linked in front of
+    const Ahead& near = ahead_[(b - (kAhead - kNear)) & kRing];
+    around_event(near.first, cells);
     if (prefilter_) {
       for (int c = 0; c < 9; ++c)
         for (int k = 0; k < 3; ++k) __builtin_prefetch(&tracks_[cells_.first_id(cells[c], k)]);
@@ -145,6 +162,8 @@ void Simulation::prefetch_ahead() {
         __builtin_prefetch(&s_[cells_.first_id(cells[c], 1)]);
       }
     }
+    const std::int32_t h = queue_.head(near.slot);
+    queue_.prefetch_entry(h & ~(h >> 31));
   }
 }
 
@@ -449,20 +468,23 @@ void Simulation::build_edges() {
 }
 
 Simulation::Boundary Simulation::next_boundary(std::int32_t i) const {
+  return boundary_from(s_[i], s_[i].cx, s_[i].cy, now_);
+}
+
+Simulation::Boundary Simulation::boundary_from(const Disk& di, int cx, int cy, double now) const {
   // The signs of vx and vy are coin flips: the boundary ahead is picked by indexing, the event by
   // selects (compilers turn a ternary into a branch here), so that no branch depends on them.
-  const Disk& di = s_[i];
-  const double x = di.x_at(now_), y = di.y_at(now_), vx = di.vx, vy = di.vy;
-  const Edge& ex = x_edges_[2 * static_cast<std::size_t>(di.cx) + (vx > 0.0)];
-  Boundary first{now_ + boundary_time(ex.at, x, vx), ex.kind};
+  const double x = di.x_at(now), y = di.y_at(now), vx = di.vx, vy = di.vy;
+  const Edge& ex = x_edges_[2 * static_cast<std::size_t>(cx) + (vx > 0.0)];
+  Boundary first{now + boundary_time(ex.at, x, vx), ex.kind};
   auto consider = [&](double dt, EventKind kind) {
-    const double t = now_ + dt;
+    const double t = now + dt;
     first.kind = static_cast<EventKind>(select(t < first.t, static_cast<std::int32_t>(kind), static_cast<std::int32_t>(first.kind)));
     first.t = std::min(t, first.t);  // (first of equal times kept, as the kind)
   };
   // the piston (the left wall, at rest at x = 0 until it starts)
-  consider(piston_time(x, vx, piston_position(now_), piston_velocity(), radius_), EventKind::Piston);
-  const Edge& ey = y_edges_[2 * static_cast<std::size_t>(di.cy) + (vy > 0.0)];
+  consider(piston_time(x, vx, piston_position(now), piston_velocity(), radius_), EventKind::Piston);
+  const Edge& ey = y_edges_[2 * static_cast<std::size_t>(cy) + (vy > 0.0)];
   consider(boundary_time(ey.at, y, vy), ey.kind);
   return first;
 }

@@ -148,6 +148,8 @@ class Simulation {
     EventKind kind;
   };
   [[gnu::always_inline]] inline Boundary next_boundary(std::int32_t i) const;
+  // The same for disk state di in cell (cx, cy) at time now (the look-ahead: a disk after its crossing).
+  [[gnu::always_inline]] inline Boundary boundary_from(const Disk& di, int cx, int cy, double now) const;
   [[gnu::always_inline]] inline void schedule(std::int32_t i, Boundary ahead);
   // The boundary ahead of a disk in a column (row), by direction: coordinate and event.
   struct Edge {
@@ -179,8 +181,12 @@ class Simulation {
   void around_event(std::int32_t i, int* cells) const;
   // Look-ahead of prefetch_ahead(), in buckets (about events): stage 1, 2, 3.
   static constexpr int kAhead = 12, kMid = 6, kNear = 3, kRing = 15;
-  std::int64_t swept_ = 0;          // last bucket handed to stage 1
-  std::int32_t ahead_[kRing + 1] = {};  // stage 1's disk per bucket (mod kRing + 1)
+  std::int64_t swept_ = 0;  // last bucket handed to stage 1
+  struct Ahead {
+    std::int32_t first = 0, second = 0;  // the bucket's first two disks (0 for none)
+    std::size_t slot = 0;                // the queue slot the first one likely goes to next
+  };
+  Ahead ahead_[kRing + 1];  // per bucket (mod kRing + 1)
 
   Box box_;
   double up_;

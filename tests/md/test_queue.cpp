@@ -98,3 +98,29 @@ TEST(EventQueues, CrowdedBucketsStillAgree) {
     if (u(rng) < 0.3) rekey(static_cast<std::size_t>(u(rng) * n), now + 1e-9 * u(rng));
   }
 }
+
+// The calendar's look-ahead accessors name the list an entry goes to: after set(id, t), id heads the
+// list slot_for(t) (a bucket, or the overflow list beyond the window), and the entry it was linked
+// in front of follows it.
+TEST(CalendarQueue, SlotForIsTheListSetLinksInto) {
+  const std::size_t n = 2000;
+  CalendarQueue cal;
+  cal.reset(n, 1e-3, 0.0);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int step = 0; step < 20000; ++step) {
+    const auto id = static_cast<std::int32_t>(rng() % n);
+    // mostly inside the window (2 n buckets of width 1e-3 from the current one), some far beyond
+    const double t = cal.top_time() < std::numeric_limits<double>::infinity() && step % 7 == 0
+                         ? cal.top_time() + 100.0 * u(rng)
+                         : (cal.top_time() < std::numeric_limits<double>::infinity() ? cal.top_time() : 0.0) + 2.0 * u(rng);
+    const std::size_t slot = cal.slot_for(t);
+    const std::int32_t before = cal.head(slot);
+    cal.set(id, t);
+    ASSERT_EQ(cal.head(slot), id) << "step " << step;
+    if (before != id) {
+      ASSERT_EQ(cal.next_in_bucket(id), before) << "step " << step;
+    }
+    if (step % 3 == 0) cal.set(cal.top(), cal.top_time() + 1e-3 * u(rng));  // pops move the window on
+  }
+}
