@@ -31,6 +31,10 @@ class EventQueue {
   void prefetch_entry(std::int32_t) const {}
   void prefetch_links(std::int32_t) const {}
   void prefetch_slot(double) const {}
+  std::int32_t next_in_bucket(std::int32_t) const { return -1; }
+  std::size_t slot_for(double) const { return 0; }
+  std::int32_t head(std::size_t) const { return -1; }
+  void prefetch_head(std::size_t) const {}
 
   // Sets the event time of disk id (up or down).
   void set(std::int32_t id, double t) {

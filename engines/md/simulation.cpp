@@ -36,8 +36,8 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
   kind_.assign(n, EventKind::None);
-  // Prefetching ahead pays where the data are far beyond the L2 (measured: 15 % faster at
-  // N = 10^6, 8 % at 3·10^5, even at 10^5, 5-10 % slower at 3·10^4).
+  // Prefetching ahead pays where the data are far beyond the L2 (session 2: 15 % faster at
+  // N = 10^6, 8 % at 3·10^5, even at 10^5; 5-20 % slower at 3·10^4 in sessions 2-5).
   look_ahead = n * sizeof(Disk) > (std::size_t{8} << 20);
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
   started_ = last_report_ = std::chrono::steady_clock::now();
@@ -115,8 +115,8 @@ void Simulation::prefetch_ahead() {
   // Events come in time order from anywhere in the box: each one's data would be a chain of cache
   // (at large N, DRAM) misses: queue entry, disk, cell rows, the disks in them, the bucket it goes
   // to next. The calendar knows the coming events: a frontier kAhead buckets ahead hands each
-  // bucket's first two disks, once, to three stages, each using what the one before brought in.
-  // Prefetches only: no effect on results.
+  // bucket's first two disks, once, to three stages (the third for the first disk only), each
+  // using what the one before brought in. Prefetches only: no effect on results.
   const std::int64_t cur = queue_.current_bucket();
   if (swept_ < cur + kNear || swept_ > cur + kAhead) swept_ = cur + kNear;  // after a jump of the clock
   auto fetch_event = [this](std::int32_t h) {  // a disk's line, event kind and queue entry
