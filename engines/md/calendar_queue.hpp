@@ -142,7 +142,7 @@ class CalendarQueue {
     }
   }
   void find_min() {
-    std::int64_t empty = 0;
+    std::int64_t empty = 0;  // buckets found empty since the calendar was last refilled
     for (;;) {
       const std::int32_t first = head_[static_cast<std::size_t>(cur_ & mask_)];
       if (first >= 0) {
@@ -169,8 +169,6 @@ class CalendarQueue {
         hint_ = select(other >= 0, other, hint_);
         return;
       }
-      ++cur_;
-      if ((cur_ & mask_) == 0) new_year();
       if (++empty > mask_) {  // a whole calendar empty: jump to the earliest overflow event
         if (head_.back() < 0) {  // nothing pending anywhere: every time is +inf
           min_id_ = 0;
@@ -181,6 +179,12 @@ class CalendarQueue {
         for (std::int32_t id = head_.back(); id >= 0; id = e_[id].next) tmin = std::min(tmin, e_[id].t);
         cur_ = bucket_of(tmin);
         spill_overflow();
+        empty = 0;
+        continue;
+      }
+      ++cur_;
+      if ((cur_ & mask_) == 0) {
+        new_year();  // (refills buckets from the overflow list, or rebuilds: they are unseen again)
         empty = 0;
       }
     }

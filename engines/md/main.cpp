@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   std::vector<double> snapshots{0.3, 1.5, 2.7, 3.9};
   std::string walls = "reflective", out = "run.h5", timing = "on", progress = "on";
   Cli cli("granular-md", "Event-driven MD of a piston-driven shock in a viscoelastic granular gas (2D hard disks)");
-  cli.integer("--n", n, "number of disks", {0.0, 2147483647.0, true, false})
+  cli.integer("--n", n, "number of disks (the event queue's slots are 32-bit: at most 2^29)", {0.0, 536870912.0, true, false})
       .real("--eta", eta, "initial packing fraction eta1", packing())
       .real("--ly", ly, "box height in lambda1", positive())
       .real("--eps", eps, "restitution of inelastic collisions", restitution())
@@ -71,12 +71,28 @@ int main(int argc, char** argv) {
   cli.rule([&]() -> std::string {
         const double d = diameter(eta);
         if (ly < 3 * d) return "--ly: must be at least 3 disk diameters (" + std::to_string(3 * d) + ")";
+        if (walls == "periodic" && ly < Simulation::kMinPeriodicRows * d)
+          return "--ly: periodic walls need at least 5 disk diameters (" + std::to_string(5 * d) + ")";
         if (lx() < 3 * d) return "--n: too few disks for a box of height ly (L_x < 3 d)";
         return "";
       })
       .rule([&]() -> std::string {
         if (cell_size != 0 && cell_size < diameter(eta))
           return "--cell-size: must be 0 (auto) or >= d = " + std::to_string(diameter(eta));
+        if (walls == "periodic" && cell_size > ly / Simulation::kMinPeriodicRows)
+          return "--cell-size: periodic walls need at least 5 cell rows (at most ly / 5 = " +
+                 std::to_string(ly / Simulation::kMinPeriodicRows) + ")";
+        return "";
+      })
+      .rule([&]() -> std::string {
+        // Strips and 2D bins of side dx: at least one bin across the box, and a density field that
+        // fits in memory (strips x rows x samples, 4 bytes each).
+        if (dx > ly) return "--dx: must be at most ly (" + std::to_string(ly) + ")";
+        const double field_bytes = 4.0 * std::ceil(lx() / dx) * std::ceil(ly / dx) *
+                                   (std::floor((t_end + t_therm) / dt_out) + 2);
+        if (field_bytes > 4.0 * (1u << 30))
+          return "--dx: the 2D density field would need " + std::to_string(field_bytes / (1u << 30)) +
+                 " GiB (more than 4): raise --dx or --dt-out";
         return "";
       })
       .rule([&]() -> std::string {
@@ -94,7 +110,7 @@ int main(int argc, char** argv) {
     const Box box = gas_box(n, eta, ly, walls == "periodic");
     // Cell size: tuned to the density (and re-tuned as the dense zone grows) unless given.
     const bool auto_cells = cell_size == 0;
-    const double max_cell = box.periodic ? ly / 3 : ly;
+    const double max_cell = box.periodic ? ly / Simulation::kMinPeriodicRows : ly;
     if (auto_cells) cell_size = default_cell_size(d, n1, max_cell);
     long regrids = 0;
     const double p1 = n1 * kT1 * z_henderson(eta);

@@ -22,8 +22,8 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   const std::size_t n = s_.size();
   if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
   cells_.build(box_.lx, box_.ly, cell_size, s_.size());
-  if (box_.periodic && cells_.ny < 3)
-    throw std::invalid_argument("periodic walls need ly >= 3 cells (ly >= 3 d)");
+  if (box_.periodic && cells_.ny < kMinPeriodicRows)
+    throw std::invalid_argument("periodic walls need at least 5 cell rows (cell size <= ly / 5)");
   build_edges();
   for (std::size_t i = 0; i < n; ++i) {
     s_[i].t = t0;
@@ -47,7 +47,8 @@ void Simulation::regrid(double cell_size) {
   if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
   const std::size_t n = s_.size();
   cells_.build(box_.lx, box_.ly, cell_size, s_.size());
-  if (box_.periodic && cells_.ny < 3) throw std::invalid_argument("periodic walls need ly >= 3 cells");
+  if (box_.periodic && cells_.ny < kMinPeriodicRows)
+    throw std::invalid_argument("periodic walls need at least 5 cell rows (cell size <= ly / 5)");
   build_edges();
   for (std::size_t i = 0; i < n; ++i) {
     Disk& di = s_[i];

@@ -73,6 +73,11 @@ using Queue = CalendarQueue;
 
 class Simulation {
  public:
+  // Periodic y: a scan takes the nearer image of each pair, which is the one through the adjacent
+  // rows only if no two rows are adjacent both ways round; with 3 rows a pair approaching through
+  // the far image was never tested. 5 rows leave the single-precision pre-test a margin too.
+  static constexpr int kMinPeriodicRows = 5;
+
   // disks: initial state, all at local time t0, inside the box, not overlapping.
   Simulation(const Box& box, const CollisionRule& rule, double up, double cell_size, Disks disks, double t0);
 

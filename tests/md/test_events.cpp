@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "simulation.hpp"
 
@@ -135,4 +136,24 @@ TEST(SingleEvents, PeriodicWrapCollision) {
   sim.advance_to(0.5);  // gap 1 - 1 = 0 after the wrap: contact at once
   EXPECT_EQ(sim.counters.collisions, 1u);
   EXPECT_DOUBLE_EQ(sim.disks()[1].vy, 1.0);
+}
+
+// Periodic y needs at least 5 cell rows: with 3, every row is next to every other both ways round,
+// a scan takes the nearer image of each pair, and a pair approaching through the other one was
+// never tested (the disks passed through each other). 3 or 4 rows are refused; with 5 (L_y = 3,
+// cells of 0.6, d = 0.3) a disk at rest at y = 0.05 and one at y = 1.6 coming down at unit speed
+// meet head-on at t = (1.55 - 0.3) / 1 = 1.25 and swap velocities.
+TEST(SingleEvents, PeriodicNeedsFiveRowsAndThenMeetsThroughTheNearImage) {
+  const Box box{10.0, 3.0, 0.3, true};
+  const Disks pair = make({{5, 0.05, 0, 0}, {5, 1.6, 0, -1}});
+  EXPECT_THROW(Simulation(box, CollisionRule{}, 0.0, 1.0, pair, 0.0), std::invalid_argument);   // 3 rows
+  EXPECT_THROW(Simulation(box, CollisionRule{}, 0.0, 0.75, pair, 0.0), std::invalid_argument);  // 4 rows
+  Simulation sim(box, CollisionRule{}, 0.0, 0.6, pair, 0.0);
+  sim.advance_to(1.2);
+  EXPECT_EQ(sim.counters.collisions, 0u);
+  sim.advance_to(1.5);
+  EXPECT_EQ(sim.counters.collisions, 1u);
+  EXPECT_DOUBLE_EQ(sim.disks()[0].vy, -1.0);
+  EXPECT_DOUBLE_EQ(sim.disks()[1].vy, 0.0);
+  EXPECT_LE(sim.max_overlap(), 1e-12);
 }

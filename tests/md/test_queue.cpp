@@ -99,6 +99,37 @@ TEST(EventQueues, CrowdedBucketsStillAgree) {
   }
 }
 
+// A handful of disks: the whole calendar (2 n buckets) is often empty, the next event sits in the
+// overflow list or in buckets just refilled from it, widths re-tune, times jump by orders of
+// magnitude. The calendar must still agree with the heap at every step (it once counted the empty
+// buckets seen before a refill and jumped past the refilled ones).
+TEST(EventQueues, FewEntriesAndLongJumpsAgree) {
+  {  // the case that showed it: disk 1's event refilled into the calendar, then skipped
+    BothQueues q(2, 1.0);
+    q.set(0, 0.5);
+    q.set(1, 1.5);
+    q.set(static_cast<std::size_t>(q.heap.top()), 100.0);
+    q.set(static_cast<std::size_t>(q.cal.top()), 6.5);
+    EXPECT_EQ(q.cal.top(), q.heap.top());
+    EXPECT_EQ(q.cal.top_time(), q.heap.top_time());
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const std::size_t n : {2, 3, 5, 17}) {
+    BothQueues q(n, 1.0);
+    for (std::size_t i = 0; i < n; ++i) q.set(i, 2.0 * u(rng));
+    for (int step = 0; step < 20000; ++step) {
+      ASSERT_EQ(q.cal.top(), q.heap.top()) << "n " << n << " step " << step;
+      ASSERT_EQ(q.cal.top_time(), q.heap.top_time()) << "n " << n << " step " << step;
+      const double now = q.heap.top_time();
+      const double r = u(rng);
+      const double ahead = r < 0.6 ? u(rng) : (r < 0.9 ? 10.0 * u(rng) : 1e3 * u(rng));
+      q.set(static_cast<std::size_t>(q.heap.top()), now + ahead);
+      if (u(rng) < 0.2) q.set(static_cast<std::size_t>(u(rng) * n), now + 100.0 * u(rng) * u(rng));
+    }
+  }
+}
+
 // The calendar's look-ahead accessors name the list an entry goes to: after set(id, t), id heads the
 // list slot_for(t) (a bucket, or the overflow list beyond the window), and the entry it was linked
 // in front of follows it.

@@ -126,6 +126,11 @@ def test_same_seed_same_bytes_other_seed_other_run(bin_dir, tmp_path):
     (["--walls", "sticky"], "--walls"),
     (["--snapshots", "1,x"], "--snapshots"),
     (["--cell-size", "0.01"], "--cell-size"),
+    (["--walls", "periodic", "--cell-size", "4"], "--cell-size"),  # 17.2 / 4: 4 rows, periodic needs 5
+    (["--walls", "periodic", "--ly", "0.15"], "--ly"),  # 3.8 d: fewer than 5 diameters
+    (["--dx", "20"], "--dx"),  # wider than L_y
+    (["--dx", "0.001"], "--dx"),  # a density field of many GiB
+    (["--n", "600000000"], "--n"),  # beyond the queue's 2^29
     (["--up", "200"], "--up"),
     (["--bogus", "1"], "--bogus"),
 ])
