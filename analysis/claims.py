@@ -99,7 +99,8 @@ def claim_strong_pullback(cases: Cases) -> dict:
                   reaccelerates=bool(dev["speed"] > 3 * dev["speed_se"] and dev["speed"] > 0),
                   constant_late_speed=bool(dev.get("r_squared", 0) > 0.95),
                   equilibrium_near_2=_near(eq["t_start"], 2.0))
-    return _record("strong_pullback", st, all(checks.values()), checks=checks, **_front_summary(d),
+    holds = None if None in checks.values() else all(checks.values())
+    return _record("strong_pullback", st, holds, checks=checks, **_front_summary(d),
                    equilibrium=eq, criterion=f"times within ±{TIME_TOLERANCE}; late speed > 3 se, r² > 0.95")
 
 

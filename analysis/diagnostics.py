@@ -74,9 +74,12 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
         if name in ds:
             series = ds[name]
             level = float(series.attrs.get("threshold", instability.THRESHOLD))
+            after = float(np.asarray(series.attrs.get("planar_window", [0.0]))[0])
             out["instability"] = dict(
                 measure=name, threshold=level, persist=instability.PERSIST,
-                onset={int(b): instability.onset_time(series.sel(band=b), threshold=level) for b in series.band.values},
+                # (after the planar window's start: the first compression is no instability)
+                onset={int(b): instability.onset_time(series.sel(band=b), threshold=level, after=after)
+                       for b in series.band.values},
                 bands=[(float(lo), float(hi)) for lo, hi in zip(series.band_lo.values, series.band_hi.values)],
                 series=series)
     return out

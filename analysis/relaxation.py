@@ -9,7 +9,10 @@ crosses the shock front to the end of the data (or of the path) and fitted by le
 i.e. the paper's A exp(-t/τ_R) + B with the time origin moved to the maximum (τ_R and B are the
 same; the paper's amplitude is A exp(t_max/τ_R)); this keeps A the post-front amplitude and the fit
 well conditioned. Standard errors are the square roots of the covariance diagonal, with the noise
-estimated from the residuals. A path is flagged ``ill_posed`` (its numbers kept, not dropped) when
+estimated from the residuals, inflated by √((1+ρ)/(1-ρ)) for the residuals' lag-1 autocorrelation
+ρ ≥ 0 (the variance factor of an AR(1) series): along an MD path the residuals are correlated in
+time (ρ = 0.7-0.9), and the bare covariance, which assumes independent ones, gave errors about 3x
+too small. A path is flagged ``ill_posed`` (its numbers kept, not dropped) when
 it has fewer than ``min_points`` samples, the fit fails or has no finite covariance, the amplitude
 is not significant (A < 3 σ_A: a flat path), τ_R ≤ 0, τ_R is not determined to better than 100 %
 (σ_τ > τ_R), or τ_R exceeds 10 times the fitted time span (no decay seen).
@@ -27,6 +30,15 @@ MIN_POINTS = 6
 
 def decay(t, A, tau, B):
     return A * np.exp(-t / tau) + B
+
+
+def correlation_inflation(resid, rho_max: float = 0.95) -> float:
+    """√((1+ρ)/(1-ρ)) for the lag-1 autocorrelation ρ of the residuals (clipped to [0, rho_max])."""
+    r = np.asarray(resid, float) - np.mean(resid)
+    denom = float(np.sum(r * r))
+    rho = float(np.sum(r[1:] * r[:-1])) / denom if denom > 0 and r.size > 2 else 0.0
+    rho = min(max(rho, 0.0), rho_max)
+    return float(np.sqrt((1.0 + rho) / (1.0 - rho)))
 
 
 def fit_relaxation(t, T, min_points: int = MIN_POINTS) -> dict:
@@ -51,8 +63,9 @@ def fit_relaxation(t, T, min_points: int = MIN_POINTS) -> dict:
             popt, pcov = curve_fit(decay, t, T, p0=[A0, max(tau0, 1e-3 * span), B0], maxfev=20000)
     except (RuntimeError, ValueError) as err:
         return {**nan, "reason": f"fit failed: {err}"[:80]}
-    perr = np.sqrt(np.diag(pcov)) if np.all(np.isfinite(pcov)) else np.full(3, np.nan)
     resid = T - decay(t, *popt)
+    perr = np.sqrt(np.diag(pcov)) if np.all(np.isfinite(pcov)) else np.full(3, np.nan)
+    perr = perr * correlation_inflation(resid)
     ss_tot = float(np.sum((T - T.mean()) ** 2))
     r2 = 1.0 - float(np.sum(resid**2)) / ss_tot if ss_tot > 0 else np.nan
     A, tau, B = popt

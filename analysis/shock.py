@@ -57,6 +57,8 @@ def _front_1d(f: np.ndarray, x: np.ndarray, min_jump: float) -> float:
 def front_velocity(x_s: xr.DataArray, window: float = DEFAULT_WINDOW) -> xr.DataArray:
     """dx_s/dt by a local linear least-squares fit over ``window`` (odd number of samples, ≥ 3)."""
     valid = x_s.dropna("time")
+    if valid.sizes["time"] < 3:  # (no front, or too short a one: nothing to differentiate)
+        return xr.full_like(x_s, np.nan).rename("front_velocity")
     dt = float(valid.time.diff("time").mean())
     n = max(int(round(window / dt)) // 2 * 2 + 1, 3)
     n = min(n, valid.sizes["time"] - (1 - valid.sizes["time"] % 2))

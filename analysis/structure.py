@@ -30,7 +30,7 @@ from .statistics import jackknife_error
 
 MIN_DROP_FLOOR = 0.1
 JITTER_FACTOR = 3.0
-STALL_FRACTION = 0.1
+STALL_SPEED = 0.1  # u_rms1, piston frame: a front this slow has stopped (developed fronts: 0.5-0.85)
 STALL_DURATION = 0.2
 RISE_FRACTION = 0.1
 DECAY_FRACTION = 0.1
@@ -52,11 +52,12 @@ def pullback(x_s: xr.DataArray, min_drop: float | None = None) -> dict:
 
     ``min_drop`` defaults to max(MIN_DROP_FLOOR, JITTER_FACTOR × front_jitter): a fixed fraction of a
     λ1 for the noiseless continuum, several times the front noise for MD ensembles."""
-    if min_drop is None:
+    if min_drop is None and x_s.notnull().sum() >= 3:
         min_drop = max(MIN_DROP_FLOOR, JITTER_FACTOR * front_jitter(x_s))
-    s = _median5(x_s.dropna("time"))
-    if s.sizes["time"] < 3:
+    valid = x_s.dropna("time")
+    if valid.sizes["time"] < 3:
         return dict(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan)
+    s = _median5(valid)
     v = s.values
     runmax = np.maximum.accumulate(v)
     drawdown = runmax - v
@@ -68,15 +69,19 @@ def pullback(x_s: xr.DataArray, min_drop: float | None = None) -> dict:
                 drop=drop, x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=min_drop)
 
 
-def stall(x_s: xr.DataArray, fraction: float = STALL_FRACTION, min_duration: float = STALL_DURATION,
+def stall(x_s: xr.DataArray, speed: float = STALL_SPEED, min_duration: float = STALL_DURATION,
           window: float = 0.5) -> dict:
-    """Did the front stop (velocity ≤ fraction × its maximum for ≥ min_duration): stalled, t_start, t_end, v_min."""
+    """Did the front stop (velocity in the piston frame ≤ ``speed`` for ≥ min_duration after its
+    maximum): stalled, t_start, t_end, v_min.
+
+    The level is absolute: a fraction of the maximum (the first instants' 7-9 u_rms1) would sit
+    above the developed speeds and call a steadily running front stalled."""
     v = front_velocity(x_s, window=window).dropna("time")
     if v.sizes["time"] < 3:
         return dict(stalled=None, t_start=np.nan, t_end=np.nan, v_min=np.nan, v_max=np.nan)
     i_max = int(v.argmax("time"))
     after = v.isel(time=slice(i_max, None))
-    slow = (after <= fraction * float(v.max())).values
+    slow = (after <= speed).values
     t = after.time.values
     best = (0.0, np.nan, np.nan)
     i = 0
@@ -91,7 +96,7 @@ def stall(x_s: xr.DataArray, fraction: float = STALL_FRACTION, min_duration: flo
         else:
             i += 1
     return dict(stalled=bool(best[0] >= min_duration), t_start=float(best[1]), t_end=float(best[2]),
-                v_min=float(after.min()), v_max=float(v.max()), fraction=fraction, min_duration=min_duration)
+                v_min=float(after.min()), v_max=float(v.max()), speed=speed, min_duration=min_duration)
 
 
 def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_fraction: float = 1 / 3,

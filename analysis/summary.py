@@ -24,14 +24,19 @@ def tau_plateau(relax) -> dict:
     return {"value": late["tau_R"], "error": float(err), "n_paths": int(late["n"])}
 
 
+def _flag(v):
+    """A verdict as JSON: None (undecided) stays None."""
+    return None if v is None else bool(v)
+
+
 def case_summary(diag: dict) -> dict:
     pb, st, dev, eq = diag["pullback"], diag["stall"], diag["developed_speed"], diag["equilibrium"]
     out = {
         "model": diag["model"], "up": diag["up"], "eps": diag["eps"], "up_over_ustar": diag["up_over_ustar"],
         "front_max": {"value": diag["x_s_max"], "time": diag["t_x_s_max"]},
-        "pullback": {"occurred": bool(pb["occurred"]), "t_start": pb["t_start"], "t_end": pb["t_end"],
+        "pullback": {"occurred": _flag(pb["occurred"]), "t_start": pb["t_start"], "t_end": pb["t_end"],
                      "depth": pb["drop"]},
-        "stall": {"stalled": bool(st["stalled"]), "t_start": st["t_start"], "t_end": st["t_end"]},
+        "stall": {"stalled": _flag(st["stalled"]), "t_start": st["t_start"], "t_end": st["t_end"]},
         "developed_speed": {"value": dev["speed"], "error": dev["speed_se"], "t_from": dev["t_from"],
                             "error_kind": dev.get("speed_se_kind", "fit")},
         "equilibrium_start": eq["t_start"],

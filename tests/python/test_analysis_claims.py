@@ -97,3 +97,18 @@ def test_a_comparison_within_its_error_does_not_decide():
 
 def test_reduced_case_file_name():
     assert ensemble.case_name({"model": "cont1d", "up": 20.0, "eps": 0.9}) == "cont1d_up20_eps0.90"
+
+
+def test_an_undefined_pullback_leaves_the_claim_undecided():
+    # A front too short to judge (pullback and stall None, e.g. fewer than 3 valid samples): the
+    # claim must say "not decided", not "does not hold" (all() read None as False).
+    nan = float("nan")
+    diag = dict(pullback=dict(occurred=None, t_start=nan, t_end=nan, drop=nan),
+                stall=dict(stalled=None, t_start=nan, t_end=nan),
+                developed_speed=dict(speed=0.6, speed_se=0.02, r_squared=0.99),
+                equilibrium=dict(t_start=2.0), x_s_max=nan, t_x_s_max=nan)
+
+    class OneCase:
+        def ratio(self, model, r, eps):
+            return diag
+    assert claims.claim_strong_pullback(OneCase())["holds"] is None

@@ -37,3 +37,23 @@ def test_relaxation_times_along_paths_start_at_the_post_front_maximum():
     assert res.t_max.sel(xi=5.0) == pytest.approx(1.0, abs=0.051)
     assert abs(float(res.tau_R.sel(xi=5.0)) - 0.6) < 3 * float(res.tau_R_se.sel(xi=5.0))
     assert not bool(res.ill_posed.sel(xi=5.0)) and bool(res.ill_posed.sel(xi=200.0))
+
+
+def test_errors_hold_for_residuals_correlated_in_time():
+    # Along an MD path the residuals are correlated (lag-1 correlation 0.7-0.9). With AR(1) noise of
+    # correlation 0.85 the spread of the fitted τ_R over 300 realisations must match the median
+    # stated error within a factor 1.5 either way (the bare covariance: 3.4x too small).
+    rng = np.random.default_rng(5)
+    t = np.arange(0.0, 4.0, 0.05)
+    taus, errors = [], []
+    for _ in range(300):
+        e = rng.normal(0, 1, t.size)
+        noise = np.empty(t.size)
+        noise[0] = e[0]
+        for k in range(1, t.size):
+            noise[k] = 0.85 * noise[k - 1] + np.sqrt(1 - 0.85**2) * e[k]
+        fit = relaxation.fit_relaxation(t, 100.0 * np.exp(-t / 0.7) + 10.0 + 2.0 * noise)
+        taus.append(fit["tau_R"])
+        errors.append(fit["tau_R_se"])
+    ratio = np.std(taus) / np.median(errors)
+    assert 1 / 1.5 < ratio < 1.5, ratio

@@ -119,3 +119,12 @@ def test_developed_speed_error_is_the_member_scatter():
     assert fit["speed_se"] == pytest.approx(expected, rel=0.3)
     assert fit["speed"] == pytest.approx(speeds.mean(), abs=3 * expected)
     assert fit["speed_se_fit"] < 0.2 * fit["speed_se"]
+
+
+def test_a_steadily_running_front_is_not_stalled():
+    # From 9 u_rms1 down to a developed 0.6, never stopping: a level of 10 % of the early maximum
+    # (0.9) sat above the developed speed and called this front stalled (review, session 5).
+    t = np.arange(0.05, 6.0001, 0.05)
+    x_s = xr.DataArray(0.6 * t + 7.0 * (1 - np.exp(-t / 0.8)), coords={"time": t}, dims="time")
+    st = structure.stall(x_s)
+    assert st["stalled"] is False and st["v_min"] > 0.5
