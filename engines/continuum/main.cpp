@@ -124,6 +124,21 @@ int main(int argc, char** argv) {
       .rule([&]() -> std::string {
         if (f.problem == "piston" && f.eos != "granular") return "--eos: the piston problem needs --eos granular";
         return "";
+      })
+      .rule([&]() -> std::string {
+        // The perturbed densities are clipped at ±3σ: 1 - 3σ > 0, and (1 + 3σ) η below close packing.
+        if (f.dim == 2 && f.perturb > 0 && !(3 * f.perturb < 1 && (1 + 3 * f.perturb) * f.eta < kCloseHexPacking))
+          return "--perturb: the densities 1 ± 3 sigma must stay in (0, 0.9069 / eta)";
+        return "";
+      })
+      .rule([&]() -> std::string {
+        // Cell indices are 32-bit: at most 2^31 - 1 cells in all.
+        const double nx = f.cells > 0 ? static_cast<double>(f.cells) : std::max(1.0, std::round(f.length / f.dx));
+        const double ny = f.dim == 2 ? std::max(1.0, std::round(f.height / (f.length / nx))) : 1.0;
+        if (nx * ny > 2147483647.0)
+          return std::string(f.cells > 0 ? "--cells" : "--dx") + ": the grid would have " + std::to_string(nx * ny) +
+                 " cells (at most 2^31 - 1)";
+        return "";
       });
   cli.parse(argc, argv);
 
@@ -219,6 +234,10 @@ int main(int argc, char** argv) {
       }
       sim.advance_to(t_k);
       prof.sample(sim, t_k, rho_unit, T_unit, p_unit);
+    }
+    for (; next_snap < snaps.size(); ++next_snap) {  // snapshots after the last output time (<= t_end)
+      sim.advance_to(snaps[next_snap]);
+      write_snapshot(next_snap, snaps[next_snap]);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

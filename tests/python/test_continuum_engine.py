@@ -2,6 +2,7 @@
 the non-physical-state stop, and homogeneous cooling with the threshold against scipy's solve_ivp."""
 import math
 
+import h5py
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -77,6 +78,8 @@ def test_piston_2d_profiles_and_snapshots(bin_dir, tmp_path):
     (["--problem", "riemann", "--left", "1,0"], "--left"),
     (["--problem", "riemann", "--right", "1,0,-1"], "--right"),
     (["--out", "/nonexistent/x.h5"], "--out"),
+    (["--dim", "2", "--perturb", "0.4"], "--perturb"),  # 1 - 3σ < 0
+    (["--cells", "4294967396"], "--cells"),  # beyond 32-bit cell indices
 ])
 def test_bad_flags_stop_with_one_line(bin_dir, tmp_path, args, pattern):
     r = run([euler(bin_dir), *args], cwd=tmp_path)
@@ -84,6 +87,15 @@ def test_bad_flags_stop_with_one_line(bin_dir, tmp_path, args, pattern):
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("granular-euler: error:") and pattern in lines[0], r.stderr
     assert not list(tmp_path.iterdir())
+
+
+def test_a_snapshot_after_the_last_output_time_is_written(bin_dir, tmp_path):
+    # t_end = 1, outputs every 0.3 (last at 0.9): a snapshot at 0.95 <= t_end was once dropped.
+    out = tmp_path / "late.h5"
+    run([euler(bin_dir), "--dim", "2", "--length", "12", "--height", "4", "--dx", "0.25", "--t-end", "1",
+         "--dt-out", "0.3", "--snapshots", "0.5,0.95", "--out", out])
+    with h5py.File(out) as f:
+        assert sorted(float(f["snapshots"][k].attrs["time"]) for k in f["snapshots"]) == [0.5, 0.95]
 
 
 def test_non_physical_state_stops_without_output(bin_dir, tmp_path):
