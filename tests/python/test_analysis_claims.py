@@ -112,3 +112,13 @@ def test_an_undefined_pullback_leaves_the_claim_undecided():
         def ratio(self, model, r, eps):
             return diag
     assert claims.claim_strong_pullback(OneCase())["holds"] is None
+
+
+def test_a_case_without_a_front_is_diagnosed_and_decides_nothing():
+    # No shock at all (T = 1 everywhere, e.g. a piston at rest): the diagnostics run, the front is
+    # NaN, pullback and stall are undefined, and the pullback claim is not decided.
+    flat = _case("pullback", 20.0, False)
+    flat["T"][:] = 1.0
+    d = diagnostics.case_diagnostics(flat)
+    assert np.isnan(d["x_s_max"]) and d["pullback"]["occurred"] is None and d["stall"]["stalled"] is None
+    assert _by_id(claims.evaluate_claims([flat]))["strong_pullback"]["holds"] is None
