@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli.hpp"
@@ -108,6 +109,13 @@ int main(int argc, char** argv) {
             {0.0, kCloseHexPacking, false, true})
       .word("--walls", f.walls, "top/bottom boundaries (2D)", {"reflective", "periodic"})
       .output("--out", f.out, "output HDF5 file");
+  // Cells along x and y: nx from --cells or --dx (length/nx an integer), square cells in 2D (ny rounded
+  // from height/dx); as doubles, so that absurd values are caught by the rule below, not wrapped.
+  auto grid_cells = [&] {
+    const double nx = f.cells > 0 ? static_cast<double>(f.cells) : std::max(1.0, std::round(f.length / f.dx));
+    const double ny = f.dim == 2 ? std::max(1.0, std::round(f.height / (f.length / nx))) : 1.0;
+    return std::pair{nx, ny};
+  };
   auto state_rule = [&](const char* flag, const std::vector<double>& w) -> std::string {
     if (w.size() == 3 && !(w[0] > 0.0 && w[2] > 0.0 && std::isfinite(w[1])))
       return std::string(flag) + ": density and pressure must be > 0 (rho,u,p)";
@@ -133,8 +141,7 @@ int main(int argc, char** argv) {
       })
       .rule([&]() -> std::string {
         // Cell indices are 32-bit: at most 2^31 - 1 cells in all.
-        const double nx = f.cells > 0 ? static_cast<double>(f.cells) : std::max(1.0, std::round(f.length / f.dx));
-        const double ny = f.dim == 2 ? std::max(1.0, std::round(f.height / (f.length / nx))) : 1.0;
+        const auto [nx, ny] = grid_cells();
         if (nx * ny > 2147483647.0)
           return std::string(f.cells > 0 ? "--cells" : "--dx") + ": the grid would have " + std::to_string(nx * ny) +
                  " cells (at most 2^31 - 1)";
@@ -143,10 +150,10 @@ int main(int argc, char** argv) {
   cli.parse(argc, argv);
 
   try {
-    // Grid: nx cells over [0, length), square cells in 2D (ny rounded from height/dx).
-    const long nx = f.cells > 0 ? f.cells : std::max(1L, std::lround(f.length / f.dx));
+    // Grid: nx cells over [0, length), ny over [0, height) in 2D (grid_cells).
+    const auto [nx_cells, ny_cells] = grid_cells();
+    const long nx = static_cast<long>(nx_cells), ny = static_cast<long>(ny_cells);
     const double dx = f.length / nx;
-    const long ny = f.dim == 2 ? std::max(1L, std::lround(f.height / dx)) : 1;
     const double dy = f.dim == 2 ? f.height / ny : 1.0;
     const Grid grid = Grid::make(static_cast<int>(f.dim), static_cast<int>(nx), static_cast<int>(ny), dx, dy);
 

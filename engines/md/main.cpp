@@ -71,17 +71,20 @@ int main(int argc, char** argv) {
   cli.rule([&]() -> std::string {
         const double d = diameter(eta);
         if (ly < 3 * d) return "--ly: must be at least 3 disk diameters (" + std::to_string(3 * d) + ")";
-        if (walls == "periodic" && ly < Simulation::kMinPeriodicRows * d)
-          return "--ly: periodic walls need at least 5 disk diameters (" + std::to_string(5 * d) + ")";
+        const int rows = Simulation::kMinPeriodicRows;
+        if (walls == "periodic" && ly < rows * d)
+          return "--ly: periodic walls need at least " + std::to_string(rows) + " disk diameters (" +
+                 std::to_string(rows * d) + ")";
         if (lx() < 3 * d) return "--n: too few disks for a box of height ly (L_x < 3 d)";
         return "";
       })
       .rule([&]() -> std::string {
         if (cell_size != 0 && cell_size < diameter(eta))
           return "--cell-size: must be 0 (auto) or >= d = " + std::to_string(diameter(eta));
-        if (walls == "periodic" && cell_size > ly / Simulation::kMinPeriodicRows)
-          return "--cell-size: periodic walls need at least 5 cell rows (at most ly / 5 = " +
-                 std::to_string(ly / Simulation::kMinPeriodicRows) + ")";
+        const int rows = Simulation::kMinPeriodicRows;
+        if (walls == "periodic" && cell_size > ly / rows)
+          return "--cell-size: periodic walls need at least " + std::to_string(rows) + " cell rows (at most ly / " +
+                 std::to_string(rows) + " = " + std::to_string(ly / rows) + ")";
         return "";
       })
       .rule([&]() -> std::string {

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #if defined(__AVX__)
 #include <immintrin.h>
@@ -20,11 +21,7 @@ namespace granular::md {
 Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double cell_size, Disks disks, double t0)
     : rule(r), box_(box), up_(up), now_(t0), radius_(0.5 * box.d), d2_(box.d * box.d), s_(std::move(disks)) {
   const std::size_t n = s_.size();
-  if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
-  cells_.build(box_.lx, box_.ly, cell_size, s_.size());
-  if (box_.periodic && cells_.ny < kMinPeriodicRows)
-    throw std::invalid_argument("periodic walls need at least 5 cell rows (cell size <= ly / 5)");
-  build_edges();
+  build_grid(cell_size);
   for (std::size_t i = 0; i < n; ++i) {
     s_[i].t = t0;
     cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(s_[i].x), cells_.row_of(s_[i].y));
@@ -43,13 +40,18 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   started_ = last_report_ = std::chrono::steady_clock::now();
 }
 
-void Simulation::regrid(double cell_size) {
+void Simulation::build_grid(double cell_size) {
   if (cell_size < box_.d) throw std::invalid_argument("cell size below the disk diameter");
-  const std::size_t n = s_.size();
   cells_.build(box_.lx, box_.ly, cell_size, s_.size());
   if (box_.periodic && cells_.ny < kMinPeriodicRows)
-    throw std::invalid_argument("periodic walls need at least 5 cell rows (cell size <= ly / 5)");
+    throw std::invalid_argument("periodic walls need at least " + std::to_string(kMinPeriodicRows) +
+                                " cell rows (cell size <= ly / " + std::to_string(kMinPeriodicRows) + ")");
   build_edges();
+}
+
+void Simulation::regrid(double cell_size) {
+  const std::size_t n = s_.size();
+  build_grid(cell_size);
   for (std::size_t i = 0; i < n; ++i) {
     Disk& di = s_[i];
     di.advance(now_);

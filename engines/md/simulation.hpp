@@ -161,6 +161,8 @@ class Simulation {
     double at;
     EventKind kind;
   };
+  // An empty cell grid of the given side (>= d; periodic: at least kMinPeriodicRows rows) and its edges.
+  void build_grid(double cell_size);
   void build_edges();
   std::vector<Edge> x_edges_, y_edges_;  // [2 column + (vx > 0)], [2 row + (vy > 0)]
   // The single-precision track of disk i (after its velocity or position changed), and all of
