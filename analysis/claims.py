@@ -83,6 +83,11 @@ def _near(t, target, tol=TIME_TOLERANCE):
     return bool(np.isfinite(t) and abs(t - target) <= tol)
 
 
+def _all_checks(checks: dict):
+    """All checks pass (True), one fails (False), or one is undefined (None: the claim is not decided)."""
+    return None if None in checks.values() else all(checks.values())
+
+
 def _front_summary(d):
     return dict(pullback=d["pullback"], stall=d["stall"], developed_speed=d["developed_speed"],
                 x_s_max=d["x_s_max"], t_x_s_max=d["t_x_s_max"])
@@ -99,7 +104,7 @@ def claim_strong_pullback(cases: Cases) -> dict:
                   reaccelerates=bool(dev["speed"] > 3 * dev["speed_se"] and dev["speed"] > 0),
                   constant_late_speed=bool(dev.get("r_squared", 0) > 0.95),
                   equilibrium_near_2=_near(eq["t_start"], 2.0))
-    holds = None if None in checks.values() else all(checks.values())
+    holds = _all_checks(checks)
     return _record("strong_pullback", st, holds, checks=checks, **_front_summary(d),
                    equilibrium=eq, criterion=f"times within ±{TIME_TOLERANCE}; late speed > 3 se, r² > 0.95")
 
@@ -128,7 +133,7 @@ def claim_weak_no_pullback(cases: Cases) -> dict:
     rep = _repress_any(d)
     checks = dict(no_pullback=d["pullback"]["occurred"] is False, no_stall=d["stall"]["stalled"] is False,
                   speed_decays=bool(late < early), no_repressurisation=None if rep is None else not rep)
-    holds = None if None in checks.values() else all(checks.values())
+    holds = _all_checks(checks)
     return _record("weak_no_pullback", st, holds, checks=checks, early_speed=early, late_speed=late,
                    **_front_summary(d), repressurisation=_repress_evidence(d))
 
@@ -140,7 +145,7 @@ def claim_intermediate_stall(cases: Cases) -> dict:
         return _record("intermediate_stall", st, None, reason="no MD case u_p/u* = 1.5, eps = 0.95")
     rep = _repress_any(d)
     checks = dict(stall=d["stall"]["stalled"], repressurisation=rep)
-    holds = None if None in checks.values() else all(checks.values())
+    holds = _all_checks(checks)
     return _record("intermediate_stall", st, holds, checks=checks, **_front_summary(d),
                    repressurisation=_repress_evidence(d))
 

@@ -32,9 +32,8 @@ def default_xi(x_s: xr.DataArray, up: float, fit_time: float = 1.0, n: int = N_P
     ξ - u_p t = x_s(t); ξ_max = max over t ≤ t_end - fit_time of x_s(t) + u_p t.
     """
     s = x_s.dropna("time")
-    if s.sizes["time"] == 0:  # no front: no path crosses one
-        return np.array([])
-    s = s.where(s.time <= float(s.time[-1]) - fit_time, drop=True)
+    if s.sizes["time"]:  # (no front: no path crosses one)
+        s = s.where(s.time <= float(s.time[-1]) - fit_time, drop=True)
     if s.sizes["time"] == 0:
         return np.array([])
     xi_max = float((s + up * s.time).max())

@@ -52,11 +52,11 @@ def pullback(x_s: xr.DataArray, min_drop: float | None = None) -> dict:
 
     ``min_drop`` defaults to max(MIN_DROP_FLOOR, JITTER_FACTOR × front_jitter): a fixed fraction of a
     λ1 for the noiseless continuum, several times the front noise for MD ensembles."""
-    if min_drop is None and x_s.notnull().sum() >= 3:
-        min_drop = max(MIN_DROP_FLOOR, JITTER_FACTOR * front_jitter(x_s))
     valid = x_s.dropna("time")
     if valid.sizes["time"] < 3:
         return dict(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan)
+    if min_drop is None:
+        min_drop = max(MIN_DROP_FLOOR, JITTER_FACTOR * front_jitter(x_s))
     s = _median5(valid)
     v = s.values
     runmax = np.maximum.accumulate(v)
