@@ -92,3 +92,68 @@ def test_families_and_the_shift_between_sound_speeds():
     assert float(ch.family_shift(eos.c_plus, paper.c_plus)[0]) == pytest.approx((c_p - c_e) * t[-1], rel=1e-6)
     t_piston = 0.5 + 5.25 / (1.0 + c_e)
     assert float(eos.t_minus_stop[0]) == pytest.approx(t_piston, abs=1e-6)
+
+
+# --- Wall row, unsteady fields, the MD equation of state, default ξ (mutation-review additions) ---
+
+STRIPS = 0.25 + 0.5 * np.arange(120)  # MD strip centres: the first is Δx/2 from the piston, so a wall row is added
+
+
+def test_c_plus_leaves_the_piston_on_a_strip_grid():
+    # c is continued to the wall with zero gradient (not set to 0): in u = 0, constant c the C+ from t0 is x = c (t - t0).
+    ds = _uniform(u=0.0, T=1.0, rho=1.0, x=STRIPS)
+    field = ch.FlowField(ds)
+    c = float(closures.sound_speed(1.0, 1.0, 0.012, eps=0.9))
+    t = ds.time.values
+    cp = ch.c_plus(field, [0.5]).squeeze()
+    ok = cp.notnull().values
+    assert ok.sum() == (t >= 0.5 - 1e-12).sum() and str(cp.stop_reason.values) == "end"
+    np.testing.assert_allclose(cp[ok], c * (t[ok] - 0.5), atol=1e-6)
+
+
+def test_particle_path_below_the_first_strip_centre_does_not_reach_the_piston():
+    # The wall row u = 0 at x = 0 keeps u = -a x exact down to the face: from ξ = 0.2 < Δx/2, x = ξ e^{-a t}, no piston stop.
+    a = 0.7
+    ds = _uniform(x=STRIPS)
+    ds["ux"] = (("time", "x"), np.broadcast_to(-a * STRIPS, (ds.time.size, STRIPS.size)).copy())
+    t = ds.time.values
+    p = ch.particle_paths(ch.FlowField(ds), [0.2])
+    np.testing.assert_allclose(p.squeeze(), 0.2 * np.exp(-a * t), rtol=1e-6)
+    assert str(p.stop_reason[0].values) == "end"
+
+
+def test_particle_path_in_an_unsteady_field_matches_closed_form():
+    # Fields are interpolated in time too: u = -a x (1 + b t) (bilinear, so exact) gives x = ξ exp(-a (t + b t²/2));
+    # the integrator runs at rtol = atol = 1e-9, so rtol 1e-6 leaves a wide margin.
+    a, b = 0.7, 0.8
+    ds = _uniform(x=STRIPS)
+    t = ds.time.values
+    ds["ux"] = (("time", "x"), -a * STRIPS[None, :] * (1.0 + b * t[:, None]))
+    xi = np.array([0.2, 3.0, 30.0])
+    paths = ch.particle_paths(ch.FlowField(ds), xi)
+    np.testing.assert_allclose(paths, xi[:, None] * np.exp(-a * (t + 0.5 * b * t**2))[None, :], rtol=1e-6)
+
+
+@pytest.mark.parametrize("model", ["md", "granular-md"])
+def test_md_fields_use_the_elastic_equation_of_state(model):
+    # SPEC §2: MD fields are measured on the real gas, so c uses Henderson's Z_H (ε = 1) whatever the run's ε.
+    ds = _uniform(u=0.0, T=4.0, rho=2.0).assign_attrs(model=model, eps=0.95)
+    field = ch.FlowField(ds)
+    c_elastic = float(closures.sound_speed(4.0, 2.0, 0.012, eps=1.0))
+    c_granular = float(closures.sound_speed(4.0, 2.0, 0.012, eps=0.95))
+    assert abs(c_elastic - c_granular) > 1e-4 * c_elastic  # the check below can tell the two apart
+    assert field.eps == 1.0
+    assert float(field.c(1.0, 10.0)[0]) == pytest.approx(c_elastic, rel=1e-12)
+    # A continuum run keeps its own ε in Z(η, ε).
+    cont = ch.FlowField(ds.assign_attrs(model="cont1d"))
+    assert cont.eps == 0.95 and float(cont.c(1.0, 10.0)[0]) == pytest.approx(c_granular, rel=1e-12)
+
+
+def test_families_default_xi_reaches_the_furthest_upstream_gas():
+    # Documented default: ξ every 2 λ1 up to max_t (x_s + u_p t), the upstream gas (speed -u_p) the front reaches by t_end.
+    ds = _uniform(u=-1.0, T=4.0, rho=2.0, x=np.linspace(0.0, 80.0, 161)).assign_attrs(up=20.0)
+    t = ds.time.values
+    x_s = xr.DataArray(5.0 + 0.5 * t, coords={"time": t}, dims="time")
+    fam = ch.families(ds, x_s, t_plus=[0.0], t_minus=[0.5])
+    reach = 5.0 + (0.5 + 20.0) * t[-1]  # x_s + u_p t grows with t: its maximum is at t_end (66.5)
+    np.testing.assert_allclose(fam.xi, 2.0 * np.arange(1, int(reach // 2.0) + 1), atol=1e-12)
