@@ -28,3 +28,56 @@ def test_sound_speeds_dilute_limits():
     assert c.sound_speed(1.0, 1e-10, 0.012, kind="paper") == pytest.approx(np.sqrt(2.0), abs=1e-9)
     with pytest.raises(ValueError):
         c.sound_speed(1.0, 1.0, 0.012, kind="ideal")
+
+
+def _z_spec(eta, eps):
+    """SPEC section 2: Z(η, ε) = 1 + (1 + ε) η g2(η), g2 = (1 - 7η/16)/(1 - η)², written out here."""
+    return 1.0 + (1.0 + eps) * eta * (1.0 - 7.0 * eta / 16.0) / (1.0 - eta) ** 2
+
+
+@pytest.mark.parametrize("eps", [1.0, 0.9])
+def test_eos_sound_speed_is_the_isentropic_derivative_of_p(eps):
+    # c² of `eos` = (∂p/∂ρ)_s of p = ρ e Z(η1 ρ) at η = 0.3: a Z² → Z slip keeps the dilute limit but not this.
+    # First law de = T ds + (p/ρ²) dρ: along an isentrope de/dρ = p/ρ². A central difference of p along
+    # the tangent e(ρ ± h) = e ± (p/ρ²) h is O(h²) accurate (the e'' h²/2 terms are equal on both sides and
+    # cancel); h = 1e-4 ρ gives a relative error ~1e-8, so rtol 1e-6.
+    eta1, rho, e = 0.2, 1.5, 0.7  # η = 0.3, T = e = 0.7 (T/T1 = 1.4)
+
+    def p(r, en):
+        return r * en * _z_spec(eta1 * r, eps)
+
+    h = 1e-4 * rho
+    de = p(rho, e) / rho**2 * h
+    c2_fd = (p(rho + h, e + de) - p(rho - h, e - de)) / (2 * h)
+    assert float(c.sound_speed(e / c.T1, rho, eta1, eps=eps, kind="eos")) ** 2 == pytest.approx(c2_fd, rel=1e-6)
+    assert float(c.sound_speed_eos(e, 0.3, eps)) ** 2 == pytest.approx(c2_fd, rel=1e-6)
+
+
+def test_paper_sound_speed_hand_value():
+    # SPEC's printed formula at T/T1 = 1, η = 0.3: c² = 1 + 1/0.7² + 0.6/0.7 (the (1-η)^-1 of the last term,
+    # not (1-η)^-2); it is also the isentropic exponent 1 + ηZ'/Z + Z of the Helfand Z = (1-η)^-2.
+    expected = np.sqrt(1.0 + 1.0 / 0.49 + 0.6 / 0.7)
+    assert float(c.sound_speed(1.0, 0.3 / 0.012, 0.012, kind="paper")) == pytest.approx(expected, rel=1e-12)
+    eta = np.array([0.05, 0.3, 0.6])
+    zh, dzh = (1 - eta) ** -2, 2 * (1 - eta) ** -3
+    np.testing.assert_allclose(c.sound_speed_paper(c.T1, eta) ** 2, 1 + eta * dzh / zh + zh, rtol=1e-12)
+
+
+def test_cooling_rate_hand_value_and_scalings():
+    # dT/dt = -(4/(d√π)) (1-ε²) T^{3/2} η g2(η) F (SPEC section 2, ζ*/ρ), by hand at two points, and its
+    # T^{3/2} and (1-ε²) scalings (the function has no Python caller but is part of the package).
+    g2_03 = (1 - 7 * 0.3 / 16) / 0.7**2
+    d, eta = 0.0390285, 0.3
+    # u* = 0: every collision dissipates (F = 1). T = 2, ε = 0.9.
+    hand = -(4 / (d * np.sqrt(np.pi))) * (1 - 0.81) * 2.0**1.5 * eta * g2_03
+    assert float(c.cooling_rate(2.0, eta, 0.9, 0.0, d)) == pytest.approx(hand, rel=1e-12)
+    # u* = 10 at T = 25 (T/T1 = 50): F = e^{-1}(1 + 1), s = u*²/(4T) = 1.
+    hand = -(4 / (d * np.sqrt(np.pi))) * (1 - 0.9025) * 25.0**1.5 * eta * g2_03 * 2 * np.exp(-1.0)
+    assert float(c.cooling_rate(25.0, eta, 0.95, 10.0, d)) == pytest.approx(hand, rel=1e-12)
+    # Scalings at u* = 0: T → 4T multiplies the rate by 4^{3/2} = 8; ε = 0.5 vs 0.9 by 0.75/0.19.
+    T = np.array([0.1, 1.0, 30.0])
+    np.testing.assert_allclose(c.cooling_rate(4 * T, eta, 0.9, 0.0, d) / c.cooling_rate(T, eta, 0.9, 0.0, d),
+                               8.0, rtol=1e-12)
+    assert float(c.cooling_rate(1.0, eta, 0.5, 0.0, d) / c.cooling_rate(1.0, eta, 0.9, 0.0, d)) == pytest.approx(
+        0.75 / 0.19, rel=1e-12)
+    assert float(c.cooling_rate(0.0, eta, 0.9, 0.0, d)) == 0.0

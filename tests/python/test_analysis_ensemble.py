@@ -78,3 +78,44 @@ def test_measured_pressure_is_member_mean_and_file_round_trip(tmp_path):
     back = ensemble.open_reduced(path)
     xr.testing.assert_allclose(back.density, red.density)
     assert back.attrs["n_members"] == 5 and back.density_se.dims == ("time", "x")
+
+
+def test_density_se_is_the_spread_of_the_members_own_densities():
+    # density_se = std(ddof=1)/√M of each member's own ρ/ρ1 = count/(A_strip n1), A_strip = Δx L_y (not M A_strip).
+    rng = np.random.default_rng(4)
+    members = [_member(*_disks(rng, n, 0.0)) for n in (800, 1000, 1300, 900)]
+    red = ensemble.reduce_members(members)
+    own = np.array([m["count"].values[0, :4] for m in members]) / (0.5 * 17.2 * closures.number_density(0.012))
+    np.testing.assert_allclose(red.density_se.isel(time=0, x=slice(0, 4)),
+                               own.std(axis=0, ddof=1) / np.sqrt(4), rtol=1e-12)
+
+
+def test_measured_pressure_is_the_mean_not_a_robust_centre():
+    # Member p values 0, 0, 0, 0, 10: the member mean is 2 (a median would give 0).
+    rng = np.random.default_rng(5)
+    members = []
+    for k in range(5):
+        m = _member(*_disks(rng, 500, 0.0))
+        m["p"] = (("time", "x"), np.full((1, 10), 10.0 if k == 4 else 0.0))
+        members.append(m)
+    red = ensemble.reduce_members(members)
+    np.testing.assert_allclose(red.p, 2.0, rtol=1e-12)
+    np.testing.assert_allclose(red.p_se, np.std([0, 0, 0, 0, 10.0], ddof=1) / np.sqrt(5), rtol=1e-12)
+
+
+def test_overhanging_y_bin_does_not_enter_the_instability_ratio():
+    # MD-like field2d: 35 y bins of 0.5 at L_y = 17.2, the last only 0.2/0.5 inside (Poisson mean 0.4 of the
+    # others). Uniform Poisson counts have no structure, so the pooled ratio must be ≈ 1: per (time, band)
+    # it is an F(8M, 8M) variate (8 long, 8 shortest cosine modes; mean 1.03, sd 0.23 at M = 10), so the
+    # mean over 20 times × 3 bands has sd ≈ 0.03; tolerance 0.15. Keeping the short bin adds to the long
+    # modes a power ~ (2/35)(0.6 λ_band)² against a noise floor λ_band (λ_band = 60-80): mean R ≈ 2.2.
+    rng = np.random.default_rng(6)
+    times, m, lam = 0.05 * np.arange(20), 10, 20.0
+    y = 0.25 + 0.5 * np.arange(35)
+    mean = np.where(y + 0.25 > 17.2, lam * 0.2 / 0.5, lam)
+    members = [_member(*_disks(rng, 200, 0.0), times=tuple(times)) for _ in range(m)]
+    field2d = [xr.Dataset({"count": (("time", "x", "y"), rng.poisson(np.broadcast_to(mean, (20, 10, 35))))},
+                          coords={"time": times, "x": 0.25 + 0.5 * np.arange(10), "y": y}) for _ in range(m)]
+    red = ensemble.reduce_members(members, field2d=field2d)
+    assert red.count2d.sizes["y"] == 35  # the mean counts keep every bin; only the ratio drops the short one
+    assert float(red.instability_ratio.mean()) == pytest.approx(1.0, abs=0.15)
