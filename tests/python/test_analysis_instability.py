@@ -99,3 +99,35 @@ def test_onset_level_accounts_for_few_members():
     # Without structure the pooled ratio exceeds that level about NULL_P of the time.
     assert float((pooled["ratio"] >= level).mean()) < 5 * instability.NULL_P
     assert instability.onset_threshold(8, 8, 25) == instability.THRESHOLD
+
+
+def test_continuum_band_rms_is_the_rms_over_x():
+    # An RMS varying in x and t: rms_band² is the x-mean of density_rms² in each band, and the growth
+    # is rms_band over its mean on the planar window 0.25 < t ≤ 1 (module docstring).
+    rng = np.random.default_rng(14)
+    t = np.arange(0.0, 3.0001, 0.05)
+    x = 0.17 + 0.343 * np.arange(30)
+    rms = rng.uniform(0.005, 0.1, (t.size, x.size))
+    da = xr.DataArray(rms, dims=("time", "x"), coords={"time": t, "x": x})
+    growth = instability.rms_growth(da)
+    planar = (t > 0.25) & (t <= 1.0)
+    for b, (lo, hi) in enumerate(instability.DEFAULT_BANDS):
+        inside = (x >= lo) & (x < hi)
+        band = np.sqrt(np.mean(rms[:, inside] ** 2, axis=1))
+        np.testing.assert_allclose(growth.isel(band=b), band / band[planar].mean(), rtol=1e-12)
+
+
+def test_continuum_growth_window_skips_the_first_compression():
+    # A tenfold spike of the RMS at t < 0.25 (the first compression at the piston) is outside the planar
+    # window: the growth is 1 on (0.25, 1], and the onset after the window's start is that of the
+    # tripling at t = 2.
+    t = np.arange(0.0, 4.0001, 0.05)
+    x = 0.17 + 0.343 * np.arange(30)
+    level = np.where(t < 0.25, 0.2, np.where(t >= 2.0 - 1e-9, 0.06, 0.02))
+    da = xr.DataArray(level[:, None] * np.ones(x.size), dims=("time", "x"), coords={"time": t, "x": x})
+    growth = instability.rms_growth(da)
+    np.testing.assert_allclose(growth.sel(time=slice(0.26, 1.0)), 1.0, rtol=1e-12)
+    after = float(growth.attrs["planar_window"][0])
+    assert after == pytest.approx(0.25)
+    for b in growth.band.values:
+        assert instability.onset_time(growth.sel(band=b), after=after) == pytest.approx(2.0, abs=1e-9)

@@ -57,3 +57,26 @@ def test_errors_hold_for_residuals_correlated_in_time():
         errors.append(fit["tau_R_se"])
     ratio = np.std(taus) / np.median(errors)
     assert 1 / 1.5 < ratio < 1.5, ratio
+
+
+def test_small_amplitude_against_its_own_error_is_not_significant():
+    # A = 0.5 in noise of σ = 1 (τ = 0.5, 10 time units at dt = 0.02): B is known to ~0.05, far better
+    # than A (~0.3 at the linearised optimum), so the amplitude test must use σ_A: A < 3 σ_A is a flat
+    # path. Every seed is ill posed; where the covariance is finite, for its insignificant amplitude.
+    t = np.arange(0.0, 10.0001, 0.02)
+    for seed in range(8):
+        T = 0.5 * np.exp(-t / 0.5) + 10.0 + np.random.default_rng(seed).normal(0.0, 1.0, t.size)
+        with np.errstate(over="ignore"):  # (the optimiser tries τ → 0 on some seeds)
+            fit = relaxation.fit_relaxation(t, T)
+        assert fit["ill_posed"], (seed, fit)
+        if np.isfinite(fit["A_se"]):
+            assert "amplitude not significant" in fit["reason"], (seed, fit)
+
+
+def test_decay_far_slower_than_the_span_is_no_decay():
+    # τ = 30 over a span of 2 (> 10 spans): well fitted with little noise, but no decay is seen.
+    t = np.arange(0.0, 2.0001, 0.02)
+    T = 10.0 * np.exp(-t / 30.0) + 5.0 + np.random.default_rng(8).normal(0.0, 1e-4, t.size)
+    fit = relaxation.fit_relaxation(t, T)
+    assert fit["tau_R"] == pytest.approx(30.0, rel=0.2)
+    assert fit["ill_posed"] and "no decay" in fit["reason"], fit

@@ -128,3 +128,46 @@ def test_a_steadily_running_front_is_not_stalled():
     x_s = xr.DataArray(0.6 * t + 7.0 * (1 - np.exp(-t / 0.8)), coords={"time": t}, dims="time")
     st = structure.stall(x_s)
     assert st["stalled"] is False and st["v_min"] > 0.5
+
+
+def test_developed_speed_defaults_to_the_last_third_of_the_times():
+    # From t = 1 to 7: 4 λ1 per unit time over the first two thirds, 1.5 over the last third only.
+    # The documented default window is the last third of the record, t ≥ 7 - (7 - 1)/3 = 5.
+    t = np.arange(1.0, 7.0001, 0.02)
+    x = np.where(t <= 5.0, 4.0 * (t - 1.0), 16.0 + 1.5 * (t - 5.0))
+    x_s = xr.DataArray(x + np.random.default_rng(21).normal(0, 0.01, t.size), coords={"time": t}, dims="time")
+    fit = structure.developed_front_speed(x_s)
+    assert fit["t_from"] == pytest.approx(5.0, abs=1e-9) and fit["t_to"] == pytest.approx(7.0, abs=1e-9)
+    assert fit["speed"] == pytest.approx(1.5, abs=0.03)
+
+
+def test_stall_reports_the_longest_slow_run():
+    # Front at 2 λ1 per unit time, then two stops (0.1 long at t = 1, 0.5 long at t = 2) with speed 1
+    # in between and after. With a 5-sample velocity window (dt = 0.01) each slow run is its stop less
+    # 2 samples at either end: 0.06 and 0.46. The reported stall is the longest one, and it is one
+    # (≥ 0.2); the 0.1 stop alone would not be.
+    t = np.arange(0.0, 4.0001, 0.01)
+    x = np.interp(t, [0.0, 1.0, 1.1, 2.0, 2.5, 4.0], [0.0, 2.0, 2.0, 2.9, 2.9, 4.4])
+    x_s = xr.DataArray(x, coords={"time": t}, dims="time")
+    st = structure.stall(x_s, window=0.05)
+    assert st["stalled"] is True
+    assert st["t_start"] == pytest.approx(2.0, abs=0.03) and st["t_end"] == pytest.approx(2.5, abs=0.03)
+    assert st["v_max"] == pytest.approx(2.0, rel=1e-6)
+
+
+def test_equilibrium_zone_start_from_the_late_temperature():
+    # T = 8 + 42 exp(-t/τ) in the piston band [0, 1) (T1 = 1 beyond it). T_eq is the mean over the last
+    # 20 % of the times; the zone starts at the first sample after the peak at or below
+    # T_eq + 0.1 (T_peak - T_eq), i.e. within one sample after t* = -τ ln((level - 8)/42).
+    tau, dt = 0.85, 0.05
+    t = np.arange(0.0, 6.0001, dt)
+    x = 0.25 + 0.5 * np.arange(8)
+    T_piston = 8.0 + 42.0 * np.exp(-t / tau)
+    T = np.where(x[None, :] < 1.0, T_piston[:, None], 1.0) * np.ones((t.size, x.size))
+    ds = xr.Dataset({"T": (("time", "x"), T)}, coords={"time": t, "x": x})
+    eq = structure.equilibrium_zone_start(ds)
+    T_eq = float(np.mean(T_piston[t >= 0.8 * 6.0 - 1e-9]))
+    assert eq["T_eq"] == pytest.approx(T_eq, rel=1e-9) and eq["T_peak"] == pytest.approx(50.0, rel=1e-12)
+    level = T_eq + 0.1 * (50.0 - T_eq)
+    t_star = -tau * np.log((level - 8.0) / 42.0)
+    assert t_star - 1e-9 <= eq["t_start"] < t_star + dt
