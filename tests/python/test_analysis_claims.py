@@ -122,3 +122,107 @@ def test_a_case_without_a_front_is_diagnosed_and_decides_nothing():
     d = diagnostics.case_diagnostics(flat)
     assert np.isnan(d["x_s_max"]) and d["pullback"]["occurred"] is None and d["stall"]["stalled"] is None
     assert _by_id(claims.evaluate_claims([flat]))["strong_pullback"]["holds"] is None
+
+
+# --- Claims decided from diagnostics given directly (the dicts analysis.products.load_diagnostics gives) ---
+
+EPS = (0.95, 0.90, 0.80)
+XI = np.arange(1.0, 17.0)
+
+
+def _diag(model="md", eps=0.95, up=20.0, **parts):
+    return dict(model=model, up=up, eps=eps, ustar=10.0, **parts)
+
+
+def _relax(tau, se=0.02):
+    tau = np.broadcast_to(np.asarray(tau, float), XI.shape)
+    return xr.Dataset({"tau_R": ("xi", tau), "tau_R_se": ("xi", np.full(XI.size, se)),
+                       "ill_posed": ("xi", np.zeros(XI.size, bool))}, coords={"xi": XI})
+
+
+def _verdict(claim, diags):
+    return claim(claims.Cases(diags))["holds"]
+
+
+def test_continuum_front_closer_compares_the_maximum_positions():
+    # x_s max 6 (MD) vs 4.5 (continuum) holds, the continuum ahead (7.5) does not.
+    pair = lambda cont: [_diag("md", x_s_max=6.0), _diag("cont1d", x_s_max=cont)]
+    assert _verdict(claims.claim_continuum_front_closer, pair(4.5)) is True
+    assert _verdict(claims.claim_continuum_front_closer, pair(7.5)) is False
+
+
+def test_tau_decreases_with_decreasing_eps():
+    # τ_R 0.85 / 0.7 / 0.55 for ε = 0.95 / 0.90 / 0.80 (50 se steps) holds; the reverse order does not.
+    cases = lambda taus: [_diag(eps=e, relaxation=_relax(t)) for e, t in zip(EPS, taus)]
+    assert _verdict(claims.claim_tau_vs_eps, cases([0.85, 0.70, 0.55])) is True
+    assert _verdict(claims.claim_tau_vs_eps, cases([0.55, 0.70, 0.85])) is False
+
+
+def test_tau_plateau_flat_late_holds_and_a_growing_tau_does_not():
+    # τ_R levelling off at 0.85 (late change 0.005) holds; τ_R ∝ ξ (late change 0.56 > 0.25) does not.
+    flat = _relax(0.85 * (1 - 0.5 * np.exp(-XI / 2)))
+    assert _verdict(claims.claim_tau_plateau, [_diag(relaxation=flat)]) is True
+    assert _verdict(claims.claim_tau_plateau, [_diag(relaxation=flat), _diag(eps=0.9, relaxation=_relax(0.1 * XI))]) is False
+
+
+def test_lower_eps_pulls_back_earlier_and_closer():
+    # Pullback at t = 1.5 / 1.3 / 1.1 from x = 6 / 5.5 / 5 for ε = 0.95 / 0.90 / 0.80 holds; a later
+    # pullback at lower ε, or one farther from the piston, or a missing one at some ε does not.
+    def cases(t, x, occurred=(True, True, True)):
+        return [_diag(eps=e, pullback=dict(occurred=o, t_start=ti, x_peak=xi))
+                for e, ti, xi, o in zip(EPS, t, x, occurred)]
+    assert _verdict(claims.claim_lower_eps_earlier_pullback, cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0])) is True
+    assert _verdict(claims.claim_lower_eps_earlier_pullback, cases([1.1, 1.3, 1.5], [6.0, 5.5, 5.0])) is False
+    assert _verdict(claims.claim_lower_eps_earlier_pullback, cases([1.5, 1.3, 1.1], [5.0, 5.5, 6.0])) is False
+    assert _verdict(claims.claim_lower_eps_earlier_pullback,
+                    cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0], (True, True, False))) is False
+
+
+def test_same_developed_speed_within_the_allowance():
+    # Allowance max(10 % of the mean, 3√2 max se): speeds 0.70 / 0.71 / 0.69 (se 0.01, spread 0.02 ≤ 0.07)
+    # hold; 0.70 / 0.70 / 0.50 (spread 0.2 ≫ 0.07) do not; with se 0.15 (3√2 se = 0.64) the same
+    # spread is within the noise and holds.
+    def cases(speeds, se=0.01):
+        return [_diag(eps=e, developed_speed=dict(speed=s, speed_se=se)) for e, s in zip(EPS, speeds)]
+    assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.71, 0.69])) is True
+    assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.70, 0.50])) is False
+    assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.70, 0.50], se=0.15)) is True
+
+
+def test_instability_that_decays_after_its_onset_does_not_hold():
+    # A measure that crosses the threshold at t ≈ 2 and then decays back to 1 is no growth: the window
+    # claim fails; the same onset with a measure still rising at the end holds.
+    from analysis import instability
+
+    def case(ratio):
+        series = xr.DataArray(np.stack([ratio] * 3, axis=1), dims=("time", "band"),
+                              coords={"time": T, "band": [0, 1, 2]})
+        ins = dict(measure="instability_ratio", threshold=instability.THRESHOLD, persist=instability.PERSIST,
+                   onset={b: instability.onset_time(series.sel(band=b)) for b in range(3)}, series=series)
+        return [_diag(instability=ins)]
+    bump = 1.0 + 4.0 * np.exp(-((T - 2.5) / 0.4) ** 2)  # ≥ 2 from t ≈ 2.05 to 2.95, 1.0 at t = 6
+    rising = 1.0 + np.clip(3.0 * (T - 1.7), 0, None)  # ≥ 2 from t ≈ 2.05, 13.9 at t = 6
+    assert _verdict(claims.claim_instability_window, case(rising)) is True
+    out = claims.claim_instability_window(claims.Cases(case(bump)))
+    assert out["evidence"]["cases"]["md"]["onset"] == pytest.approx(2.05, abs=0.06)
+    assert out["holds"] is False
+
+
+def test_strong_pullback_needs_a_constant_late_speed():
+    # The pullback front of _front, then over the last third (t ≥ 4) a deceleration from 1.5 to ~0
+    # (time scale 0.3; late linear fit r² ≈ 0.6, far below 0.95): the late speed is not constant and the
+    # claim fails; the same front running on at 1.5 holds. (diagnostics from analysis.structure)
+    from analysis import structure
+    base = _front("pullback")
+    slowing = np.where(T < 4, base, np.interp(4.0, T, base) + 1.5 * 0.3 * (1 - np.exp(-(T - 4) / 0.3)))
+
+    def case(x):
+        x_s = xr.DataArray(x, dims="time", coords={"time": T})
+        return [_diag(up=20.0, pullback=structure.pullback(x_s), stall=structure.stall(x_s),
+                      developed_speed=structure.developed_front_speed(x_s), equilibrium=dict(t_start=2.0),
+                      x_s_max=float(x.max()), t_x_s_max=float(T[np.argmax(x)]))]
+    assert _verdict(claims.claim_strong_pullback, case(base)) is True
+    out = claims.claim_strong_pullback(claims.Cases(case(slowing)))
+    checks = out["evidence"]["checks"]
+    assert checks["constant_late_speed"] is False and checks["reaccelerates"] is True
+    assert all(v for k, v in checks.items() if k != "constant_late_speed") and out["holds"] is False
