@@ -259,13 +259,18 @@ def claim_lower_eps_earlier_pullback(cases: Cases) -> dict:
             if d is not None:
                 r.append(dict(eps=eps, **d["pullback"]))
         rows[m] = r
-        if len(r) >= 2 and all(x["occurred"] for x in r):
+        if len(r) < 2:
+            continue
+        occurred = [x["occurred"] for x in r]
+        if None in occurred:  # a front too short to tell: not decided
+            verdicts[m] = None
+        elif all(occurred):
             verdicts[m] = bool(np.all(np.diff([x["t_start"] for x in r]) < 0)
                                and np.all(np.diff([x["x_peak"] for x in r]) < 0))
-        elif len(r) >= 2:
+        else:
             verdicts[m] = False
-    known = list(verdicts.values())
-    return _record("lower_eps_earlier_pullback", st, all(known) if known else None, verdicts=verdicts, pullbacks=rows,
+    holds = _all_checks(verdicts) if verdicts else None
+    return _record("lower_eps_earlier_pullback", st, holds, verdicts=verdicts, pullbacks=rows,
                    criterion="pullback start time and front position at the start both decrease with ε")
 
 
@@ -279,10 +284,13 @@ def claim_same_developed_speed(cases: Cases) -> dict:
         if len(r) >= 2:
             s = np.array([x["speed"] for x in r])
             se = np.array([x["speed_se"] for x in r])
+            if not (np.all(np.isfinite(s)) and np.all(np.isfinite(se))):  # a speed undefined: not decided
+                verdicts[m] = None
+                continue
             allowed = max(SPEED_TOLERANCE * abs(s.mean()), 3 * float(np.sqrt(2 * np.max(se) ** 2)))
-            verdicts[m] = bool(np.all(np.isfinite(s)) and s.max() - s.min() <= allowed)
-    known = list(verdicts.values())
-    return _record("same_developed_speed", st, all(known) if known else None, verdicts=verdicts, speeds=rows,
+            verdicts[m] = bool(s.max() - s.min() <= allowed)
+    holds = _all_checks(verdicts) if verdicts else None
+    return _record("same_developed_speed", st, holds, verdicts=verdicts, speeds=rows,
                    criterion=f"spread ≤ max({SPEED_TOLERANCE:.0%} of the mean, 3 √2 max se)")
 
 

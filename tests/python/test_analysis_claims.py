@@ -176,6 +176,9 @@ def test_lower_eps_pulls_back_earlier_and_closer():
     assert _verdict(claims.claim_lower_eps_earlier_pullback, cases([1.5, 1.3, 1.1], [5.0, 5.5, 6.0])) is False
     assert _verdict(claims.claim_lower_eps_earlier_pullback,
                     cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0], (True, True, False))) is False
+    # a front too short to tell at one ε (occurred None) leaves the claim undecided, not failed
+    assert _verdict(claims.claim_lower_eps_earlier_pullback,
+                    cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0], (True, None, True))) is None
 
 
 def test_same_developed_speed_within_the_allowance():
@@ -187,6 +190,9 @@ def test_same_developed_speed_within_the_allowance():
     assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.71, 0.69])) is True
     assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.70, 0.50])) is False
     assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.70, 0.50], se=0.15)) is True
+    # an undefined speed or error (a front too short to fit: NaN) leaves it undecided, not failed
+    assert _verdict(claims.claim_same_developed_speed, cases([0.70, np.nan, 0.69])) is None
+    assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.71, 0.69], se=np.nan)) is None
 
 
 def test_instability_that_decays_after_its_onset_does_not_hold():
