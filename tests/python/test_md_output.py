@@ -85,6 +85,16 @@ def test_strip_tallies_add_up_to_diagnostics(piston_run):
     assert (prof["inelastic_collisions"] <= prof["collisions"]).all()
 
 
+def test_density_counts_every_disk_in_the_strips_inside_the_box(piston_run):
+    # Σ_k ρ_k/ρ1 · n1 · L_y · (width of strip k inside the box, the last one partial: the far wall is
+    # at x' = L_x - u_p t in the piston frame) = N at every sample: mass, and the partial strip's area.
+    prof = open_group(piston_run, "profiles")
+    width = np.clip(prof.attrs["lx"] - PISTON["up"] * prof["time"] - (prof["x"] - 0.25), 0.0, 0.5)
+    assert ((width > 0) & (width < 0.5)).sum("x").min() == 1  # one partial strip at every sample
+    total = (prof["density"] * prof.attrs["n1"] * PISTON["ly"] * width).sum("x")
+    np.testing.assert_allclose(total, PISTON["n"], rtol=1e-9)
+
+
 def test_strips_beyond_the_far_wall_are_empty(piston_run):
     prof = open_group(piston_run, "profiles")
     last = prof.isel(time=-1)
@@ -93,6 +103,10 @@ def test_strips_beyond_the_far_wall_are_empty(piston_run):
     assert (last["count"][beyond] == 0).all() and (last["density"][beyond] == 0).all()
     for name in ("ux", "T", "p", "pxx"):
         assert np.isnan(last[name][beyond]).all(), name
+    # the collisional tallies too: collisions are tallied at the contact point in the piston frame
+    for name in ("collisions", "inelastic_collisions", "dissipation", "sum_virial_xx", "sum_virial_yy"):
+        assert (last[name][beyond] == 0).all(), name
+    assert float(last["collisions"].sum()) > 0
     # ahead of the shock the gas is undisturbed: ρ/ρ1 ≈ 1, u ≈ -u_p in the piston frame, T/T1 ≈ 1
     ahead = (prof["x"] > 12) & (prof["x"] < prof.attrs["lx"] - PISTON["up"] * PISTON["t_end"] - 1)
     assert float(last["density"][ahead].mean()) == pytest.approx(1.0, abs=0.05)

@@ -56,6 +56,28 @@ def test_virial_pressure_matches_henderson(equilibrium, eta):
 
 
 @pytest.mark.parametrize("eta", list(EQUILIBRIA))
+def test_sampled_pressure_fields_are_those_of_the_raw_moments(equilibrium, eta):
+    # The engine's p and p_xx fields (in p1 = n1 T1 Z_H(η1)) rebuilt from its raw strip sums:
+    # kinetic Σ(c_x² - ū_x²)/A plus collisional Σ J_x r_x / (A Δt_out), to round-off. Checks the
+    # collisional term's factors and its division by the output interval (at η = 0.1, 0.3 it is 24 %
+    # and 78 % of p; the test above compares the raw sums with theory). (The per-strip fields are
+    # below n T Z_H by about 1/N_k: the kinetic temperature about each strip's own mean velocity.)
+    with h5py.File(equilibrium[eta]) as f:
+        a, prof = f.attrs, f["profiles"]
+        x = prof["x"][:]
+        dx = x[1] - x[0]
+        inside = x + dx / 2 <= a["lx"]  # whole strips (the last one is partial)
+        raw = {k: prof[k][1:, inside] for k in ("count", "sum_vx", "sum_vy", "sum_vxx", "sum_vyy",
+                                                  "sum_virial_xx", "sum_virial_yy")}
+        area = dx * a["ly"]
+        pxx = (raw["sum_vxx"] - raw["sum_vx"] ** 2 / raw["count"]) / area + raw["sum_virial_xx"] / (area * DT_OUT)
+        pyy = (raw["sum_vyy"] - raw["sum_vy"] ** 2 / raw["count"]) / area + raw["sum_virial_yy"] / (area * DT_OUT)
+        np.testing.assert_allclose(prof["pxx"][1:, inside], pxx / a["p1"], rtol=1e-9)
+        np.testing.assert_allclose(prof["p"][1:, inside], 0.5 * (pxx + pyy) / a["p1"], rtol=1e-9)
+        assert raw["sum_virial_xx"].sum() > 0
+
+
+@pytest.mark.parametrize("eta", list(EQUILIBRIA))
 def test_collision_rate_matches_enskog(equilibrium, eta):
     with h5py.File(equilibrium[eta]) as f:
         n, T, _, rate = interior(f)
