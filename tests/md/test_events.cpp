@@ -1,8 +1,12 @@
 // Single events against hand-computed results (SPEC section 1): a head-on elastic collision, an
-// oblique collision on either side of the threshold u*, the TC model, a moving-piston hit, walls.
+// oblique collision on either side of the threshold u* (on g_n, not |g|), the TC model, a
+// moving-piston hit, walls; the per-strip virial tally of a collision (SPEC section 3, piston
+// frame); a collision predicted with a partner that has since been deflected is not carried out.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "simulation.hpp"
@@ -156,4 +160,153 @@ TEST(SingleEvents, PeriodicNeedsFiveRowsAndThenMeetsThroughTheNearImage) {
   EXPECT_DOUBLE_EQ(sim.disks()[0].vy, -1.0);
   EXPECT_DOUBLE_EQ(sim.disks()[1].vy, 0.0);
   EXPECT_LE(sim.max_overlap(), 1e-12);
+}
+
+// The threshold is on the normal impact speed g_n, not on |g|: in the oblique pair above |g| = 2
+// and g_n = 1.6, so u* = 1.8 (between them) is elastic and u* = 1.5 inelastic.
+TEST(SingleEvents, ThresholdIsOnTheNormalImpactSpeed) {
+  Simulation below(box10(), CollisionRule{0.5, 1.8, 0.0, false}, 0.0, 1.0, make({{3, 5, 2, 0}, {5, 5.6, 0, 0}}), 0.0);
+  below.advance_to(0.7);
+  ASSERT_EQ(below.counters.collisions, 1u);
+  EXPECT_EQ(below.counters.inelastic, 0u);
+  EXPECT_NEAR(below.disks()[0].vx, 0.72, 1e-14);  // impulse g_n = 1.6 along n = (0.8, 0.6)
+  EXPECT_NEAR(below.disks()[1].vy, 0.96, 1e-14);
+  EXPECT_EQ(below.dissipated, 0.0);
+  EXPECT_NEAR(below.kinetic_energy(), 2.0, 1e-14);
+  Simulation above(box10(), CollisionRule{0.5, 1.5, 0.0, false}, 0.0, 1.0, make({{3, 5, 2, 0}, {5, 5.6, 0, 0}}), 0.0);
+  above.advance_to(0.7);
+  ASSERT_EQ(above.counters.collisions, 1u);
+  EXPECT_EQ(above.counters.inelastic, 1u);
+  EXPECT_NEAR(above.disks()[0].vx, 1.04, 1e-14);  // impulse ½(1 + 0.5)·1.6 = 1.2
+  EXPECT_NEAR(above.dissipated, 0.48, 1e-14);
+}
+
+namespace {
+double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+int sum(const std::vector<std::int32_t>& v) { return std::accumulate(v.begin(), v.end(), 0); }
+}  // namespace
+
+// The oblique pair (contact at t = 0.6, r = r_1 - r_0 = (0.8, 0.6) = n, g_n = 1.6), piston at rest:
+// the virial sums are J n_x r_x = 0.64 J and J n_y r_y = 0.36 J, J = ½(1+e) g_n (1.2 inelastic,
+// 1.6 elastic), in the strip of the contact point x_c = (4.2 + 5)/2 = 4.6: strip 9 of 0.5.
+TEST(SingleEvents, VirialTallyOfAnObliqueCollision) {
+  struct Case {
+    double ustar, impulse, dissipated;
+    bool inelastic;
+  };
+  for (const Case c : {Case{1.0, 1.2, 0.48, true}, Case{2.0, 1.6, 0.0, false}}) {
+    Simulation sim(box10(), CollisionRule{0.5, c.ustar, 0.0, false}, 0.0, 1.0, make({{3, 5, 2, 0}, {5, 5.6, 0, 0}}), 0.0);
+    StripTally tally;
+    tally.resize(20);  // [0, 10) in strips of 0.5
+    sim.tally = &tally;
+    sim.advance_to(0.7);
+    ASSERT_EQ(sim.counters.collisions, 1u);
+    const double jxrx = c.impulse * 0.8 * 0.8, jyry = c.impulse * 0.6 * 0.6;
+    EXPECT_NEAR(sum(tally.jxrx), jxrx, 1e-12 * jxrx) << "u* " << c.ustar;
+    EXPECT_NEAR(sum(tally.jyry), jyry, 1e-12 * jyry) << "u* " << c.ustar;
+    EXPECT_NEAR(tally.jxrx[9], jxrx, 1e-12 * jxrx);
+    EXPECT_NEAR(tally.jyry[9], jyry, 1e-12 * jyry);
+    EXPECT_EQ(sum(tally.collisions), 1);
+    EXPECT_EQ(tally.collisions[9], 1);
+    EXPECT_EQ(sum(tally.inelastic), c.inelastic ? 1 : 0);
+    EXPECT_EQ(tally.inelastic[9], c.inelastic ? 1 : 0);
+    EXPECT_NEAR(sum(tally.dissipation), c.dissipated, 1e-14);
+    EXPECT_NEAR(tally.dissipation[9], c.dissipated, 1e-14);
+  }
+}
+
+// The same pair further out, the piston moving at u_p = 1.5 from t = 0 (disk 0 outruns it): disk 0
+// at (3, 5) with v = (2, 0) touches disk 1 at rest at (9, 5.6) at t = 2.6, when x_p = 3.9; the
+// contact point x_c = (8.2 + 9)/2 = 8.6 is at x' = x_c - x_p = 4.7 in the piston frame: strip 9,
+// not the lab frame's strip 17.
+TEST(SingleEvents, VirialTallyIsInThePistonFrame) {
+  const Box box{20.0, 10.0, 1.0, false};
+  Simulation sim(box, CollisionRule{0.5, 1.0, 0.0, false}, 1.5, 1.0, make({{3, 5, 2, 0}, {9, 5.6, 0, 0}}), 0.0);
+  sim.start_piston();
+  StripTally tally;
+  tally.resize(40);
+  sim.tally = &tally;
+  sim.advance_to(2.7);
+  ASSERT_EQ(sim.counters.collisions, 1u);
+  EXPECT_EQ(sim.counters.piston_hits, 0u);
+  EXPECT_NEAR(sim.piston_position(2.6), 3.9, 1e-14);
+  EXPECT_EQ(tally.collisions[9], 1);
+  EXPECT_EQ(tally.collisions[17], 0);
+  EXPECT_EQ(sum(tally.collisions), 1);
+  EXPECT_EQ(tally.inelastic[9], 1);
+  EXPECT_NEAR(tally.jxrx[9], 1.2 * 0.64, 1e-12);
+  EXPECT_NEAR(tally.jyry[9], 1.2 * 0.36, 1e-12);
+  EXPECT_NEAR(tally.dissipation[9], 0.48, 1e-14);
+}
+
+// TC model: every disk-disk collision (elastic ones too) starts a disk's t_c. On y = 5: B at x = 2
+// moving at 0.5 hits A at rest at x = 3.5 at t = 1, below u* = 1 (elastic: A takes 0.5, B stops at
+// 2.5); A then meets C, coming at -2 from x = 7.75, at t = 1.5 (A at 3.75, C at 4.75), with
+// g_n = 2.5 > u*. With t_c = 1 that is within t_c of A's elastic collision: elastic, A and C swap
+// velocities. With t_c = 0.4 it is not: inelastic, impulse ½(1 + 0.5)·2.5 = 1.875, A: -1.375,
+// C: -0.125, dissipated ¼(1 - 0.25)·6.25 = 1.171875. (A then reaches B again at t > 1.6.)
+TEST(SingleEvents, TcModelCountsElasticCollisionsToo) {
+  const Disks abc = make({{3.5, 5, 0, 0}, {2, 5, 0.5, 0}, {7.75, 5, -2, 0}});
+  const Box box{20.0, 10.0, 1.0, false};
+  {
+    Simulation sim(box, CollisionRule{0.5, 1.0, 1.0, false}, 0.0, 1.0, abc, 0.0);
+    const double ke0 = sim.kinetic_energy();
+    sim.advance_to(1.2);
+    ASSERT_EQ(sim.counters.collisions, 1u);
+    EXPECT_EQ(sim.counters.inelastic, 0u);
+    EXPECT_DOUBLE_EQ(sim.disks()[0].vx, 0.5);
+    sim.advance_to(1.55);
+    ASSERT_EQ(sim.counters.collisions, 2u);
+    EXPECT_EQ(sim.counters.inelastic, 0u);
+    EXPECT_NEAR(sim.kinetic_energy(), ke0, 1e-14 * ke0);
+    EXPECT_EQ(sim.dissipated, 0.0);
+    EXPECT_NEAR(sim.disks()[0].vx, -2.0, 1e-14);
+    EXPECT_NEAR(sim.disks()[1].vx, 0.0, 1e-14);
+    EXPECT_NEAR(sim.disks()[2].vx, 0.5, 1e-14);
+  }
+  {
+    Simulation sim(box, CollisionRule{0.5, 1.0, 0.4, false}, 0.0, 1.0, abc, 0.0);
+    const double ke0 = sim.kinetic_energy();
+    sim.advance_to(1.55);
+    ASSERT_EQ(sim.counters.collisions, 2u);
+    EXPECT_EQ(sim.counters.inelastic, 1u);
+    EXPECT_NEAR(sim.disks()[0].vx, -1.375, 1e-14);
+    EXPECT_NEAR(sim.disks()[2].vx, -0.125, 1e-14);
+    EXPECT_NEAR(sim.dissipated, 1.171875, 1e-14);
+    EXPECT_NEAR(sim.kinetic_energy(), ke0 - 1.171875, 1e-13);
+  }
+}
+
+// A stale prediction is not carried out. A at (2, 5) moving at (1, 0) is predicted to touch B at
+// rest at (5, 5) at t = 2; but C at (5, 6.1) coming down at 0.2 hits B head-on at t = 0.5 (B takes
+// (0, -0.2), C stops). At t = 2, B - A = (1, -0.3): 1.044 apart, still approaching (a collision
+// there would be at a distance). The real contact: B - A = (3 - t, 0.1 - 0.2 t), |B - A|² = 1, i.e.
+// 1.04 t² - 6.04 t + 8.01 = 0, t* = (6.04 - √3.16)/2.08 = 2.0492; elastic, g_n = (1, 0.2)·n.
+TEST(SingleEvents, CollisionWithADeflectedPartnerIsNotCarriedOut) {
+  // (cells of 5: A and B are neighbours from the start, so A predicts B at t = 2)
+  Simulation sim(box10(), CollisionRule{}, 0.0, 5.0, make({{2, 5, 1, 0}, {5, 5, 0, 0}, {5, 6.1, 0, -0.2}}), 0.0);
+  ASSERT_EQ(sim.disks()[0].candidate.partner, 1);
+  EXPECT_NEAR(sim.disks()[0].candidate.t, 2.0, 1e-14);
+  sim.advance_to(0.6);
+  ASSERT_EQ(sim.counters.collisions, 1u);
+  EXPECT_NEAR(sim.disks()[1].vy, -0.2, 1e-15);
+  sim.advance_to(2.01);
+  EXPECT_EQ(sim.counters.collisions, 1u);  // nothing at t = 2
+  EXPECT_GE(sim.counters.stale, 1u);       // A's prediction was discarded
+  EXPECT_EQ(sim.disks()[0].vx, 1.0);
+  EXPECT_EQ(sim.disks()[0].vy, 0.0);
+  sim.advance_to(2.1);
+  ASSERT_EQ(sim.counters.collisions, 2u);
+  const double ts = (6.04 - std::sqrt(3.16)) / 2.08;
+  const double nx = 3 - ts, ny = 0.1 - 0.2 * ts;  // |n| = 1 at contact
+  const double gn = 1.0 * nx + 0.2 * ny;
+  const Disks& s = sim.disks();
+  EXPECT_NEAR(s[0].vx, 1.0 - gn * nx, 1e-12);
+  EXPECT_NEAR(s[0].vy, 0.0 - gn * ny, 1e-12);
+  EXPECT_NEAR(s[1].vx, 0.0 + gn * nx, 1e-12);
+  EXPECT_NEAR(s[1].vy, -0.2 + gn * ny, 1e-12);
+  // at the contact time the pair is exactly d apart
+  const double rx = s[1].x_at(ts) - s[0].x_at(ts), ry = s[1].y_at(ts) - s[0].y_at(ts);
+  EXPECT_NEAR(std::sqrt(rx * rx + ry * ry), 1.0, 1e-9);
+  EXPECT_LT(sim.max_overlap(), 1e-12);
 }
