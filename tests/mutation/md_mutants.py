@@ -1,0 +1,32 @@
+# Plausible bugs of the MD engine, one per entry: (id, file under engines/md/, exact text, its mutant,
+# what it does). Used by tests/mutation/run_md.py; an entry whose text no longer occurs once is stale.
+M = [
+# the collision rule (SPEC section 1)
+("R1", "collision_rule.hpp", "if (!(g_n > ustar)) return 1.0;", "if (!(g_n >= ustar)) return 1.0;", "threshold g_n > u* as >="),
+("R2", "collision_rule.hpp", "return eps;\n", "return eps * eps;\n", "restitution applied as eps^2"),
+("R3", "collision_rule.hpp", "0.25 * (1.0 - e * e) * g_n * g_n", "0.5 * (1.0 - e * e) * g_n * g_n", "dissipated energy factor 1/2 instead of 1/4"),
+("R4", "collision_rule.hpp", "(now - last_i < tc || now - last_j < tc)", "(now - last_i < tc)", "TC model tests only the first disk"),
+("R5", "collision_rule.hpp", "{ return 2.0 * up - vx; }", "{ return -vx; }", "piston reflects in the lab frame"),
+# the collision (simulation.cpp)
+("C1", "simulation.cpp", ": rule.restitution(g_n, now_, -1e300, -1e300);",
+ ": rule.restitution(std::hypot(s_[i].vx - s_[j].vx, s_[i].vy - s_[j].vy), now_, -1e300, -1e300);", "threshold on |g| instead of g_n"),
+("C2", "simulation.cpp", "  s_[i].vx -= out.impulse * nx;", "  s_[i].vx -= 2.0 * out.impulse * nx;", "impulse doubled on one component"),
+("C3", "simulation.cpp", "  if (box_.periodic) ry -= box_.ly * std::round(ry / box_.ly);\n  const double dist", "  const double dist", "periodic minimum image dropped in the collision"),
+("C4", "simulation.cpp", "if (!(g_n > 0.0)) {", "if (false) {", "separating-pair guard removed"),
+("C5", "simulation.cpp", "const double xc = 0.5 * (s_[i].x + s_[j].x) - piston_position(now_);", "const double xc = 0.5 * (s_[i].x + s_[j].x);", "virial tallied at the lab-frame contact point"),
+("C6", "simulation.cpp", "out.impulse * nx * rx, out.impulse * ny * ry,", "out.impulse * nx * rx, out.impulse * nx * rx,", "J_y r_y tallied as J_x r_x"),
+("C7", "simulation.cpp", "if (rule.tc > 0) s_.last[i] = s_.last[j] = now_;", "if (rule.tc > 0 && out.inelastic) s_.last[i] = s_.last[j] = now_;", "TC time kept only for inelastic collisions"),
+("C8", "simulation.cpp", "if (e.partner < 0 || s_[e.partner].count != e.partner_count) {", "if (e.partner < 0) {", "stale collision carried out (partner counter not compared)"),
+# prediction
+("P1", "prediction.hpp", "const double t = c / (-b + std::sqrt(disc));", "const double t = (-b + std::sqrt(disc)) / (b * b - disc) * c;", "contact time: the later root"),
+("P2", "prediction.hpp", "const double t = (x - r - xp) / closing;", "const double t = (x - xp) / closing;", "piston contact without the radius"),
+# sampling (SPEC section 3)
+("S1", "sampler.cpp", "const double dt = t - interval_start_;", "const double dt = t;", "collisional pressure over t, not the output interval"),
+("S2", "sampler.cpp", "const double width = std::clamp(box_.lx - xp - k * c_.dx, 0.0, c_.dx);",
+ "const double width = std::clamp(box_.lx - xp - k * c_.dx, 0.0, c_.dx) > 0 ? c_.dx : 0.0;", "the partial last strip counted whole"),
+("S3", "sampler.cpp", "const double txx = a.sxx / a.n - u * u, tyy = a.syy / a.n - w * w;", "const double txx = a.sxx / a.n, tyy = a.syy / a.n;", "temperature without the mean velocity"),
+("S4", "sampler.cpp", "Pxx += tally_.jxrx[k] / (area * dt);", "Pxx += 0.5 * tally_.jxrx[k] / (area * dt);", "collisional p_xx halved"),
+# set-up
+("U1", "setup.cpp", "const double a = 2.0 * std::numbers::pi * rng.uniform();", "const double a = std::numbers::pi * rng.uniform();", "initial directions only in [0, pi)"),
+("U2", "setup.cpp", "            if (box.periodic) ry -= box.ly * std::round(ry / box.ly);\n", "", "placement ignores the periodic image"),
+]
