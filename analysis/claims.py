@@ -2,7 +2,8 @@
 
 Input: the reduced Datasets of the cases (analysis.ensemble; attrs model, up, eps, ustar), any
 subset. Every verdict is computed from diagnostics of the data (analysis.diagnostics), never from
-constants; ``holds`` is None when a case the claim needs is missing or its diagnostic is undefined,
+constants; ``holds`` is None when a case the claim needs is missing or its diagnostic is undefined
+(unless another of its checks fails, which alone refutes it: a three-valued "and", _all_checks),
 or when the data do not decide (a comparison of τ_R within RESOLUTION of its uncertainty).
 The tolerances on the paper's times are stated in each record's evidence (``criterion``):
 times quoted as "t ≈ a" are taken to hold within ±0.5 λ1/u_rms1 (10 output intervals).
@@ -80,12 +81,23 @@ def _plain(v):
 
 
 def _near(t, target, tol=TIME_TOLERANCE):
-    return bool(np.isfinite(t) and abs(t - target) <= tol)
+    """t within tol of target; None when t is undefined (NaN: the event was not seen)."""
+    return bool(abs(t - target) <= tol) if _finite(t) else None
 
 
-def _all_checks(checks: dict):
-    """All checks pass (True), one fails (False), or one is undefined (None: the claim is not decided)."""
-    return None if None in checks.values() else all(checks.values())
+def _all_checks(checks):
+    """Three-valued "and" of the checks (a dict's values, or any iterable): False if one fails (that
+    alone refutes the claim), else None if one is undefined (not decided), else True."""
+    values = list(checks.values() if isinstance(checks, Mapping) else checks)
+    return False if False in values else (None if None in values else True)
+
+
+def _negated(check):
+    return None if check is None else not check
+
+
+def _finite(*values) -> bool:
+    return all(v is not None and np.isfinite(v) for v in values)
 
 
 def _front_summary(d):
@@ -100,9 +112,10 @@ def claim_strong_pullback(cases: Cases) -> dict:
     if d is None:
         return _record("strong_pullback", st, None, reason="no MD case u_p/u* = 2, eps = 0.95")
     pb, dev, eq = d["pullback"], d["developed_speed"], d["equilibrium"]
+    speed_known, r2 = _finite(dev["speed"], dev["speed_se"]), dev.get("r_squared")
     checks = dict(pullback=pb["occurred"], stops_near_1_5=_near(pb["t_start"], 1.5),
-                  reaccelerates=bool(dev["speed"] > 3 * dev["speed_se"] and dev["speed"] > 0),
-                  constant_late_speed=bool(dev.get("r_squared", 0) > 0.95),
+                  reaccelerates=bool(dev["speed"] > 3 * dev["speed_se"] and dev["speed"] > 0) if speed_known else None,
+                  constant_late_speed=bool(r2 > 0.95) if speed_known and _finite(r2) else None,
                   equilibrium_near_2=_near(eq["t_start"], 2.0))
     holds = _all_checks(checks)
     return _record("strong_pullback", st, holds, checks=checks, **_front_summary(d),
@@ -131,8 +144,8 @@ def claim_weak_no_pullback(cases: Cases) -> dict:
     n = v.sizes["time"]
     early, late = float(v.isel(time=slice(0, max(n // 4, 1))).mean()), float(v.isel(time=slice(-max(n // 4, 1), None)).mean())
     rep = _repress_any(d)
-    checks = dict(no_pullback=d["pullback"]["occurred"] is False, no_stall=d["stall"]["stalled"] is False,
-                  speed_decays=bool(late < early), no_repressurisation=None if rep is None else not rep)
+    checks = dict(no_pullback=_negated(d["pullback"]["occurred"]), no_stall=_negated(d["stall"]["stalled"]),
+                  speed_decays=bool(late < early) if _finite(early, late) else None, no_repressurisation=_negated(rep))
     holds = _all_checks(checks)
     return _record("weak_no_pullback", st, holds, checks=checks, early_speed=early, late_speed=late,
                    **_front_summary(d), repressurisation=_repress_evidence(d))
@@ -160,8 +173,9 @@ def claim_continuum_front_closer(cases: Cases) -> dict:
         md, cont = cases.get("md", float(a["up"]), float(a["eps"])), cases.get("cont1d", float(a["up"]), float(a["eps"]))
         if cont is not None:
             pairs.append(dict(up=float(a["up"]), eps=float(a["eps"]), md_x_s_max=md["x_s_max"],
-                              cont_x_s_max=cont["x_s_max"], holds=bool(cont["x_s_max"] < md["x_s_max"])))
-    holds = all(p["holds"] for p in pairs) if pairs else None
+                              cont_x_s_max=cont["x_s_max"],
+                              holds=bool(cont["x_s_max"] < md["x_s_max"]) if _finite(cont["x_s_max"], md["x_s_max"]) else None))
+    holds = _all_checks(p["holds"] for p in pairs) if pairs else None
     return _record("continuum_front_closer", st, holds, cases=pairs, criterion="max over t of x_s, per case")
 
 
@@ -184,9 +198,9 @@ def _monotone(rows):
 def _tau_trend(cases: Cases, cid: str, statement: str, key: str, values, fixed: dict) -> dict:
     """τ_R (median of the well-posed paths) strictly decreasing along ``values`` of ``key``, MD and continuum."""
     per_model = {m: _tau_by(cases, m, key, values, fixed) for m in ("md", "cont1d")}
-    verdicts = {m: _monotone(rows) for m, rows in per_model.items()}
-    known = [v for v in verdicts.values() if v is not None]
-    return _record(cid, statement, all(known) if known else None, verdicts=verdicts,
+    # a model with fewer than two cases says nothing; one whose τ_R is undefined leaves it undecided
+    verdicts = {m: _monotone(rows) for m, rows in per_model.items() if len(rows) >= 2}
+    return _record(cid, statement, _all_checks(verdicts) if verdicts else None, verdicts=verdicts,
                    median_tau=per_model, criterion="median τ_R of well-posed paths strictly decreasing")
 
 
@@ -241,8 +255,7 @@ def claim_continuum_tau_lower_early(cases: Cases) -> dict:
             resolved = abs(difference) > RESOLUTION * error
             rows.append(dict(up=float(a["up"]), eps=float(a["eps"]), md=tm, cont=tc, difference=difference,
                              error=error, holds=bool(difference > 0) if resolved else None))
-    verdicts = [r["holds"] for r in rows]
-    holds = None if not rows else (False if False in verdicts else (None if None in verdicts else True))
+    holds = _all_checks(r["holds"] for r in rows) if rows else None
     return _record("continuum_tau_lower_early", st, holds, cases=rows,
                    criterion=f"median τ_R of the earliest third of well-posed paths, MD - continuum beyond "
                              f"{RESOLUTION:g} combined standard errors (median fit errors of those paths); "
@@ -261,14 +274,10 @@ def claim_lower_eps_earlier_pullback(cases: Cases) -> dict:
         rows[m] = r
         if len(r) < 2:
             continue
-        occurred = [x["occurred"] for x in r]
-        if None in occurred:  # a front too short to tell: not decided
-            verdicts[m] = None
-        elif all(occurred):
-            verdicts[m] = bool(np.all(np.diff([x["t_start"] for x in r]) < 0)
-                               and np.all(np.diff([x["x_peak"] for x in r]) < 0))
-        else:
-            verdicts[m] = False
+        # a pullback missing at some ε refutes it; one too short to tell (None) leaves it undecided
+        occurred = _all_checks(x["occurred"] for x in r)
+        verdicts[m] = occurred if occurred is not True else bool(
+            np.all(np.diff([x["t_start"] for x in r]) < 0) and np.all(np.diff([x["x_peak"] for x in r]) < 0))
     holds = _all_checks(verdicts) if verdicts else None
     return _record("lower_eps_earlier_pullback", st, holds, verdicts=verdicts, pullbacks=rows,
                    criterion="pullback start time and front position at the start both decrease with ε")
@@ -311,12 +320,11 @@ def claim_instability_window(cases: Cases) -> dict:
         onset = _onset(d)
         late = series.where(series.time >= onset, drop=True) if np.isfinite(onset) else None
         grows = None if late is None or late.sizes["time"] < 2 else bool(float(late.isel(time=-1)) > float(late.isel(time=0)))
-        ok = bool(np.isfinite(onset) and 1.5 - TIME_TOLERANCE <= onset <= 2.7 and grows)
+        ok = grows if np.isfinite(onset) and 1.5 - TIME_TOLERANCE <= onset <= 2.7 else False
         rows[m] = dict(onset=onset, grows=grows, measure=d["instability"]["measure"],
                        threshold=d["instability"]["threshold"], persist=d["instability"]["persist"])
         verdicts[m] = ok
-    known = list(verdicts.values())
-    return _record("instability_window", st, all(known) if known else None, verdicts=verdicts, cases=rows,
+    return _record("instability_window", st, _all_checks(verdicts) if verdicts else None, verdicts=verdicts, cases=rows,
                    criterion=f"onset (band [0, 1.5) λ1) in [1.5 - {TIME_TOLERANCE}, 2.7] and the measure larger at the end")
 
 

@@ -185,5 +185,7 @@ def equilibrium_zone_start(ds: xr.Dataset, band=(0.0, 1.0), fraction: float = EQ
     T_peak = float(T.max())
     level = T_eq + fraction * (T_peak - T_eq)
     reached = T.where((T.time > t_peak) & (T <= level), drop=True)
-    t_start = float(reached.time[0]) if reached.sizes["time"] else np.nan
+    # no heating peak above the late level (e.g. no shock): nothing relaxes, the start is undefined
+    peaked = T_peak - T_eq > 0.01 * abs(T_eq)
+    t_start = float(reached.time[0]) if peaked and reached.sizes["time"] else np.nan
     return dict(t_start=t_start, T_peak=T_peak, T_eq=T_eq, t_peak=t_peak, band=list(band), fraction=fraction)

@@ -232,3 +232,24 @@ def test_strong_pullback_needs_a_constant_late_speed():
     checks = out["evidence"]["checks"]
     assert checks["constant_late_speed"] is False and checks["reaccelerates"] is True
     assert all(v for k, v in checks.items() if k != "constant_late_speed") and out["holds"] is False
+
+
+def test_undefined_diagnostics_leave_claims_undecided_unless_another_check_fails():
+    # A three-valued "and": an undefined diagnostic (None, NaN) leaves a claim undecided, but a check
+    # that fails refutes it whatever the others are.
+    nan = float("nan")
+    pullback = dict(occurred=True, t_start=1.5, t_end=2.5, drop=1.0)
+    strong = lambda dev: [_diag(up=20.0, pullback=pullback, developed_speed=dev, equilibrium=dict(t_start=2.0),
+                                stall=dict(stalled=True), x_s_max=6.0, t_x_s_max=1.5)]
+    assert _verdict(claims.claim_strong_pullback, strong(dict(speed=0.6, speed_se=0.02, r_squared=0.99))) is True
+    assert _verdict(claims.claim_strong_pullback, strong(dict(speed=nan, speed_se=nan))) is None
+    pair = lambda md, cont: [_diag("md", x_s_max=md), _diag("cont1d", x_s_max=cont)]
+    assert _verdict(claims.claim_continuum_front_closer, pair(6.0, nan)) is None
+    cases = lambda occurred: [_diag(eps=e, pullback=dict(occurred=o, t_start=t, x_peak=x))
+                              for e, o, t, x in zip(EPS, occurred, (1.5, 1.3, 1.1), (6.0, 5.5, 5.0))]
+    assert _verdict(claims.claim_lower_eps_earlier_pullback, cases((True, None, False))) is False
+    taus = lambda md: ([_diag(eps=e, relaxation=_relax(t)) for e, t in zip(EPS, md)] +
+                       [_diag("cont1d", eps=e, relaxation=_relax(t)) for e, t in zip(EPS, (0.8, 0.6, 0.4))])
+    assert _verdict(claims.claim_tau_vs_eps, taus((0.85, 0.7, 0.55))) is True
+    assert _verdict(claims.claim_tau_vs_eps, taus((nan, nan, nan))) is None
+    assert _verdict(claims.claim_tau_vs_eps, taus((0.55, 0.7, 0.85))) is False
