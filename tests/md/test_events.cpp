@@ -163,7 +163,8 @@ TEST(SingleEvents, PeriodicNeedsFiveRowsAndThenMeetsThroughTheNearImage) {
 }
 
 // The threshold is on the normal impact speed g_n, not on |g|: in the oblique pair above |g| = 2
-// and g_n = 1.6, so u* = 1.8 (between them) is elastic and u* = 1.5 inelastic.
+// and g_n = 1.6, so u* = 1.8 (between them) must be elastic, which only the g_n rule gives; u* = 1.5
+// (inelastic under either rule) shows that the set-up does reach the threshold.
 TEST(SingleEvents, ThresholdIsOnTheNormalImpactSpeed) {
   Simulation below(box10(), CollisionRule{0.5, 1.8, 0.0, false}, 0.0, 1.0, make({{3, 5, 2, 0}, {5, 5.6, 0, 0}}), 0.0);
   below.advance_to(0.7);

@@ -152,7 +152,7 @@ def test_continuum_front_closer_compares_the_maximum_positions():
 
 
 def test_tau_decreases_with_decreasing_eps():
-    # τ_R 0.85 / 0.7 / 0.55 for ε = 0.95 / 0.90 / 0.80 (50 se steps) holds; the reverse order does not.
+    # τ_R 0.85 / 0.7 / 0.55 for ε = 0.95 / 0.90 / 0.80 (steps of 7.5 se) holds; the reverse order does not.
     cases = lambda taus: [_diag(eps=e, relaxation=_relax(t)) for e, t in zip(EPS, taus)]
     assert _verdict(claims.claim_tau_vs_eps, cases([0.85, 0.70, 0.55])) is True
     assert _verdict(claims.claim_tau_vs_eps, cases([0.55, 0.70, 0.85])) is False

@@ -64,6 +64,7 @@ def test_small_amplitude_against_its_own_error_is_not_significant():
     # than A (~0.3 at the linearised optimum), so the amplitude test must use σ_A: A < 3 σ_A is a flat
     # path. Every seed is ill posed; where the covariance is finite, for its insignificant amplitude.
     t = np.arange(0.0, 10.0001, 0.02)
+    decided_by_amplitude = 0  # (seeds whose finite A_se the amplitude test alone rejects)
     for seed in range(8):
         T = 0.5 * np.exp(-t / 0.5) + 10.0 + np.random.default_rng(seed).normal(0.0, 1.0, t.size)
         with np.errstate(over="ignore"):  # (the optimiser tries τ → 0 on some seeds)
@@ -71,6 +72,8 @@ def test_small_amplitude_against_its_own_error_is_not_significant():
         assert fit["ill_posed"], (seed, fit)
         if np.isfinite(fit["A_se"]):
             assert "amplitude not significant" in fit["reason"], (seed, fit)
+            decided_by_amplitude += 1
+    assert decided_by_amplitude >= 2  # the amplitude test is exercised, whatever the optimiser does
 
 
 def test_decay_far_slower_than_the_span_is_no_decay():
