@@ -293,7 +293,7 @@ def claim_same_developed_speed(cases: Cases) -> dict:
         if len(r) >= 2:
             s = np.array([x["speed"] for x in r])
             se = np.array([x["speed_se"] for x in r])
-            if not (np.all(np.isfinite(s)) and np.all(np.isfinite(se))):  # a speed undefined: not decided
+            if not _finite(*s, *se):  # a speed undefined: not decided
                 verdicts[m] = None
                 continue
             allowed = max(SPEED_TOLERANCE * abs(s.mean()), 3 * float(np.sqrt(2 * np.max(se) ** 2)))
