@@ -4,8 +4,9 @@
 // single-precision pre-test and without it. Prints, per size and scan, the median and the lowest
 // CPU ns per collision over the segments, and events per collision.
 // Used to fit the cost model of engines/md/cell_size.cpp.
-// Usage: cell_size_scan [-L] N ETA LY SEGMENT ROUNDS SIZE...   (sizes in the units of SPEC section 1;
-// -L: each variant also with the look-ahead prefetching of large runs on and off)
+// Usage: cell_size_scan [-L] [-H] N ETA LY SEGMENT ROUNDS SIZE...   (sizes in the units of SPEC section 1;
+// -L: each variant also with the look-ahead prefetching of large runs on and off; -H: also without
+// the cell crossings' hysteresis)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -19,15 +20,15 @@
 using namespace granular;
 using namespace granular::md;
 
+constexpr double kSettle = 1.0;  // time run unmeasured after each regrid
+
 int main(int argc, char** argv) {
   // -L: every variant also with the look-ahead prefetching on and off (else as the engine sets it)
-  const bool both_look_ahead = argc > 1 && std::string(argv[1]) == "-L";
-  if (both_look_ahead) {
-    --argc;
-    ++argv;
-  }
+  bool both_look_ahead = false, both_hysteresis = false;
+  for (; argc > 1 && (std::string(argv[1]) == "-L" || std::string(argv[1]) == "-H"); --argc, ++argv)
+    (std::string(argv[1]) == "-L" ? both_look_ahead : both_hysteresis) = true;
   if (argc < 7) {
-    std::fprintf(stderr, "usage: cell_size_scan [-L] N ETA LY SEGMENT ROUNDS SIZE...\n");
+    std::fprintf(stderr, "usage: cell_size_scan [-L] [-H] N ETA LY SEGMENT ROUNDS SIZE...\n");
     return 2;
   }
   const std::size_t n = std::strtoul(argv[1], nullptr, 10);
@@ -40,13 +41,15 @@ int main(int argc, char** argv) {
   sim.advance_to(5.0);  // relax the initial equal speeds
   struct Variant {
     double size;
-    bool prefilter, look_ahead;
+    bool prefilter, look_ahead, hysteresis;
   };
   std::vector<Variant> variants;
   for (const double size : sizes)
     for (const bool prefilter : {true, false})
       for (const bool look_ahead : {sim.look_ahead, !sim.look_ahead})
-        if (both_look_ahead || look_ahead == sim.look_ahead) variants.push_back({size, prefilter, look_ahead});
+        for (const bool hysteresis : {true, false})
+          if ((both_look_ahead || look_ahead == sim.look_ahead) && (both_hysteresis || hysteresis))
+            variants.push_back({size, prefilter, look_ahead, hysteresis});
   const std::size_t runs = variants.size();
   std::vector<std::vector<double>> cost(runs);
   std::vector<double> events(runs, 0.0), collisions(runs, 0.0);
@@ -55,7 +58,11 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < runs; ++k) {
       sim.set_prefilter(variants[k].prefilter ? Simulation::Prefilter::On : Simulation::Prefilter::Off);
       sim.look_ahead = variants[k].look_ahead;
+      sim.set_hysteresis(variants[k].hysteresis ? kCellHysteresis : 0.0);
       sim.regrid(variants[k].size);
+      // A regrid puts every disk in the middle of its hysteresis band, so its first crossing comes
+      // late: let that pass (one mean free time) before measuring.
+      sim.advance_to(t += kSettle);
       const Counters before = sim.counters;
       const double c0 = process_cpu_seconds();
       sim.advance_to(t += segment);
@@ -67,13 +74,13 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("# N %zu eta %g ly %g d %g: %d rounds of %g per variant\n"
-              "# size  size/d  pretest  look-ahead  median_ns  lowest_ns  events/collision\n", n, eta, ly, box.d, rounds, segment);
+              "# size  size/d  pretest  look-ahead  hysteresis  median_ns  lowest_ns  events/collision\n", n, eta, ly, box.d, rounds, segment);
   for (std::size_t k = 0; k < runs; ++k) {
     std::vector<double> c = cost[k];
     std::sort(c.begin(), c.end());
     const Variant& v = variants[k];
-    std::printf("%8.4f %7.2f %7s %11s %10.0f %10.0f %8.2f\n", v.size, v.size / box.d, v.prefilter ? "on" : "off",
-                v.look_ahead ? "on" : "off", c[c.size() / 2], c.front(), events[k] / collisions[k]);
+    std::printf("%8.4f %7.2f %7s %11s %11s %10.0f %10.0f %8.2f\n", v.size, v.size / box.d, v.prefilter ? "on" : "off",
+                v.look_ahead ? "on" : "off", v.hysteresis ? "on" : "off", c[c.size() / 2], c.front(), events[k] / collisions[k]);
   }
   return 0;
 }

@@ -3,8 +3,8 @@
 // partial prediction (3 new cells), every event a fixed overhead and one growing with the number of
 // cells per disk (a large grid misses the cache), every cell scanned a row copy, every pair a check
 // whose cost depends on the scan (pre-tested or direct, by the side). With the collision rate of Enskog
-// (ν = 2 n d g2 √(πT)) and the crossing rate (E|v_x| + E|v_y|)/L of a drifting Maxwellian, the side
-// L >= d minimising the summed cost over the strips is returned. The piston run re-chooses it as the
+// (ν = 2 n d g2 √(πT)) and the crossing rate of a drifting Maxwellian through cells with hysteresis
+// (crossing_rate), the side L >= d minimising the summed cost over the strips is returned. The piston run re-chooses it as the
 // dense zone at the piston grows (the optimum moves from ≈ 0.3 λ1 to ≈ 0.07 λ1 there).
 #pragma once
 #include <vector>
@@ -15,6 +15,19 @@ namespace granular::md {
 // (few pairs meet), smaller ones directly in double precision (measured: the two break even near 3 d).
 inline constexpr double kPrefilterCells = 3.0;
 
+// Hysteresis of the cell crossings: a disk leaves its cell only a distance h past the edge, so that
+// one turned back by a collision just after crossing need not cross again. Disks two cells apart
+// are then L - 2h apart, at least d for h <= (L - d) / 2; the engine uses kCellHysteresis of that
+// (the 2 % keep them more than d apart despite round-off).
+inline constexpr double kCellHysteresis = 0.98;
+inline double hysteresis_band(double L, double d, double fraction = kCellHysteresis) { return fraction * 0.5 * (L - d); }
+
+// Cell crossings per disk and unit time, both axes, through cells of side L with hysteresis band h,
+// in a gas of temperature T, collision rate nu and mean x velocity ux. Without hysteresis the
+// Maxwellian flux (E|v_x| + E|v_y|) / L. With it, per axis, the time between crossings is that of
+// free flight across the cell, L / E|v|, plus that of a random walk (D = T / nu) leaving an
+// interval 2h behind it and L ahead, 2h L / 2D; a drift crosses at |ux| / L at least.
+double crossing_rate(double L, double h, double T, double nu, double ux);
 struct StripState {
   double disks;  // number of disks in the strip
   double n;      // number density
@@ -31,7 +44,7 @@ class CellCostModel {
 
  private:
   struct Rates {
-    double disks, n, nu, crossings_l;  // per strip: disks, density, collision rate, crossing rate times L
+    double disks, n, T, ux, nu;  // per strip: disks, density, temperature, mean x velocity, collision rate
   };
   double d_;
   std::vector<Rates> rates_;

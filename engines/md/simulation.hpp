@@ -98,6 +98,12 @@ class Simulation {
   double kinetic_energy() const;
   // Rebuilds the cell grid with another side (>= d) at the current time and re-predicts every disk.
   void regrid(double cell_size);
+  // Hysteresis of the cell crossings as a fraction of its largest value (w - d) / 2 (cell_size.hpp;
+  // default kCellHysteresis, 0: none, for benchmarks and tests). Takes effect at once (re-grids).
+  void set_hysteresis(double fraction) {
+    hysteresis_ = fraction;
+    regrid(cell_size());
+  }
   // Widens the error bounds of the single-precision pre-test of the scans by a factor (tests: a
   // huge one lets every pair through to the double-precision test, which alone decides).
   void set_filter_margin(double margin) {
@@ -164,6 +170,7 @@ class Simulation {
   // An empty cell grid of the given side (>= d; periodic: at least kMinPeriodicRows rows) and its edges.
   void build_grid(double cell_size);
   void build_edges();
+  double hysteresis_ = kCellHysteresis;
   std::vector<Edge> x_edges_, y_edges_;  // [2 column + (vx > 0)], [2 row + (vy > 0)]
   // The single-precision track of disk i (after its velocity or position changed), and all of
   // them from a new reference time (now), which keeps the pre-test's error bounds small.
@@ -218,7 +225,7 @@ class Simulation {
                  (prefilter_mode_ == Prefilter::Auto && cell_size() >= kPrefilterCells * box_.d);
     rebase();
   }
-  double extent_ = 0.0;  // bound of |x|, |y| in the box
+  double extent_ = 0.0;  // bound of |x|, |y| of the disks (periodic y: beyond [0, L_y) by the hysteresis)
   std::vector<EventKind> kind_;  // kind of each disk's pending event
   std::uint64_t same_time_events_ = 0;
   double last_event_time_ = -1e300;

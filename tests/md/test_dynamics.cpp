@@ -1,7 +1,8 @@
 // Many-disk runs of the scheduler: elastic energy conservation (1e-10), the energy balance
 // KE(t) - KE(0) = W_piston - Q_dissipated (1e-9) with the piston and dissipation, no overlap beyond
 // round-off in the dense zone at the piston, the TC model at u* = 0, and the two queues giving
-// identical runs; look-ahead prefetching and the pre-test of the scans change nothing.
+// identical runs; look-ahead prefetching and the pre-test of the scans change nothing, and the
+// cells' crossing hysteresis no trajectory; the cost model's crossing rate against a run's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,6 +107,113 @@ TEST(Dynamics, RegridMidRunKeepsEnergyAndNoOverlap) {
     EXPECT_LT(sim.max_overlap(), 1e-10 * box.d);
     // about one collision per disk per unit time at η1 = η: ~ n/2 per unit time
     EXPECT_NEAR(static_cast<double>(sim.counters.collisions) / (0.5 * n * 6.0), 1.0, 0.1);
+  }
+}
+
+TEST(Dynamics, CellHysteresisKeepsEveryNearPairInNeighbouringCells) {
+  // With the crossing hysteresis a disk may sit up to a band h outside its cell; the scans are
+  // right only if every pair closer than L - 2h (> d) is in neighbouring cells. Checked against all
+  // pairs, by brute force, in both gases, reflective and periodic, and each disk within h of its cell.
+  const std::size_t n = 1500;
+  for (bool periodic : {false, true}) {
+    for (double eta : {0.012, 0.3}) {
+      const Box box = gas_box(n, eta, eta < 0.1 ? 10.0 : 40.0, periodic);
+      Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, default_cell_size(box.d, number_density(eta)),
+                     random_disks(box, n, 17), 0.0);
+      const CellGrid& cells = sim.cells();
+      const double hx = hysteresis_band(cells.wx, box.d), hy = hysteresis_band(cells.wy, box.d);
+      ASSERT_GT(hx, 0.1 * box.d);
+      std::size_t outside = 0, near_pairs = 0;
+      for (double t = 1; t <= 4; t += 1) {
+        sim.advance_to(t);
+        const Disks& s = sim.disks();
+        for (std::size_t i = 0; i < n; ++i) {
+          const double x = s[i].x_at(t), y = s[i].y_at(t), tol = 1e-12;
+          EXPECT_GE(x, s[i].cx * cells.wx - hx - tol);
+          EXPECT_LE(x, (s[i].cx + 1) * cells.wx + hx + tol);
+          EXPECT_GE(y, s[i].cy * cells.wy - hy - tol);
+          EXPECT_LE(y, (s[i].cy + 1) * cells.wy + hy + tol);
+          outside += x < s[i].cx * cells.wx || x > (s[i].cx + 1) * cells.wx;
+        }
+        const double reach = std::min(cells.wx - 2 * hx, cells.wy - 2 * hy);
+        ASSERT_GE(reach, box.d) << "disks two cells apart could touch";
+        for (std::size_t i = 0; i < n; ++i)
+          for (std::size_t j = i + 1; j < n; ++j) {
+            const double rx = s[j].x_at(t) - s[i].x_at(t);
+            double ry = s[j].y_at(t) - s[i].y_at(t);
+            if (periodic) ry -= box.ly * std::round(ry / box.ly);
+            if (rx * rx + ry * ry >= reach * reach) continue;
+            ++near_pairs;
+            int dy = std::abs(s[i].cy - s[j].cy);
+            if (periodic) dy = std::min(dy, cells.ny - dy);
+            EXPECT_LE(std::abs(s[i].cx - s[j].cx), 1) << "eta " << eta << " t " << t << " pair " << i << ", " << j;
+            EXPECT_LE(dy, 1) << "eta " << eta << " t " << t << " pair " << i << ", " << j;
+          }
+      }
+      EXPECT_GT(outside, n / 10) << "the band is in use";
+      EXPECT_GT(near_pairs, n / 50) << "near pairs were checked";
+    }
+  }
+}
+
+TEST(Dynamics, CellHysteresisChangesNoTrajectory) {
+  // The hysteresis changes which events are scheduled, not the dynamics: from the same start, runs
+  // with and without it carry out the same collisions, so the disks agree to round-off and the
+  // collision counts are the same. The gas's chaos amplifies the round-off tenfold every 0.05 here
+  // (it reaches O(d) by t = 0.5 behind the piston): compared at t = 0.2, about 1e-10, where a missed
+  // or spurious collision would be O(d). Both gases, a piston with dissipation, reflective and periodic.
+  const std::size_t n = 2000;
+  for (bool periodic : {false, true}) {
+    for (double eta : {0.012, 0.3}) {
+      const Box box = gas_box(n, eta, eta < 0.1 ? 10.0 : 40.0, periodic);
+      auto run = [&](double hysteresis) {
+        Simulation sim(box, CollisionRule{0.9, 0.0, 0.0, false}, 5.0, default_cell_size(box.d, number_density(eta)),
+                       random_disks(box, n, 19), -0.5);
+        sim.set_hysteresis(hysteresis);
+        sim.advance_to(0.0);
+        sim.start_piston();
+        sim.advance_to(0.2);
+        return sim;
+      };
+      const Simulation with = run(kCellHysteresis), without = run(0.0);
+      EXPECT_LT(with.counters.cell_crossings, 0.9 * static_cast<double>(without.counters.cell_crossings));
+      EXPECT_EQ(with.counters.collisions, without.counters.collisions) << "eta " << eta;
+      EXPECT_GT(with.counters.collisions, n / 4);
+      double worst = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        worst = std::max(worst, std::abs(with.disks()[i].x_at(0.2) - without.disks()[i].x_at(0.2)));
+        worst = std::max(worst, std::abs(with.disks()[i].vx - without.disks()[i].vx));
+      }
+      EXPECT_LT(worst, 1e-6 * box.d) << "eta " << eta << " periodic " << periodic;
+    }
+  }
+}
+
+TEST(CellSize, CrossingRateAgreesWithTheCrossingsOfARun) {
+  // The cost model's crossing rate against the crossings counted in relaxed equilibrium runs
+  // (periodic y, so that no row edge is a wall), at the default side and a larger one: the
+  // Maxwellian flux without hysteresis within 4 %, the random-walk estimate with it within 20 %.
+  for (double eta : {0.012, 0.3}) {
+    const std::size_t n = 3000;
+    const Box box = gas_box(n, eta, eta < 0.1 ? 10.0 : 40.0, true);
+    const double n_density = number_density(eta), d = box.d;
+    const double nu = 2 * n_density * d * g2(eta) * std::sqrt(std::numbers::pi * kT1);  // Enskog
+    for (double scale : {1.0, 1.6}) {
+      const double side = scale * default_cell_size(d, n_density);
+      for (double fraction : {0.0, kCellHysteresis}) {
+        Simulation sim(box, CollisionRule{1.0, 0.0, 0.0, false}, 0.0, side, random_disks(box, n, 23), 0.0);
+        sim.advance_to(5.0);  // relax the equal speeds to a Maxwellian
+        sim.set_hysteresis(fraction);
+        sim.advance_to(6.0);  // (a regrid starts each disk mid-band)
+        const auto before = sim.counters.cell_crossings;
+        sim.advance_to(11.0);
+        const double measured = static_cast<double>(sim.counters.cell_crossings - before) / (n * 5.0);
+        const double L = sim.cell_size();
+        const double model = crossing_rate(L, hysteresis_band(L, d, fraction), kT1, nu, 0.0);
+        EXPECT_NEAR(measured / model, 1.0, fraction == 0.0 ? 0.04 : 0.2)
+            << "eta " << eta << " side " << L << " hysteresis " << fraction << ": measured " << measured << ", model " << model;
+      }
+    }
   }
 }
 
