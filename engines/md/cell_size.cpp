@@ -33,25 +33,26 @@ double mean_abs_velocity(double u, double T) {  // E|v| for v ~ N(u, T) (m = 1)
   const double s = std::sqrt(std::max(T, 1e-12));
   return s * std::sqrt(2.0 / std::numbers::pi) * std::exp(-u * u / (2 * s * s)) + u * std::erf(u / (s * std::sqrt(2.0)));
 }
+
+// crossing_rate from the strip's mean speeds along x (drift included) and y, drift and diffusion
+double crossings(double L, double h, double speed_x, double speed_y, double drift, double diffusion) {
+  auto axis = [&](double speed, double u) { return std::max(u / L, speed / (L + h * L * speed / diffusion)); };
+  return axis(speed_x, drift) + axis(speed_y, 0.0);
+}
 }  // namespace
 
 double crossing_rate(double L, double h, double T, double nu, double ux) {
-  const double diffusion = T / nu;
-  auto axis = [&](double u) {
-    const double speed = mean_abs_velocity(u, T);
-    return std::max(std::abs(u) / L, speed / (L + h * L * speed / diffusion));
-  };
-  return axis(ux) + axis(0.0);
+  return crossings(L, h, mean_abs_velocity(ux, T), mean_abs_velocity(0.0, T), std::abs(ux), T / nu);
 }
 
 CellCostModel::CellCostModel(double d, const std::vector<StripState>& strips) : d_(d) {
-  // per strip, independent of the side: disks, density, temperature, mean velocity, collisions
+  // per strip, independent of the side: disks, density, collisions, mean speeds, drift, diffusion
   rates_.reserve(strips.size());
   for (const StripState& s : strips) {
     if (s.disks <= 0 || !(s.T > 0)) continue;
     const double eta = std::min(s.n * std::numbers::pi * d * d / 4, 0.85);
     const double nu = 2 * s.n * d * g2(eta) * std::sqrt(std::numbers::pi * s.T);
-    rates_.push_back({s.disks, s.n, s.T, s.ux, nu});
+    rates_.push_back({s.disks, s.n, nu, mean_abs_velocity(s.ux, s.T), mean_abs_velocity(0.0, s.T), std::abs(s.ux), s.T / nu});
   }
 }
 
@@ -63,7 +64,7 @@ double CellCostModel::cost(double L) const {
     // (the overflow term is below 1e-6 of the others under 0.3 disks a cell)
     const double excess = per_cell > 0.3 ? mean_excess(per_cell, CellGrid::kInline) : 0.0;
     const double cell = kRow + per_cell * pair + excess * kOverflow;  // one scanned
-    cost += r.disks * (0.5 * r.nu * 2 * (event + 9 * cell) + crossing_rate(L, hysteresis_band(L, d_), r.T, r.nu, r.ux) * (event + 3 * cell));
+    cost += r.disks * (0.5 * r.nu * 2 * (event + 9 * cell) + crossings(L, hysteresis_band(L, d_), r.speed_x, r.speed_y, r.drift, r.diffusion) * (event + 3 * cell));
   }
   return cost;
 }

@@ -44,7 +44,8 @@ class CellCostModel {
 
  private:
   struct Rates {
-    double disks, n, T, ux, nu;  // per strip: disks, density, temperature, mean x velocity, collision rate
+    // per strip: disks, density, collision rate, E|v_x| (drift included), E|v_y|, |u_x|, D = T / nu
+    double disks, n, nu, speed_x, speed_y, drift, diffusion;
   };
   double d_;
   std::vector<Rates> rates_;
