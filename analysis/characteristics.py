@@ -69,7 +69,7 @@ class FlowField:
 
     def _interpolator(self, values, wall_value=None):
         if self._wall:
-            row = np.zeros((values.shape[0], 1)) + (wall_value if wall_value is not None else values[:, :1])
+            row = np.zeros_like(values[:, :1]) + (wall_value if wall_value is not None else values[:, :1])
             values = np.concatenate([row, values], axis=1)
         return scipy.interpolate.RegularGridInterpolator((self.t, self.x), values, bounds_error=False,
                                                          fill_value=np.nan)
@@ -84,16 +84,19 @@ class FlowField:
         return np.interp(t, self.t, self._edge)
 
     def sample(self, name: str, curves: xr.DataArray) -> xr.DataArray:
-        """A field (e.g. ``T``, ``p``) along curves x(…, time) returned by the functions below."""
+        """A field (e.g. ``T``, ``p``) along curves x(…, time) returned by the functions below; a field
+        with dims beyond (time, x), e.g. jackknife replicates on ``member``, keeps them (after the curves')."""
         if name not in self._cache:
             self._cache[name] = self._interpolator(self._filled(name))
+        field = self.ds[name]
+        extra = [d for d in field.dims if d not in ("time", "x")]
         tt = np.broadcast_to(curves.time.values, curves.shape)
         xv = curves.values
-        vals = np.full(xv.shape, np.nan)
+        vals = np.full(xv.shape + tuple(field.sizes[d] for d in extra), np.nan)
         ok = np.isfinite(xv)
         vals[ok] = self._cache[name](np.column_stack([tt[ok], xv[ok]]))
-        out = curves.copy(data=vals).rename(name)
-        out.attrs = dict(self.ds[name].attrs)
+        out = xr.DataArray(vals, dims=(*curves.dims, *extra), coords={**curves.coords, **{d: field[d] for d in extra if d in field.coords}},
+                           name=name, attrs=dict(field.attrs))
         return out
 
 

@@ -4,7 +4,8 @@ Input: the reduced Datasets of the cases (analysis.ensemble; attrs model, up, ep
 subset. Every verdict is computed from diagnostics of the data (analysis.diagnostics), never from
 constants; ``holds`` is None when a case the claim needs is missing or its diagnostic is undefined
 (unless another of its checks fails, which alone refutes it: a three-valued "and", _all_checks),
-or when the data do not decide (a comparison of τ_R within RESOLUTION of its uncertainty).
+or when the data do not decide (a comparison of τ_R, or a re-pressurisation rebound with its threshold,
+within RESOLUTION of its uncertainty).
 The tolerances on the paper's times are stated in each record's evidence (``criterion``):
 times quoted as "t ≈ a" are taken to hold within ±0.5 λ1/u_rms1 (10 output intervals).
 """
@@ -23,7 +24,7 @@ from .diagnostics import case_diagnostics, tau_summary
 TIME_TOLERANCE = 0.5
 SPEED_TOLERANCE = 0.10  # relative spread allowed for "the same developed speed"
 PLATEAU_TOLERANCE = 0.25  # relative change of τ_R over the late half of ξ allowed for "constant"
-RESOLUTION = 2.0  # two τ_R differ when they are this many combined standard errors apart
+RESOLUTION = 2.0  # two τ_R differ when they are this many combined standard errors apart (a rebound and its threshold too)
 
 
 class _Diagnosed:
@@ -122,17 +123,36 @@ def claim_strong_pullback(cases: Cases) -> dict:
                    equilibrium=eq, criterion=f"times within ±{TIME_TOLERANCE}; late speed > 3 se, r² > 0.95")
 
 
+def _repress_paths(r):
+    """Per early path: re-pressurised (True), not (False), or undecided (None) when its rebound is
+    within RESOLUTION standard errors of the threshold (jackknife over members; a case without one,
+    e.g. the deterministic continuum, is compared with the threshold alone)."""
+    if "rebound_fraction_se" not in r:
+        return [bool(v) for v in r.repressurised.values]
+    se = r.rebound_fraction_se.fillna(0.0).values
+    margin = r.rebound_fraction.values - float(r.attrs["rise_fraction"])
+    return [True if m >= RESOLUTION * e else (False if -m > RESOLUTION * e else None) for m, e in zip(margin, se)]
+
+
 def _repress_any(d):
+    """Some early path is re-pressurised: True if one is, False if none is, else undecided."""
     r = d.get("repressurisation")
-    return None if r is None else bool(r.repressurised.any())
+    if r is None:
+        return None
+    paths = _repress_paths(r)
+    return True if True in paths else (False if all(v is False for v in paths) else None)
 
 
 def _repress_evidence(d):
     r = d.get("repressurisation")
     if r is None:
         return None
-    return dict(xi=r.xi.values, rebound_fraction=r.rebound_fraction.values, repressurised=r.repressurised.values,
-                rise_fraction=r.attrs.get("rise_fraction"))
+    out = dict(xi=r.xi.values, rebound_fraction=r.rebound_fraction.values, repressurised=_repress_paths(r),
+               rise_fraction=r.attrs.get("rise_fraction"))
+    if "rebound_fraction_se" in r:
+        out.update(rebound_fraction_se=r.rebound_fraction_se.values,
+                   criterion=f"re-pressurised: rebound above rise_fraction by {RESOLUTION} se; not: below by as much")
+    return out
 
 
 def claim_weak_no_pullback(cases: Cases) -> dict:

@@ -4,7 +4,8 @@ For a reduced Dataset (analysis.ensemble: MD or continuum, fields on time, x in 
 this computes the shock front (temperature criterion, and the density one as a sensitivity), its
 velocity, pullback, stall and developed speed (analysis.structure), particle paths from regular ξ
 with T/T1 and p along them (analysis.characteristics), τ_R(ξ) (analysis.relaxation),
-re-pressurisation along the earliest paths, the start of the equilibrium zone at the piston, and the
+re-pressurisation along the earliest paths (with its jackknife error where the case has the
+leave-one-out pressure), the start of the equilibrium zone at the piston, and the
 instability onset per band (analysis.instability) where the case has the 2D measure.
 """
 from __future__ import annotations
@@ -69,8 +70,10 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
         out["relaxation"] = relaxation.relaxation_times(T_along, t_cross)
         if "p" in ds:
             early = paths.isel(xi=slice(0, N_EARLY_PATHS))
+            replicates = field.sample("p_jackknife", early) if "p_jackknife" in ds else None
             out["repressurisation"] = structure.repressurisation(field.sample("p", early),
-                                                                 t_cross=t_cross.isel(xi=slice(0, N_EARLY_PATHS)))
+                                                                 t_cross=t_cross.isel(xi=slice(0, N_EARLY_PATHS)),
+                                                                 replicates=replicates)
     for name in ("instability_ratio", "instability_growth"):
         if name in ds:
             series = ds[name]

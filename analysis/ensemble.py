@@ -13,7 +13,8 @@ derived fields, std(ddof=1)/√M (members whose strip is empty are left out). Th
 statistics, are member means with their standard error. The 2D count field is the member mean.
 The transverse power used by the instability measure (analysis.instability) is computed per member
 and pooled, with a jackknife standard error; so is the uncertainty of quantities read off the shock
-front: ``shock_front_jackknife`` (member, time) holds the front of each leave-one-out ensemble.
+front: ``shock_front_jackknife`` (member, time) holds the front of each leave-one-out ensemble, and
+``p_jackknife`` (member, time, x) the leave-one-out mean pressure.
 
 Continuum runs are reduced to the same variable names (no standard errors: they are deterministic).
 Reduced files: ``reduced/md_up20_eps0.95.nc`` etc., written and read with h5netcdf.
@@ -83,6 +84,18 @@ def standard_error(da: xr.DataArray, dim: str = "member") -> xr.DataArray:
     return se.where(n >= 2)
 
 
+def leave_one_out_mean(da: xr.DataArray, dim: str = "member") -> xr.DataArray:
+    """Jackknife replicates of a member mean: replicate k is the mean over ``dim`` without member k
+    (NaN values skipped, as in the mean; NaN where no other member has a value), in single precision
+    (the replicates differ by about a per cent of the mean), ``dim`` first. For the uncertainty of
+    what is read off the mean field, e.g. the re-pressurisation along paths (analysis.structure)."""
+    finite = da.notnull()
+    total, count = da.sum(dim, skipna=True), finite.sum(dim)
+    others = count - finite
+    loo = ((total - da.fillna(0.0)) / others).where(others > 0)
+    return loo.astype("float32").transpose(dim, ...)
+
+
 def reduce_members(members: Sequence[xr.Dataset] | xr.Dataset, field2d: Sequence[xr.Dataset] | None = None,
                    bands=instability.DEFAULT_BANDS) -> xr.Dataset:
     """Reduce MD members (profiles groups, or one Dataset with a ``member`` dim) to ensemble fields.
@@ -119,6 +132,8 @@ def reduce_members(members: Sequence[xr.Dataset] | xr.Dataset, field2d: Sequence
         # the front (a fit to the ensemble front alone sees only the scatter about its own line).
         leave_one_out = derive_fields(summed - stacked[list(MOMENTS)], (n_members - 1) * area, n1)
         out["shock_front_jackknife"] = shock.shock_front(leave_one_out).transpose("member", ...)
+        if "p" in stacked:
+            out["p_jackknife"] = leave_one_out_mean(stacked["p"])
     if field2d is not None:
         out = out.merge(reduce_field2d(field2d, bands=bands, walls=attrs.get("walls", "reflective"),
                                        ly=float(attrs["ly"])))

@@ -133,8 +133,32 @@ def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_f
     return out
 
 
+def _rebound(p: xr.DataArray, t_cross: float, rise_fraction: float, decay_fraction: float) -> tuple:
+    """(p_peak, t_peak, p_trough, t_trough, rebound_fraction, repressurised) of one path's p(time)."""
+    p = p.dropna("time").rolling(time=3, center=True, min_periods=1).mean()
+    if np.isfinite(t_cross):
+        p = p.where(p.time >= t_cross - 1e-9, drop=True)
+    if p.sizes["time"]:
+        p = p.isel(time=slice(int(np.argmax((p >= 0.5 * float(p.max())).values)), None))
+    v, t = p.values, p.time.values
+    runmax = np.maximum.accumulate(v) if v.size else v
+    decayed = np.flatnonzero(v <= (1.0 - decay_fraction) * runmax)
+    if v.size < 3 or decayed.size == 0:
+        return (float(np.max(v)) if v.size else np.nan, np.nan, np.nan, np.nan, 0.0, False)
+    i_decay = int(decayed[0])
+    i_peak = int(np.argmax(v[: i_decay + 1]))
+    tail = v[i_decay:]
+    rise = tail - np.minimum.accumulate(tail)
+    j = int(np.argmax(rise))
+    k = int(np.argmin(tail[: j + 1]))
+    p_peak = float(v[i_peak])
+    return (p_peak, float(t[i_peak]), float(tail[k]), float(t[i_decay + k]),
+            float(rise[j]) / p_peak, bool(rise[j] >= rise_fraction * p_peak))
+
+
 def repressurisation(p_along: xr.DataArray, rise_fraction: float = RISE_FRACTION,
-                     decay_fraction: float = DECAY_FRACTION, t_cross: xr.DataArray | None = None) -> xr.Dataset:
+                     decay_fraction: float = DECAY_FRACTION, t_cross: xr.DataArray | None = None,
+                     replicates: xr.DataArray | None = None) -> xr.Dataset:
     """Pressure rising again after its first decay, along each path (dims xi, time).
 
     The path's record starts at the shock: at ``t_cross`` (characteristics.front_crossing) when given,
@@ -143,34 +167,26 @@ def repressurisation(p_along: xr.DataArray, rise_fraction: float = RISE_FRACTION
     maximum is the post-shock peak p_peak. After it, the largest rise of p above its running minimum
     is the rebound; the path is re-pressurised when rebound ≥ ``rise_fraction`` · p_peak. A path whose
     pressure never decays (or only rises) is not re-pressurised. A 3-sample running mean first.
+    With ``replicates`` (p along the same paths of each leave-one-out ensemble, dims member, xi, time)
+    also ``rebound_fraction_se``, the jackknife standard error of the rebound fraction (NaN without).
     """
-    rows = []
-    for xi in p_along.xi.values:
-        p = p_along.sel(xi=xi).dropna("time").rolling(time=3, center=True, min_periods=1).mean()
-        if t_cross is not None and np.isfinite(float(t_cross.sel(xi=xi))):
-            p = p.where(p.time >= float(t_cross.sel(xi=xi)) - 1e-9, drop=True)
-        if p.sizes["time"]:
-            p = p.isel(time=slice(int(np.argmax((p >= 0.5 * float(p.max())).values)), None))
-        v, t = p.values, p.time.values
-        runmax = np.maximum.accumulate(v) if v.size else v
-        decayed = np.flatnonzero(v <= (1.0 - decay_fraction) * runmax)
-        if v.size < 3 or decayed.size == 0:
-            rows.append((float(np.max(v)) if v.size else np.nan, np.nan, np.nan, np.nan, 0.0, False))
-            continue
-        i_decay = int(decayed[0])
-        i_peak = int(np.argmax(v[: i_decay + 1]))
-        tail = v[i_decay:]
-        rise = tail - np.minimum.accumulate(tail)
-        j = int(np.argmax(rise))
-        k = int(np.argmin(tail[: j + 1]))
-        p_peak = float(v[i_peak])
-        rows.append((p_peak, float(t[i_peak]), float(tail[k]), float(t[i_decay + k]),
-                     float(rise[j]) / p_peak, bool(rise[j] >= rise_fraction * p_peak)))
+    def cross(xi):
+        return float(t_cross.sel(xi=xi)) if t_cross is not None else np.nan
+
+    rows = [_rebound(p_along.sel(xi=xi), cross(xi), rise_fraction, decay_fraction) for xi in p_along.xi.values]
     names = ("p_peak", "t_peak", "p_trough", "t_trough", "rebound_fraction", "repressurised")
     out = xr.Dataset({n: ("xi", np.array([r[i] for r in rows])) for i, n in enumerate(names)},
                      coords={"xi": p_along.xi.values})
     out["repressurised"] = out["repressurised"].astype(bool)
+    out["rebound_fraction_se"] = xr.full_like(out["rebound_fraction"], np.nan)
     out.attrs = {"rise_fraction": rise_fraction, "decay_fraction": decay_fraction}
+    if replicates is not None and replicates.sizes.get("member", 0) >= 3:
+        fractions = xr.DataArray(
+            [[_rebound(replicates.isel(member=m).sel(xi=xi), cross(xi), rise_fraction, decay_fraction)[4]
+              for xi in p_along.xi.values] for m in range(replicates.sizes["member"])],
+            dims=("member", "xi"), coords={"xi": p_along.xi.values})
+        out["rebound_fraction_se"] = jackknife_error(fractions)
+        out.attrs["rebound_fraction_se_kind"] = f"jackknife over {replicates.sizes['member']} members"
     return out
 
 

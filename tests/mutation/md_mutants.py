@@ -20,8 +20,8 @@ M = [
 # the cells' crossing hysteresis (cell_size.hpp, simulation.cpp)
 ("H1", "cell_size.hpp", "inline constexpr double kCellHysteresis = 0.98;", "inline constexpr double kCellHysteresis = 1.3;", "hysteresis band wider than (L - d) / 2"),
 ("H2", "simulation.cpp", "{cx > 0 ? cx * cells_.wx - hx : -kNever, EventKind::CellLeft}", "{cx > 0 ? cx * cells_.wx + hx : -kNever, EventKind::CellLeft}", "left edge moved into the cell instead of past it"),
-("H3", "simulation.cpp", "{first ? (periodic ? -hy : radius_) : cy * cells_.wy - hy,", "{first ? (periodic ? 0.0 : radius_) : cy * cells_.wy - hy,", "periodic wrap without the band (a disk wraps mid-band)"),
-("H4", "cell_size.cpp", "return std::max(std::abs(u) / L, speed / (L + h * L * speed / diffusion));", "return std::max(std::abs(u) / L, speed / L);", "cost model ignores the hysteresis"),
+("H3", "simulation.cpp", "{first ? (periodic ? -hy : radius_) : cy * cells_.wy - hy,", "{first ? (periodic ? 0.0 : radius_) : cy * cells_.wy - hy,", "periodic wrap at the seam, not past it (harmless: every disk stays within its band)"),
+("H4", "cell_size.cpp", "return std::max(u / L, speed / (L + h * L * speed / diffusion));", "return std::max(u / L, speed / L);", "cost model ignores the hysteresis"),
 # prediction
 ("P1", "prediction.hpp", "const double t = c / (-b + std::sqrt(disc));", "const double t = (-b + std::sqrt(disc)) / (b * b - disc) * c;", "contact time: the later root"),
 ("P2", "prediction.hpp", "const double t = (x - r - xp) / closing;", "const double t = (x - xp) / closing;", "piston contact without the radius"),

@@ -157,3 +157,20 @@ def test_families_default_xi_reaches_the_furthest_upstream_gas():
     fam = ch.families(ds, x_s, t_plus=[0.0], t_minus=[0.5])
     reach = 5.0 + (0.5 + 20.0) * t[-1]  # x_s + u_p t grows with t: its maximum is at t_end (66.5)
     np.testing.assert_allclose(fam.xi, 2.0 * np.arange(1, int(reach // 2.0) + 1), atol=1e-12)
+
+
+def test_sampling_a_field_with_replicates_samples_each_replicate():
+    # A field with a member dim (jackknife replicates) sampled along paths equals each member's own
+    # field sampled alone; the member dim comes after the paths'.
+    ds = _uniform()
+    rng = np.random.default_rng(2)
+    reps = xr.DataArray(rng.uniform(1.0, 2.0, (3, ds.sizes["time"], ds.sizes["x"])), dims=("member", "time", "x"))
+    ds["p"] = reps.mean("member")
+    ds["p_jackknife"] = reps
+    field = ch.FlowField(ds)
+    paths = ch.particle_paths(field, np.array([10.0, 30.0]))
+    both = field.sample("p_jackknife", paths)
+    assert both.dims == (*paths.dims, "member")
+    for k in range(3):
+        alone = ch.FlowField(ds.assign(p=reps.isel(member=k))).sample("p", paths)
+        np.testing.assert_allclose(both.isel(member=k), alone)

@@ -253,3 +253,37 @@ def test_undefined_diagnostics_leave_claims_undecided_unless_another_check_fails
     assert _verdict(claims.claim_tau_vs_eps, taus((0.85, 0.7, 0.55))) is True
     assert _verdict(claims.claim_tau_vs_eps, taus((nan, nan, nan))) is None
     assert _verdict(claims.claim_tau_vs_eps, taus((0.55, 0.7, 0.85))) is False
+
+
+def _repress(rebounds, se=None, rise=0.1):
+    r = xr.Dataset({"rebound_fraction": ("xi", np.asarray(rebounds, float)),
+                    "repressurised": ("xi", np.asarray(rebounds, float) >= rise)},
+                   coords={"xi": np.arange(1.0, len(rebounds) + 1)}, attrs={"rise_fraction": rise})
+    if se is not None:
+        r["rebound_fraction_se"] = ("xi", np.broadcast_to(np.asarray(se, float), r.xi.shape))
+    return r
+
+
+def test_a_rebound_within_its_error_of_the_threshold_does_not_decide():
+    # The weak case: no pullback, no stall, a decaying front. Its re-pressurisation check decides only
+    # when every rebound is below the 0.1 threshold by 2 jackknife errors (holds), or one above by as
+    # much (fails); a rebound of 0.092 ± 0.01 (session 7's MD ensemble) leaves the claim undecided,
+    # and without an error (the deterministic continuum) the threshold alone decides.
+    v = xr.DataArray(np.linspace(4.0, 0.7, 100), dims="time", coords={"time": np.linspace(0.05, 6.0, 100)})
+    weak = lambda r: [_diag(up=10.0, front_velocity=v, pullback=dict(occurred=False), stall=dict(stalled=False),
+                            x_s_max=11.5, t_x_s_max=6.0, developed_speed=dict(speed=0.7, speed_se=0.02),
+                            repressurisation=r)]
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.07], se=0.01))) is True
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092], se=0.01))) is None
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.101], se=0.01))) is None
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.13], se=0.01))) is False
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092]))) is True
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092], se=np.nan))) is True
+    # the intermediate case: one clear rebound decides "re-pressurised" whatever the others are
+    stall = lambda r: [_diag(up=15.0, stall=dict(stalled=True), pullback=dict(occurred=False), x_s_max=8.0,
+                             t_x_s_max=6.0, developed_speed=dict(speed=0.8, speed_se=0.02), repressurisation=r)]
+    assert _verdict(claims.claim_intermediate_stall, stall(_repress([0.3, 0.095, 0.0], se=0.01))) is True
+    assert _verdict(claims.claim_intermediate_stall, stall(_repress([0.11, 0.095, 0.0], se=0.01))) is None
+    assert _verdict(claims.claim_intermediate_stall, stall(_repress([0.05, 0.02, 0.0], se=0.01))) is False
+    evidence = claims.claim_weak_no_pullback(claims.Cases(weak(_repress([0.06, 0.06, 0.092], se=0.01))))["evidence"]
+    assert evidence["repressurisation"]["repressurised"] == [False, False, None]

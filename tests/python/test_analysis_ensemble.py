@@ -119,3 +119,23 @@ def test_overhanging_y_bin_does_not_enter_the_instability_ratio():
     red = ensemble.reduce_members(members, field2d=field2d)
     assert red.count2d.sizes["y"] == 35  # the mean counts keep every bin; only the ratio drops the short one
     assert float(red.instability_ratio.mean()) == pytest.approx(1.0, abs=0.15)
+
+
+def test_pressure_jackknife_replicates_are_the_means_of_the_other_members():
+    # Replicate k of the measured pressure is the mean of the other members, computed here directly;
+    # a member's NaN (a strip beyond its far wall) is skipped as in the mean itself.
+    rng = np.random.default_rng(5)
+    members, p = [], rng.normal(10.0, 2.0, (4, 2, 10))
+    p[1, 0, 9] = np.nan
+    for k in range(4):
+        m = _member(*_disks(rng, 500, 0.0), times=(0.0, 0.05))
+        m["p"] = (("time", "x"), p[k])
+        members.append(m)
+    red = ensemble.reduce_members(members)
+    assert red.p_jackknife.dims == ("member", "time", "x") and red.p_jackknife.dtype == np.float32
+    for k in range(4):
+        others = np.delete(p, k, axis=0)
+        np.testing.assert_allclose(red.p_jackknife.isel(member=k), np.nanmean(others, axis=0), rtol=1e-6)
+    # the spread of the replicates is the jackknife error of the mean, which for a mean is its standard error
+    from analysis.statistics import jackknife_error
+    np.testing.assert_allclose(jackknife_error(red.p_jackknife.astype(float)).isel(time=1), red.p_se.isel(time=1), rtol=1e-5)

@@ -171,3 +171,26 @@ def test_equilibrium_zone_start_from_the_late_temperature():
     level = T_eq + 0.1 * (50.0 - T_eq)
     t_star = -tau * np.log((level - 8.0) / 42.0)
     assert t_star - 1e-9 <= eq["t_start"] < t_star + dt
+
+
+def test_repressurisation_error_is_the_jackknife_of_the_replicates_rebounds():
+    # With replicates the rebound fraction's error is the jackknife spread of the rebounds each
+    # replicate gives alone (computed here one by one); without them it is NaN.
+    t = np.arange(0.0, 4.0001, 0.05)
+    rng = np.random.default_rng(4)
+
+    def path(rise):
+        return np.where(t < 1.5, 900.0 * np.exp(-t / 0.5) + 600.0,
+                        900.0 * np.exp(-t / 0.5) + 600.0 + rise * (1 - np.exp(-(t - 1.5) / 0.4)))
+
+    rises = 150.0 + rng.normal(0.0, 20.0, 6)
+    reps = xr.DataArray([[path(r), path(0.0)] for r in rises], dims=("member", "xi", "time"),
+                        coords={"xi": [1.0, 2.0], "time": t})
+    p = reps.mean("member")
+    r = structure.repressurisation(p, replicates=reps)
+    alone = xr.DataArray([[float(structure.repressurisation(reps.isel(member=k)).rebound_fraction.sel(xi=xi))
+                           for xi in (1.0, 2.0)] for k in range(6)], dims=("member", "xi"))
+    from analysis.statistics import jackknife_error
+    np.testing.assert_allclose(r.rebound_fraction_se, jackknife_error(alone), rtol=1e-12)
+    assert float(r.rebound_fraction_se.sel(xi=1.0)) > 0.005 and float(r.rebound_fraction_se.sel(xi=2.0)) == 0.0
+    assert np.isnan(structure.repressurisation(p).rebound_fraction_se).all()
