@@ -86,14 +86,23 @@ def _near(t, target, tol=TIME_TOLERANCE):
     return bool(abs(t - target) <= tol) if _finite(t) else None
 
 
+def _check(value):
+    """A check's value as True, False or None (undefined: None or NaN, as a diagnostic read back
+    from its product file holds an undefined flag)."""
+    if value is None or (isinstance(value, (float, np.floating)) and not np.isfinite(value)):
+        return None
+    return bool(value)
+
+
 def _all_checks(checks):
     """Three-valued "and" of the checks (a dict's values, or any iterable): False if one fails (that
     alone refutes the claim), else None if one is undefined (not decided), else True."""
-    values = list(checks.values() if isinstance(checks, Mapping) else checks)
+    values = [_check(v) for v in (checks.values() if isinstance(checks, Mapping) else checks)]
     return False if False in values else (None if None in values else True)
 
 
 def _negated(check):
+    check = _check(check)
     return None if check is None else not check
 
 
@@ -125,22 +134,20 @@ def claim_strong_pullback(cases: Cases) -> dict:
 
 def _repress_paths(r):
     """Per early path: re-pressurised (True), not (False), or undecided (None) when its rebound is
-    within RESOLUTION standard errors of the threshold (jackknife over members; a case without one,
-    e.g. the deterministic continuum, is compared with the threshold alone)."""
-    if "rebound_fraction_se" not in r:
-        return [bool(v) for v in r.repressurised.values]
-    se = r.rebound_fraction_se.fillna(0.0).values
+    within RESOLUTION standard errors of the threshold (the jackknife over members; 0 for the
+    deterministic continuum) or either is unknown (NaN: no path data, or an MD case without replicates)."""
+    se = r["rebound_fraction_se"].values if "rebound_fraction_se" in r else np.full(r.sizes["xi"], np.nan)
     margin = r.rebound_fraction.values - float(r.attrs["rise_fraction"])
     return [True if m >= RESOLUTION * e else (False if -m > RESOLUTION * e else None) for m, e in zip(margin, se)]
 
 
 def _repress_any(d):
-    """Some early path is re-pressurised: True if one is, False if none is, else undecided."""
+    """Some early path is re-pressurised: True if one is, False if none is, else (or without paths) undecided."""
     r = d.get("repressurisation")
     if r is None:
         return None
     paths = _repress_paths(r)
-    return True if True in paths else (False if all(v is False for v in paths) else None)
+    return True if True in paths else (False if paths and all(v is False for v in paths) else None)
 
 
 def _repress_evidence(d):
@@ -151,7 +158,8 @@ def _repress_evidence(d):
                rise_fraction=r.attrs.get("rise_fraction"))
     if "rebound_fraction_se" in r:
         out.update(rebound_fraction_se=r.rebound_fraction_se.values,
-                   criterion=f"re-pressurised: rebound above rise_fraction by {RESOLUTION} se; not: below by as much")
+                   criterion=f"re-pressurised: rebound above rise_fraction by {RESOLUTION} se (jackknife over "
+                             "members; 0 for the deterministic continuum); not: below by as much; else undecided")
     return out
 
 

@@ -71,9 +71,11 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
         if "p" in ds:
             early = paths.isel(xi=slice(0, N_EARLY_PATHS))
             replicates = field.sample("p_jackknife", early) if "p_jackknife" in ds else None
-            out["repressurisation"] = structure.repressurisation(field.sample("p", early),
-                                                                 t_cross=t_cross.isel(xi=slice(0, N_EARLY_PATHS)),
-                                                                 replicates=replicates)
+            rep = structure.repressurisation(field.sample("p", early), t_cross=t_cross.isel(xi=slice(0, N_EARLY_PATHS)),
+                                             replicates=replicates)
+            if out["model"] != "md":  # (deterministic: its rebound has no error; an MD case without replicates keeps NaN)
+                rep["rebound_fraction_se"] = xr.zeros_like(rep["rebound_fraction"]).where(rep["rebound_fraction"].notnull())
+            out["repressurisation"] = rep
     for name in ("instability_ratio", "instability_growth"):
         if name in ds:
             series = ds[name]

@@ -143,8 +143,10 @@ def _rebound(p: xr.DataArray, t_cross: float, rise_fraction: float, decay_fracti
     v, t = p.values, p.time.values
     runmax = np.maximum.accumulate(v) if v.size else v
     decayed = np.flatnonzero(v <= (1.0 - decay_fraction) * runmax)
-    if v.size < 3 or decayed.size == 0:
-        return (float(np.max(v)) if v.size else np.nan, np.nan, np.nan, np.nan, 0.0, False)
+    if v.size < 3:  # (no record to judge: undefined)
+        return (float(np.max(v)) if v.size else np.nan, np.nan, np.nan, np.nan, np.nan, False)
+    if decayed.size == 0:
+        return (float(np.max(v)), np.nan, np.nan, np.nan, 0.0, False)
     i_decay = int(decayed[0])
     i_peak = int(np.argmax(v[: i_decay + 1]))
     tail = v[i_decay:]
@@ -167,8 +169,14 @@ def repressurisation(p_along: xr.DataArray, rise_fraction: float = RISE_FRACTION
     maximum is the post-shock peak p_peak. After it, the largest rise of p above its running minimum
     is the rebound; the path is re-pressurised when rebound ≥ ``rise_fraction`` · p_peak. A path whose
     pressure never decays (or only rises) is not re-pressurised. A 3-sample running mean first.
+    A path with fewer than 3 samples has an undefined (NaN) rebound.
     With ``replicates`` (p along the same paths of each leave-one-out ensemble, dims member, xi, time)
     also ``rebound_fraction_se``, the jackknife standard error of the rebound fraction (NaN without).
+    It is conditional on the paths and the front crossings, which are taken from the whole ensemble;
+    the rebound is a maximum, not a smooth statistic, so the error is an estimate of its scale.
+    (Checked on the paper's u_p/u* = 1 case: a bootstrap over its 25 members, 200 resamples, gives
+    errors 10-35 % smaller than the jackknife's, and shows the rebound biased upward by 0.005-0.01,
+    the noise of the mean curve adding to its rises; the jackknife is the more cautious.)
     """
     def cross(xi):
         return float(t_cross.sel(xi=xi)) if t_cross is not None else np.nan

@@ -457,7 +457,12 @@ void Simulation::build_edges() {
   // can touch (about 20 % fewer events in both gases).
   const int nx = cells_.nx, ny = cells_.ny;
   const bool periodic = box_.periodic;
-  const double hx = hysteresis_band(cells_.wx, box_.d, hysteresis_), hy = hysteresis_band(cells_.wy, box_.d, hysteresis_);
+  const double hx = hysteresis_band(cells_.wx, box_.d, hysteresis_);
+  double hy = hysteresis_band(cells_.wy, box_.d, hysteresis_);
+  // Periodic y: disks in adjacent rows are up to 2 w + 2h apart, and the scans take the nearer
+  // image, the right one only below L_y / 2: the band keeps them d short of that (with 5 rows
+  // h <= w / 4 - d / 2; from 6 rows on this does not bind).
+  if (periodic) hy = std::clamp(0.5 * (0.5 * box_.ly - box_.d - 2 * cells_.wy), 0.0, hy);
   x_edges_.resize(2 * static_cast<std::size_t>(nx));
   y_edges_.resize(2 * static_cast<std::size_t>(ny));
   for (int cx = 0; cx < nx; ++cx) {

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "cell_size.hpp"
 #include "simulation.hpp"
 
 using namespace granular::md;
@@ -160,6 +161,32 @@ TEST(SingleEvents, PeriodicNeedsFiveRowsAndThenMeetsThroughTheNearImage) {
   EXPECT_DOUBLE_EQ(sim.disks()[0].vy, -1.0);
   EXPECT_DOUBLE_EQ(sim.disks()[1].vy, 0.0);
   EXPECT_LE(sim.max_overlap(), 1e-12);
+}
+
+// Five periodic rows of 10 d with the crossing hysteresis: two disks in adjacent rows, each turned
+// back deep into its band by a head-on collision at t = 4 (A by C at y = 7, B by D at y = 33), are
+// 26 d apart, more than L_y / 2 = 25 d, while both stay in their rows until they meet. The nearer
+// image is then the wrong one; the y band is capped so that it never is: A and B must meet head-on
+// at t = 16.5 (y = 19.5 and 20.5), with the hysteresis and without.
+TEST(SingleEvents, PeriodicHysteresisKeepsTheNearerImageTheRightOne) {
+  const Box box{20.0, 50.0, 1.0, true};
+  for (const double hysteresis : {kCellHysteresis, 0.0}) {
+    Simulation sim(box, CollisionRule{}, 0.0, 10.0,
+                   make({{5, 11, 0, -1}, {5, 29, 0, 1}, {5, 2, 0, 1}, {5, 38, 0, -1}}), 0.0);
+    ASSERT_EQ(sim.cells().ny, 5);
+    sim.set_hysteresis(hysteresis);
+    sim.advance_to(4.5);
+    ASSERT_EQ(sim.counters.collisions, 2u);
+    ASSERT_DOUBLE_EQ(sim.disks()[0].vy, 1.0);
+    ASSERT_DOUBLE_EQ(sim.disks()[1].vy, -1.0);
+    sim.advance_to(16.4);
+    EXPECT_EQ(sim.counters.collisions, 3u) << "hysteresis " << hysteresis;  // (C and D meet across the seam at 14.5)
+    sim.advance_to(16.6);
+    EXPECT_EQ(sim.counters.collisions, 4u) << "hysteresis " << hysteresis;
+    EXPECT_DOUBLE_EQ(sim.disks()[0].vy, -1.0) << "hysteresis " << hysteresis;
+    EXPECT_DOUBLE_EQ(sim.disks()[1].vy, 1.0) << "hysteresis " << hysteresis;
+    EXPECT_LE(sim.max_overlap(), 1e-12);
+  }
 }
 
 // The threshold is on the normal impact speed g_n, not on |g|: in the oblique pair above |g| = 2

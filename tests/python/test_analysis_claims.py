@@ -33,6 +33,8 @@ def _case(kind, up, repress, tau=0.85, model="md", eps=0.95, unstable_at=None, s
     ds = xr.Dataset({"T": (("time", "x"), temp), "density": (("time", "x"), dens), "ux": (("time", "x"), ux),
                      "p": (("time", "x"), p)}, coords={"time": T, "x": X},
                     attrs={"model": model, "up": up, "eps": eps, "ustar": 10.0, "eta": 0.012})
+    if model == "md":  # leave-one-out pressures of 5 members scattering by 1 % (the rebound's error)
+        ds["p_jackknife"] = (("member", "time", "x"), p[None] * (1 + rng.normal(0, 0.01, (5, 1, 1))))
     if unstable_at is not None:
         ratio = 1.0 + np.where(T[:, None] > unstable_at, 3.0 * (T[:, None] - unstable_at), 0.0) * np.ones(3)
         ds["instability_ratio"] = xr.DataArray(ratio, dims=("time", "band"),
@@ -277,8 +279,12 @@ def test_a_rebound_within_its_error_of_the_threshold_does_not_decide():
     assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092], se=0.01))) is None
     assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.101], se=0.01))) is None
     assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.13], se=0.01))) is False
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092]))) is True
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092], se=np.nan))) is True
+    # a deterministic case (error 0) is decided by the threshold; an unknown error or rebound decides nothing
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092], se=0.0))) is True
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092], se=np.nan))) is None
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092]))) is None
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, np.nan], se=0.01))) is None
+    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([], se=0.01))) is None
     # the intermediate case: one clear rebound decides "re-pressurised" whatever the others are
     stall = lambda r: [_diag(up=15.0, stall=dict(stalled=True), pullback=dict(occurred=False), x_s_max=8.0,
                              t_x_s_max=6.0, developed_speed=dict(speed=0.8, speed_se=0.02), repressurisation=r)]
@@ -287,3 +293,18 @@ def test_a_rebound_within_its_error_of_the_threshold_does_not_decide():
     assert _verdict(claims.claim_intermediate_stall, stall(_repress([0.05, 0.02, 0.0], se=0.01))) is False
     evidence = claims.claim_weak_no_pullback(claims.Cases(weak(_repress([0.06, 0.06, 0.092], se=0.01))))["evidence"]
     assert evidence["repressurisation"]["repressurised"] == [False, False, None]
+
+
+def test_undefined_flags_read_back_as_nan_stay_undecided():
+    # Product files store an undefined flag (None) as JSON null, read back as NaN: it must count as
+    # undefined, neither as a pass (NaN is truthy) nor as a failure of its negation.
+    nan = float("nan")
+    assert claims._all_checks([True, nan]) is None and claims._all_checks([False, nan]) is False
+    assert claims._negated(nan) is None and claims._negated(np.float64(nan)) is None
+    assert claims._negated(True) is False and claims._negated(np.bool_(False)) is True
+    weak = dict(model="md", up=10.0, eps=0.95, ustar=10.0, pullback=dict(occurred=nan), stall=dict(stalled=nan),
+                front_velocity=xr.DataArray([4.0, 0.7], dims="time", coords={"time": [0.5, 5.0]}),
+                x_s_max=11.0, t_x_s_max=6.0, developed_speed=dict(speed=0.7, speed_se=0.02),
+                repressurisation=_repress([0.05], se=0.01))
+    assert _verdict(claims.claim_weak_no_pullback, [weak]) is None
+    assert _verdict(claims.claim_intermediate_stall, [{**weak, "up": 15.0, "repressurisation": _repress([0.3], se=0.01)}]) is None
