@@ -77,11 +77,11 @@ M = [
 ("D4","diagnostics.py","after = float(np.asarray(series.attrs.get(\"planar_window\", [0.0]))[0])","after = 0.0","onset from t=0 for continuum"),
 ("D5","diagnostics.py","tau_R_se=float(good.tau_R_se.median())","tau_R_se=float(good.tau_R_se.median() / np.sqrt(good.sizes['xi']))","tau se divided by sqrt(n)"),
 # session 7: the re-pressurisation's jackknife error and the three-valued checks
-("J1","ensemble.py","loo = ((total - da.fillna(0.0)) / others).where(others > 0)","loo = ((total - da.fillna(0.0)) / count).where(others > 0)","leave-one-out mean divided by all members"),
-("J2","structure.py","out[\"rebound_fraction_se\"] = jackknife_error(fractions)","out[\"rebound_fraction_se\"] = fractions.std(\"member\")","rebound error as the replicates' spread (not the jackknife)"),
-("J3","claims.py","return [True if m >= RESOLUTION * e else (False if -m > RESOLUTION * e else None) for m, e in zip(margin, se)]","return [bool(m >= 0) for m in margin]","rebound compared with the threshold alone"),
-("J4","claims.py","se = r[\"rebound_fraction_se\"].values if \"rebound_fraction_se\" in r else np.full(r.sizes[\"xi\"], np.nan)","se = np.nan_to_num(r[\"rebound_fraction_se\"].values) if \"rebound_fraction_se\" in r else np.zeros(r.sizes[\"xi\"])","an unknown error taken as none"),
-("J5","claims.py","if value is None or (isinstance(value, (float, np.floating)) and not np.isfinite(value)):","if value is None:","a NaN flag counts as a pass"),
-("J6","diagnostics.py","if out[\"model\"] != \"md\":","if False:","the continuum's rebound without its zero error"),
-("J7","characteristics.py","vals[ok] = self._cache[name](np.column_stack([tt[ok], xv[ok]]))","vals[ok] = self._cache[name](np.column_stack([tt[ok], xv[ok]]))[..., ::-1] if extra else self._cache[name](np.column_stack([tt[ok], xv[ok]]))","replicates sampled in the wrong order"),
+("K1","ensemble.py","loo = ((total - da.fillna(0.0)) / others).where(others > 0)","loo = ((total - da.fillna(0.0)) / count).where(others > 0)","leave-one-out mean divided by all members"),
+("K2","structure.py","out[\"rebound_fraction_se\"] = jackknife_error(fractions)","out[\"rebound_fraction_se\"] = fractions.std(\"member\")","rebound error as the replicates' spread (not the jackknife)"),
+("K3","claims.py","return [True if m >= RESOLUTION * e else (False if -m > RESOLUTION * e else None) for m, e in zip(margin, se)]","return [bool(m >= 0) for m in margin]","rebound compared with the threshold alone"),
+("K4","claims.py","se = r[\"rebound_fraction_se\"].values if \"rebound_fraction_se\" in r else np.full(r.sizes[\"xi\"], np.nan)","se = np.nan_to_num(r[\"rebound_fraction_se\"].values) if \"rebound_fraction_se\" in r else np.zeros(r.sizes[\"xi\"])","an unknown error taken as none"),
+("K5","claims.py","if value is None or (isinstance(value, (float, np.floating)) and not np.isfinite(value)):","if value is None:","a NaN flag counts as a pass"),
+("K6","diagnostics.py","if out[\"model\"] != \"md\":","if False:","the continuum's rebound without its zero error"),
+("K7","characteristics.py","vals[ok] = self._cache[name](np.column_stack([tt[ok], xv[ok]]))","vals[ok] = self._cache[name](np.column_stack([tt[ok], xv[ok]]))[..., ::-1] if extra else self._cache[name](np.column_stack([tt[ok], xv[ok]]))","replicates sampled in the wrong order"),
 ]

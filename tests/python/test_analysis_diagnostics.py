@@ -54,3 +54,16 @@ def test_continuum_onset_is_searched_after_the_planar_window_start():
     assert set(d["instability"]["onset"]) == {0, 1, 2}
     for onset in d["instability"]["onset"].values():
         assert onset == pytest.approx(2.0, abs=1e-9)
+
+
+def test_rebound_error_is_zero_for_the_continuum_and_unknown_for_md_without_replicates():
+    # The continuum is deterministic: its rebounds are decided by the threshold alone (error 0). An
+    # MD case without leave-one-out pressures has no error to weigh (NaN), and one with them a jackknife.
+    from test_analysis_claims import _case
+    cont = diagnostics.case_diagnostics(_case("pullback", 20.0, True, model="cont1d"))["repressurisation"]
+    assert (cont.rebound_fraction_se == 0).all()
+    md_case = _case("pullback", 20.0, True)
+    md = diagnostics.case_diagnostics(md_case)["repressurisation"]
+    assert (md.rebound_fraction_se > 0).any() and md.attrs["rebound_fraction_se_kind"] == "jackknife over 5 members"
+    bare = diagnostics.case_diagnostics(md_case.drop_vars("p_jackknife"))["repressurisation"]
+    assert bare.rebound_fraction_se.isnull().all()
