@@ -20,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from .diagnostics import case_diagnostics, tau_summary
+from .products import flag as _check  # (True, False or None: an undefined flag read back as NaN is None)
 
 TIME_TOLERANCE = 0.5
 SPEED_TOLERANCE = 0.10  # relative spread allowed for "the same developed speed"
@@ -84,14 +85,6 @@ def _plain(v):
 def _near(t, target, tol=TIME_TOLERANCE):
     """t within tol of target; None when t is undefined (NaN: the event was not seen)."""
     return bool(abs(t - target) <= tol) if _finite(t) else None
-
-
-def _check(value):
-    """A check's value as True, False or None (undefined: None or NaN, as a diagnostic read back
-    from its product file holds an undefined flag)."""
-    if value is None or (isinstance(value, (float, np.floating)) and not np.isfinite(value)):
-        return None
-    return bool(value)
 
 
 def _all_checks(checks):

@@ -34,6 +34,14 @@ def plain(v):
     return v
 
 
+def flag(value):
+    """A yes/no diagnostic as True, False or None (undefined). A flag stored as None comes back from
+    its product file as NaN (JSON null, _unplain), and NaN must not pass for True."""
+    if value is None or (np.ndim(value) == 0 and isinstance(value, (float, np.floating)) and not np.isfinite(value)):
+        return None
+    return bool(value)
+
+
 def _unplain(v):
     """JSON null back to NaN for numbers (dict keys of the onsets back to int bands)."""
     if isinstance(v, dict):

@@ -193,7 +193,9 @@ def repressurisation(p_along: xr.DataArray, rise_fraction: float = RISE_FRACTION
             [[_rebound(replicates.isel(member=m).sel(xi=xi), cross(xi), rise_fraction, decay_fraction)[4]
               for xi in p_along.xi.values] for m in range(replicates.sizes["member"])],
             dims=("member", "xi"), coords={"xi": p_along.xi.values})
-        out["rebound_fraction_se"] = jackknife_error(fractions)
+        # (unknown where a replicate's rebound is: the jackknife would skip it and come out too small)
+        out["rebound_fraction_se"] = jackknife_error(fractions).where(fractions.notnull().all("member") &
+                                                                      out["rebound_fraction"].notnull())
         out.attrs["rebound_fraction_se_kind"] = f"jackknife over {replicates.sizes['member']} members"
     return out
 

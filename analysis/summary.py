@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from .diagnostics import tau_summary
+from .products import flag
 
 
 def tau_plateau(relax) -> dict:
@@ -24,9 +25,7 @@ def tau_plateau(relax) -> dict:
     return {"value": late["tau_R"], "error": float(err), "n_paths": int(late["n"])}
 
 
-def _flag(v):
-    """A verdict as JSON: None (undecided) stays None."""
-    return None if v is None else bool(v)
+_flag = flag  # a verdict as JSON: None (undefined, also when read back as NaN) stays None
 
 
 def case_summary(diag: dict) -> dict:

@@ -26,7 +26,8 @@ inline double hysteresis_band(double L, double d, double fraction = kCellHystere
 // in a gas of temperature T, collision rate nu and mean x velocity ux. Without hysteresis the
 // Maxwellian flux (E|v_x| + E|v_y|) / L. With it, per axis, the time between crossings is that of
 // free flight across the cell, L / E|v|, plus that of a random walk (D = T / nu) leaving an
-// interval 2h behind it and L ahead, 2h L / 2D; a drift crosses at |ux| / L at least.
+// interval 2h behind it and L ahead, 2h L / 2D; a drift crosses at |ux| / L at least. (The cost
+// model takes the full band; a periodic channel of 5 rows has a smaller one in y.)
 double crossing_rate(double L, double h, double T, double nu, double ux);
 struct StripState {
   double disks;  // number of disks in the strip

@@ -99,7 +99,8 @@ class Simulation {
   // Rebuilds the cell grid with another side (>= d) at the current time and re-predicts every disk.
   void regrid(double cell_size);
   // Hysteresis of the cell crossings as a fraction of its largest value (w - d) / 2 (cell_size.hpp;
-  // default kCellHysteresis, 0: none, for benchmarks and tests). Takes effect at once (re-grids).
+  // default kCellHysteresis, 0: none, for benchmarks and tests; with periodic y and 5 rows the band
+  // in y is smaller, see build_edges). Takes effect at once (re-grids at the side min(w_x, w_y)).
   void set_hysteresis(double fraction) {
     hysteresis_ = fraction;
     regrid(cell_size());

@@ -33,8 +33,8 @@ def _case(kind, up, repress, tau=0.85, model="md", eps=0.95, unstable_at=None, s
     ds = xr.Dataset({"T": (("time", "x"), temp), "density": (("time", "x"), dens), "ux": (("time", "x"), ux),
                      "p": (("time", "x"), p)}, coords={"time": T, "x": X},
                     attrs={"model": model, "up": up, "eps": eps, "ustar": 10.0, "eta": 0.012})
-    if model == "md":  # leave-one-out pressures of 5 members scattering by 1 % (the rebound's error)
-        ds["p_jackknife"] = (("member", "time", "x"), p[None] * (1 + rng.normal(0, 0.01, (5, 1, 1))))
+    if model == "md":  # leave-one-out pressures of 5 members, each with its own noise (the rebound's error)
+        ds["p_jackknife"] = (("member", "time", "x"), p[None] + rng.normal(0, 1.0, (5, *p.shape)))
     if unstable_at is not None:
         ratio = 1.0 + np.where(T[:, None] > unstable_at, 3.0 * (T[:, None] - unstable_at), 0.0) * np.ones(3)
         ds["instability_ratio"] = xr.DataArray(ratio, dims=("time", "band"),
@@ -308,3 +308,11 @@ def test_undefined_flags_read_back_as_nan_stay_undecided():
                 repressurisation=_repress([0.05], se=0.01))
     assert _verdict(claims.claim_weak_no_pullback, [weak]) is None
     assert _verdict(claims.claim_intermediate_stall, [{**weak, "up": 15.0, "repressurisation": _repress([0.3], se=0.01)}]) is None
+
+
+def test_summary_keeps_an_undefined_flag_undefined():
+    # The summary reads the diagnostics back from their product files too: NaN there is "undefined".
+    from analysis import products, summary
+    assert products.flag(float("nan")) is None and products.flag(np.float64("nan")) is None
+    assert products.flag(np.bool_(True)) is True and products.flag(0.0) is False and products.flag(None) is None
+    assert summary._flag is products.flag

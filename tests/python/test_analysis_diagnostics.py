@@ -64,6 +64,6 @@ def test_rebound_error_is_zero_for_the_continuum_and_unknown_for_md_without_repl
     assert (cont.rebound_fraction_se == 0).all()
     md_case = _case("pullback", 20.0, True)
     md = diagnostics.case_diagnostics(md_case)["repressurisation"]
-    assert (md.rebound_fraction_se > 0).any() and md.attrs["rebound_fraction_se_kind"] == "jackknife over 5 members"
+    assert (md.rebound_fraction_se > 1e-3).all() and md.attrs["rebound_fraction_se_kind"] == "jackknife over 5 members"
     bare = diagnostics.case_diagnostics(md_case.drop_vars("p_jackknife"))["repressurisation"]
     assert bare.rebound_fraction_se.isnull().all()

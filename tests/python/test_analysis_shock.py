@@ -194,3 +194,8 @@ def test_repressurisation_error_is_the_jackknife_of_the_replicates_rebounds():
     np.testing.assert_allclose(r.rebound_fraction_se, jackknife_error(alone), rtol=1e-12)
     assert float(r.rebound_fraction_se.sel(xi=1.0)) > 0.005 and float(r.rebound_fraction_se.sel(xi=2.0)) == 0.0
     assert np.isnan(structure.repressurisation(p).rebound_fraction_se).all()
+    # a replicate without a rebound (too short a record) leaves the error unknown, not smaller
+    short = reps.copy()
+    short[0, 0] = np.where(t < t[-1], np.nan, float(short[0, 0, -1]))  # one sample left
+    r = structure.repressurisation(p, replicates=short)
+    assert np.isnan(float(r.rebound_fraction_se.sel(xi=1.0))) and float(r.rebound_fraction_se.sel(xi=2.0)) == 0.0
