@@ -58,8 +58,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < runs; ++k) {
       sim.set_prefilter(variants[k].prefilter ? Simulation::Prefilter::On : Simulation::Prefilter::Off);
       sim.look_ahead = variants[k].look_ahead;
-      sim.set_hysteresis(variants[k].hysteresis ? kCellHysteresis : 0.0);
-      sim.regrid(variants[k].size);
+      sim.set_hysteresis(variants[k].hysteresis ? kCellHysteresis : 0.0, variants[k].size);  // (re-grids)
       // A regrid puts every disk in the middle of its hysteresis band, so its first crossing comes
       // late: let that pass (one mean free time) before measuring.
       sim.advance_to(t += kSettle);

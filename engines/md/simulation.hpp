@@ -100,11 +100,13 @@ class Simulation {
   void regrid(double cell_size);
   // Hysteresis of the cell crossings as a fraction of its largest value (w - d) / 2 (cell_size.hpp;
   // default kCellHysteresis, 0: none, for benchmarks and tests; with periodic y and 5 rows the band
-  // in y is smaller, see build_edges). Takes effect at once (re-grids at the side min(w_x, w_y)).
-  void set_hysteresis(double fraction) {
+  // in y is smaller, see build_edges). Takes effect at once: re-grids at the given side (default the
+  // current one, min(w_x, w_y)).
+  void set_hysteresis(double fraction, double side) {
     hysteresis_ = fraction;
-    regrid(cell_size());
+    regrid(side);
   }
+  void set_hysteresis(double fraction) { set_hysteresis(fraction, cell_size()); }
   // Widens the error bounds of the single-precision pre-test of the scans by a factor (tests: a
   // huge one lets every pair through to the double-precision test, which alone decides).
   void set_filter_margin(double margin) {
