@@ -170,3 +170,26 @@ def test_killed_run_leaves_no_finished_file(bin_dir, tmp_path):
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     assert not out.exists()
+
+
+def test_strip_moments_and_density_field_are_those_of_the_snapshot_disks(piston_run):
+    # The sampler's raw moments and 2D counts, rebuilt independently from the disks of each snapshot
+    # (taken at a sample time): x' binned into 0.5 λ1 strips from the piston face, y into 0.5 λ1 rows.
+    prof, field = open_group(piston_run, "profiles"), open_group(piston_run, "field2d")
+    half = 0.25
+    x_edges = np.append(prof["x"].values - half, prof["x"].values[-1] + half)
+    y_edges = np.append(field["y"].values - half, field["y"].values[-1] + half)
+    for k in ("0", "1"):
+        snap = open_group(piston_run, f"snapshots/{k}")
+        sample = prof.sel(time=snap.attrs["time"], method="nearest")
+        assert float(sample["time"]) == pytest.approx(snap.attrs["time"], abs=1e-12)
+        x, vx, vy = snap["x"].values, snap["vx"].values, snap["vy"].values
+        counts, _ = np.histogram(x, x_edges)
+        np.testing.assert_array_equal(sample["count"], counts)
+        for name, weight in (("sum_vx", vx), ("sum_vy", vy), ("sum_vxx", vx * vx), ("sum_vyy", vy * vy),
+                             ("sum_vxy", vx * vy)):
+            rebuilt, _ = np.histogram(x, x_edges, weights=weight)
+            scale = np.abs(weight).max()
+            np.testing.assert_allclose(sample[name], rebuilt, rtol=0, atol=1e-12 * scale * len(x), err_msg=name)
+        grid, _, _ = np.histogram2d(x, snap["y"].values, [x_edges, y_edges])
+        np.testing.assert_array_equal(field["count"].sel(time=sample["time"]), grid)
