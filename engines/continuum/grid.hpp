@@ -2,6 +2,7 @@
 // are no ghost rows), and the cell fields stored as structure of arrays, row-major (x fastest).
 #pragma once
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace granular::euler {
@@ -42,9 +43,12 @@ struct Fields {
   std::array<std::vector<double>, 4> W;        // primitive of U (ghosts filled by the boundaries)
   std::array<std::vector<double>, 4> Wh;       // MUSCL-Hancock half-step cell-centre states
   std::array<std::vector<double>, 4> Sx, Sy;   // limited slopes (differences per cell)
+  std::vector<std::uint8_t> shock_x, shock_y;  // cell in a strong shock along x, y (hybrid solver)
   void allocate(const Grid& g) {
     for (auto* set : {&U, &W, &Wh, &Sx, &Sy})
       for (auto& v : *set) v.assign(g.size(), 0.0);
+    shock_x.assign(g.size(), 0);
+    shock_y.assign(g.size(), 0);
   }
 };
 

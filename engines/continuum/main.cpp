@@ -36,7 +36,7 @@ struct Flags {
   double gamma = 1.4;
   std::vector<double> left{1.0, 0.0, 1.0}, right{0.125, 0.0, 0.1};
   double x0 = 0.5, cfl = 0.4, eta_elastic = 0.0;
-  std::string limiter = "vanleer", riemann = "hllc", walls = "reflective", out = "run.h5";
+  std::string limiter = "vanleer", riemann = "hybrid", walls = "reflective", out = "run.h5";
 };
 
 // Output series: y-averaged profiles per output time (1D: the cells themselves).
@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
       .real("--x0", f.x0, "Riemann problem: initial discontinuity", any())
       .real("--cfl", f.cfl, "CFL number (of the sum over directions)", cfl_range)
       .word("--limiter", f.limiter, "slope limiter", {"none", "central", "minmod", "vanleer", "mc", "superbee"})
-      .word("--riemann", f.riemann, "Riemann solver", {"hllc", "hlle"})
+      .word("--riemann", f.riemann, "Riemann solver (hybrid: HLLC, HLLE across strong shocks)", {"hybrid", "hllc", "hlle"})
       .real("--eta-elastic", f.eta_elastic, "no cooling above this packing fraction (0: off)",
             {0.0, kCloseHexPacking, false, true})
       .word("--walls", f.walls, "top/bottom boundaries (2D)", {"reflective", "periodic"})

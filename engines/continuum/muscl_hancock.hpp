@@ -7,7 +7,8 @@
 //     p_t + u·∇p + ρc²∇·u = 0 (c² the EOS sound speed, valid for any EOS);
 //     a cell whose predicted face values are not physical falls back to first order;
 //  3. face states W^{n+1/2} ± Δ/2, a Riemann flux per face, one pencil (row of faces) at a time,
-//     the same routine for x and y faces (the y pencil runs along x with stride NX);
+//     the same routine for x and y faces (the y pencil runs along x with stride NX); a solver with
+//     a shock sensor (rsolvers/hybrid.hpp) also learns whether a face runs across a strong shock;
 //  4. conservative update of U from both directions' fluxes.
 // Templates are instantiated per (EOS, solver, limiter) and chosen once per run, so there is no
 // run-time dispatch inside the loops.
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "grid.hpp"
+#include "rsolvers/hybrid.hpp"
 #include "rsolvers/state.hpp"
 
 namespace granular::euler {
@@ -60,10 +62,11 @@ void predict(const Eos& eos, const Grid& g, Fields& f, double dt) {
 }
 
 // Fluxes through n faces of one pencil: face m lies between cells k0 + m - stride and k0 + m.
-// `normal` is the primitive index of the velocity normal to the faces (PU or PV).
+// `normal` is the primitive index of the velocity normal to the faces (PU or PV); `across` flags
+// the cells in a strong shock running along the faces (shock_y for x faces, shock_x for y faces).
 template <class Eos, class Solver>
 void pencil_fluxes(const Eos& eos, const Fields& f, const std::array<std::vector<double>, 4>& S, int k0, int n,
-                   int stride, int normal, Flux* out) {
+                   int stride, int normal, const std::vector<std::uint8_t>& across, Flux* out) {
   const int tangent = normal == PU ? PV : PU;
   const double *rh = f.Wh[PRHO].data(), *un = f.Wh[normal].data(), *ut = f.Wh[tangent].data(),
                *pp = f.Wh[PP].data();
@@ -72,20 +75,24 @@ void pencil_fluxes(const Eos& eos, const Fields& f, const std::array<std::vector
     const int kr = k0 + m, kl = kr - stride;
     const FaceState l{rh[kl] + 0.5 * sr[kl], un[kl] + 0.5 * sn[kl], ut[kl] + 0.5 * st[kl], pp[kl] + 0.5 * sp[kl]};
     const FaceState r{rh[kr] - 0.5 * sr[kr], un[kr] - 0.5 * sn[kr], ut[kr] - 0.5 * st[kr], pp[kr] - 0.5 * sp[kr]};
-    out[m] = Solver::flux(eos, l, r);
+    bool transverse_shock = false;
+    if constexpr (Solver::kShockSensor) transverse_shock = across[kl] | across[kr];
+    out[m] = Solver::flux(eos, l, r, transverse_shock);
   }
 }
 
 template <class Eos, class Solver, class Limiter>
 void muscl_hancock_step(const Eos& eos, const Grid& g, Fields& f, double dt, std::vector<Flux>& row) {
   predict<Eos, Limiter>(eos, g, f, dt);
+  if constexpr (Solver::kShockSensor)
+    if (g.dim == 2) mark_strong_shocks(g, f);  // (1D: no y faces, no y shocks: the flags stay 0)
   row.resize(static_cast<std::size_t>(g.NX()) + 1);
   double* U[4] = {f.U[0].data(), f.U[1].data(), f.U[2].data(), f.U[3].data()};
   // x faces: pencil j, faces i = 0..nx (face i between cells i-1 and i).
   const double ax = dt / g.dx;
   for (int j = 0; j < g.ny; ++j) {
     const int k0 = g.index(0, j);
-    pencil_fluxes<Eos, Solver>(eos, f, f.Sx, k0, g.nx + 1, 1, PU, row.data());
+    pencil_fluxes<Eos, Solver>(eos, f, f.Sx, k0, g.nx + 1, 1, PU, f.shock_y, row.data());
     for (int i = 0; i < g.nx; ++i) {
       const Flux &a = row[i], &b = row[i + 1];
       U[RHO][k0 + i] -= ax * (b.mass - a.mass);
@@ -100,7 +107,7 @@ void muscl_hancock_step(const Eos& eos, const Grid& g, Fields& f, double dt, std
   const int NX = g.NX();
   for (int j = 0; j <= g.ny; ++j) {
     const int k0 = g.index(0, j);
-    pencil_fluxes<Eos, Solver>(eos, f, f.Sy, k0, g.nx, NX, PV, row.data());
+    pencil_fluxes<Eos, Solver>(eos, f, f.Sy, k0, g.nx, NX, PV, f.shock_x, row.data());
     if (j > 0) {
       const int kb = k0 - NX;
       for (int i = 0; i < g.nx; ++i) {

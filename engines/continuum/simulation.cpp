@@ -11,6 +11,7 @@
 #include "reconstruct/limiters.hpp"
 #include "rsolvers/hllc.hpp"
 #include "rsolvers/hlle.hpp"
+#include "rsolvers/hybrid.hpp"
 
 namespace granular::euler {
 
@@ -94,6 +95,7 @@ template <class Eos>
 auto pick_solver_fn(const Options& o) {
   if (o.riemann == "hllc") return pick_limiter_fn<Eos, SolverHllc>(o.limiter);
   if (o.riemann == "hlle") return pick_limiter_fn<Eos, SolverHlle>(o.limiter);
+  if (o.riemann == "hybrid") return pick_limiter_fn<Eos, SolverHybrid>(o.limiter);
   throw std::invalid_argument("unknown Riemann solver '" + o.riemann + "'");
 }
 

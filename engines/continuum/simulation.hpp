@@ -24,7 +24,7 @@ struct StateError : std::runtime_error {
 
 struct Options {
   std::string eos = "granular";     // granular | ideal
-  std::string riemann = "hllc";     // hllc | hlle
+  std::string riemann = "hybrid";   // hybrid (HLLC, HLLE across strong shocks) | hllc | hlle
   std::string limiter = "vanleer";  // none | central | minmod | vanleer | mc | superbee
   double cfl = 0.4;                 // Δt = cfl / max(Σ_d (|u_d| + c)/Δx_d)
   GranularEos granular;

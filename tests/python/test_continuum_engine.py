@@ -45,12 +45,10 @@ def test_piston_2d_profiles_and_snapshots(bin_dir, tmp_path):
     assert r.returncode == 0, r.stderr
     ds = open_group(out, "profiles")
     assert ds["density_rms"].dims == ("time", "x")
-    # Initial state: ρ/ρ1 = 1 ± the perturbations (σ = 0.1 of 0.5 λ1 cells, averaged over 0.25 λ1 cells),
-    # T = T1, u = -u_p, p = p1.
+    # Initial state: ρ/ρ1 = 1 ± the perturbations (below), T = T1, u = -u_p (p = ρ T Z: not isobaric).
     first = ds.isel(time=0)
     np.testing.assert_allclose(first["T"], 1.0, rtol=1e-12)
     np.testing.assert_allclose(first["ux"], -20.0, rtol=1e-12)
-    assert 0.02 < float(first["density_rms"].mean()) < 0.2
     a = provenance(out)
     assert a["ny"] == 16 and a["nx"] == 48 and abs(a["d"] - 0.039028) < 1e-5
     for i, t in enumerate((0.3, 0.5)):
@@ -67,6 +65,42 @@ def test_piston_2d_profiles_and_snapshots(bin_dir, tmp_path):
          "--seed", "4", "--out", out2])
     d2 = open_group(out2, "profiles").isel(time=0)["density_rms"]
     assert not np.allclose(d2, first["density_rms"])
+
+
+def test_initial_perturbations_are_the_specified_random_cells(bin_dir, tmp_path):
+    # SPEC section 4: density perturbations of standard deviation σ = 0.1 on 0.5 λ1 x 0.5 λ1 cells,
+    # clipped at 3σ. On 0.25 λ1 grid cells each perturbation cell is a 2 x 2 block of equal values;
+    # the 24 x 8 = 192 independent cells give the mean 1 and the standard deviation σ within 4
+    # standard errors (σ/√192 = 0.0072 and σ/√384 = 0.0051).
+    out = tmp_path / "p0.h5"
+    r = run([euler(bin_dir), "--dim", "2", "--length", "12", "--height", "4", "--dx", "0.25", "--t-end", "0",
+             "--snapshots", "0", "--perturb", "0.1", "--seed", "3", "--out", out])
+    assert r.returncode == 0, r.stderr
+    rho = open_group(out, "snapshots/0")["density"].values
+    assert rho.shape == (48, 16)
+    blocks = rho.reshape(24, 2, 8, 2)
+    np.testing.assert_array_equal(np.ptp(blocks, axis=(1, 3)), 0.0)
+    cells = blocks[:, 0, :, 0]
+    assert abs(cells.mean() - 1.0) < 4 * 0.1 / math.sqrt(cells.size)
+    assert abs(cells.std(ddof=1) - 0.1) < 4 * 0.1 / math.sqrt(2 * cells.size)
+    assert cells.min() >= 0.7 and cells.max() <= 1.3
+
+
+@pytest.mark.parametrize("riemann, planar", [("hybrid", True), ("hlle", True), ("hllc", False)])
+def test_planar_piston_shock_stays_planar_in_2d(bin_dir, tmp_path, riemann, planar):
+    # An elastic piston shock (ε = 1: no cooling, no physical instability) seeded with density
+    # perturbations of 1e-6: the density's relative variation across y must stay at the seed's level
+    # behind the shock too. Plain HLLC has no dissipation along the front and breaks it up into an
+    # odd-even zigzag (Quirk 1994): 2e-2 by t = 1.5 here. The hybrid takes HLLE across strong shocks.
+    out = tmp_path / f"planar_{riemann}.h5"
+    r = run([euler(bin_dir), "--dim", "2", "--eps", "1", "--up", "20", "--length", "20", "--height", "8.6",
+             "--dx", "0.343", "--t-end", "1.5", "--dt-out", "0.1", "--perturb", "1e-6", "--snapshots", "1.5",
+             "--riemann", riemann, "--out", out])
+    assert r.returncode == 0, r.stderr
+    rho = open_group(out, "snapshots/0")["density"]
+    variation = float((rho.std("y") / rho.mean("y")).max())
+    assert float(rho.max()) > 2.5  # the shocked gas (compressed about 2.9-fold) is in the domain
+    assert (variation < 1e-5) == planar, variation
 
 
 @pytest.mark.parametrize("args, pattern", [

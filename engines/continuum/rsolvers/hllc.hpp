@@ -44,8 +44,11 @@ inline Flux hllc_flux(const Eos& eos, const FaceState& l, const FaceState& r) {
 }
 
 struct SolverHllc {
+  static constexpr bool kShockSensor = false;
   template <class Eos>
-  static Flux flux(const Eos& eos, const FaceState& l, const FaceState& r) { return hllc_flux(eos, l, r); }
+  static Flux flux(const Eos& eos, const FaceState& l, const FaceState& r, bool /*transverse_shock*/) {
+    return hllc_flux(eos, l, r);
+  }
 };
 
 }  // namespace granular::euler

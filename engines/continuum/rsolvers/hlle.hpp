@@ -37,8 +37,11 @@ inline Flux hlle_flux(const Eos& eos, const FaceState& l, const FaceState& r) {
 }
 
 struct SolverHlle {
+  static constexpr bool kShockSensor = false;
   template <class Eos>
-  static Flux flux(const Eos& eos, const FaceState& l, const FaceState& r) { return hlle_flux(eos, l, r); }
+  static Flux flux(const Eos& eos, const FaceState& l, const FaceState& r, bool /*transverse_shock*/) {
+    return hlle_flux(eos, l, r);
+  }
 };
 
 }  // namespace granular::euler

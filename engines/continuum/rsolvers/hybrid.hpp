@@ -1,0 +1,50 @@
+// HLLC with HLLE on the faces that run across a strong shock: the cure of J. J. Quirk (1994), "A
+// contribution to the great Riemann solver debate", Int. J. Numer. Methods Fluids 18, 555, for the
+// odd-even decoupling (carbuncle) of low-dissipation solvers at grid-aligned shocks. HLLC resolves
+// contacts exactly, so it has no dissipation along a shock front: a planar piston shock breaks up
+// into a zigzag of two-cell wavelength across y, seeded by round-off. HLLE damps it.
+//  1. A cell is in a strong shock along x if the pressures of its x neighbours differ by more than a
+//     factor kStrongShock and the flow is compressed there (u_{i+1} < u_{i-1}); likewise along y.
+//  2. A y face next to a cell in an x shock takes the HLLE flux (its states differ little, so HLLE
+//     costs no accuracy there); so does an x face next to a y shock; every other face HLLC.
+// In 1D there are no y faces: the fluxes are those of HLLC, bit for bit.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+
+#include "../grid.hpp"
+#include "hllc.hpp"
+#include "hlle.hpp"
+
+namespace granular::euler {
+
+// Pressure ratio across a cell above which it counts as in a strong shock: above the ±3σ clipped
+// density perturbations of the inflow (0.7 to 1.3 at constant T, a ratio of 1.86), below the jump
+// across a piston shock spread over two or three cells.
+inline constexpr double kStrongShock = 2.0;
+
+// Step 1: flags shock_x, shock_y of the interior cells and one ghost layer, from the primitive
+// state W at time n (ghosts filled).
+inline void mark_strong_shocks(const Grid& g, Fields& f) {
+  const int NX = g.NX();
+  const double *p = f.W[PP].data(), *u = f.W[PU].data(), *v = f.W[PV].data();
+  auto strong = [](double a, double b) { return std::max(a, b) > kStrongShock * std::min(a, b); };
+  for (int j = -1; j <= g.ny; ++j) {
+    const int k0 = g.index(0, j);
+    for (int k = k0 - 1; k <= k0 + g.nx; ++k) {
+      f.shock_x[k] = strong(p[k - 1], p[k + 1]) && u[k + 1] < u[k - 1];
+      f.shock_y[k] = strong(p[k - NX], p[k + NX]) && v[k + NX] < v[k - NX];
+    }
+  }
+}
+
+struct SolverHybrid {
+  static constexpr bool kShockSensor = true;
+  // Step 2: transverse_shock says whether either cell of the face is in a shock running along it.
+  template <class Eos>
+  static Flux flux(const Eos& eos, const FaceState& l, const FaceState& r, bool transverse_shock) {
+    return transverse_shock ? hlle_flux(eos, l, r) : hllc_flux(eos, l, r);
+  }
+};
+
+}  // namespace granular::euler
