@@ -6,18 +6,7 @@
 
 namespace granular {
 
-double g2(double eta) { return (1.0 - 7.0 * eta / 16.0) / ((1.0 - eta) * (1.0 - eta)); }
-
 double z_henderson(double eta) { return (1.0 + eta * eta / 8.0) / ((1.0 - eta) * (1.0 - eta)); }
-
-double z_granular(double eta, double eps) { return 1.0 + (1.0 + eps) * eta * g2(eta); }
-
-double dz_granular_deta(double eta, double eps) {
-  // d/dη [η g2] = [(1 - 7η/8)(1 - η) + 2η(1 - 7η/16)] / (1 - η)³
-  const double a = 1.0 - eta;
-  const double d_eta_g2 = ((1.0 - 7.0 * eta / 8.0) * a + 2.0 * eta * (1.0 - 7.0 * eta / 16.0)) / (a * a * a);
-  return (1.0 + eps) * d_eta_g2;
-}
 
 double diameter(double eta1) {
   // η1 = n1 π d²/4 and n1 = 1/(√(2π) d g2)  =>  d = 4 √(2π) g2 η1 / π.

@@ -9,15 +9,21 @@ namespace granular {
 inline constexpr double kT1 = 0.5;               // T1 in code units (m = u_rms1 = 1)
 inline constexpr double kCloseHexPacking = 0.9069;  // η of hexagonal close packing; valid η < this
 
-// Pair correlation at contact, Torquato (1995): g2 = (1 - 7η/16) / (1 - η)².
-double g2(double eta);
+// Pair correlation at contact, Torquato (1995): g2 = (1 - 7η/16) / (1 - η)². (Inline, with Z and
+// dZ/dη below: the continuum engine's EOS and cooling evaluate them in their inner loops.)
+inline double g2(double eta) { return (1.0 - 7.0 * eta / 16.0) / ((1.0 - eta) * (1.0 - eta)); }
 
 // Henderson's hard-disk compressibility Z_H = (1 + η²/8) / (1 - η)² = 1 + 2 η g2(η).
 double z_henderson(double eta);
 
 // Granular compressibility Z = 1 + (1 + ε) η g2(η), and dZ/dη.
-double z_granular(double eta, double eps);
-double dz_granular_deta(double eta, double eps);
+inline double z_granular(double eta, double eps) { return 1.0 + (1.0 + eps) * eta * g2(eta); }
+inline double dz_granular_deta(double eta, double eps) {
+  // d/dη [η g2] = [(1 - 7η/8)(1 - η) + 2η(1 - 7η/16)] / (1 - η)³
+  const double a = 1.0 - eta;
+  const double d_eta_g2 = ((1.0 - 7.0 * eta / 8.0) * a + 2.0 * eta * (1.0 - 7.0 * eta / 16.0)) / (a * a * a);
+  return (1.0 + eps) * d_eta_g2;
+}
 
 // Disk diameter d/λ1 and number density n1 λ1² fixed by η1 through λ1 = 1/(√(2π) d g2(η1) n1).
 double diameter(double eta1);

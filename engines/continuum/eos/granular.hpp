@@ -5,20 +5,19 @@
 #pragma once
 #include <cmath>
 
+#include "closures.hpp"
+
 namespace granular::euler {
 
 struct GranularEos {
   double eta1 = 0.012;  // packing fraction of ρ = 1
   double eps = 0.95;    // restitution in Z (ε = 1: Henderson's elastic EOS)
 
-  // Z(η) and η Z'(η)/Z, with g2 = (1 - 7η/16)/(1 - η)² (Torquato).
+  // Z(η) and η Z'(η)/Z (the closures of SPEC section 2).
   struct Compressibility { double z, eta_dz_over_z; };
   Compressibility compressibility(double rho) const {
-    const double eta = eta1 * rho, a = 1.0 - eta, ia = 1.0 / a;
-    const double eta_g2 = eta * (1.0 - 7.0 / 16.0 * eta) * ia * ia;
-    const double d_eta_g2 = ((1.0 - 7.0 / 8.0 * eta) * a + 2.0 * eta * (1.0 - 7.0 / 16.0 * eta)) * ia * ia * ia;
-    const double z = 1.0 + (1.0 + eps) * eta_g2;
-    return {z, eta * (1.0 + eps) * d_eta_g2 / z};
+    const double eta = eta1 * rho, z = granular::z_granular(eta, eps);
+    return {z, eta * granular::dz_granular_deta(eta, eps) / z};
   }
   double pressure(double rho, double e) const { return rho * e * compressibility(rho).z; }
   double internal_energy(double rho, double p) const { return p / (rho * compressibility(rho).z); }
@@ -36,7 +35,7 @@ struct GranularEos {
   }
   double temperature(double /*rho*/, double e) const { return e; }
   // The EOS diverges at η = 1; hexagonal close packing bounds physical states.
-  bool admissible(double rho) const { return eta1 * rho < 0.9069; }
+  bool admissible(double rho) const { return eta1 * rho < granular::kCloseHexPacking; }
 };
 
 }  // namespace granular::euler

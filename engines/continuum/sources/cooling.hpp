@@ -11,6 +11,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "closures.hpp"
+
 namespace granular::euler {
 
 struct Cooling {
@@ -20,8 +22,7 @@ struct Cooling {
   double coefficient(double rho) const {
     const double eta = eta1 * rho;
     if (eta_elastic > 0.0 && eta > eta_elastic) return 0.0;
-    const double g2 = (1.0 - 7.0 / 16.0 * eta) / ((1.0 - eta) * (1.0 - eta));
-    return 4.0 / (d * std::sqrt(std::numbers::pi)) * (1.0 - eps * eps) * eta * g2;
+    return 4.0 / (d * std::sqrt(std::numbers::pi)) * (1.0 - eps * eps) * eta * granular::g2(eta);
   }
 
   // Temperature after a time dt of cooling at density rho.
