@@ -48,6 +48,17 @@ Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), fal
 Range restitution() { return {0.0, 1.0, true, false}; }
 Range packing() { return {0.0, 0.9069, true, true}; }
 
+std::string whole_output_intervals(double t_end, double dt_out) {
+  const double k = t_end / dt_out;
+  if (std::fabs(k - std::round(k)) <= 1e-9 * std::max(1.0, k)) return "";
+  char msg[256];
+  std::snprintf(msg, sizeof msg,
+                "--dt-out: t-end = %g is not a whole number of output intervals (t-end / dt-out = %.6g); the run "
+                "would stop at t = %g",
+                t_end, k, std::floor(k) * dt_out);
+  return msg;
+}
+
 Cli::Cli(std::string program, std::string description)
     : program_(std::move(program)), app_(new CLI::App(std::move(description), program_)) {
   app_->option_defaults()->always_capture_default();

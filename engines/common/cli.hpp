@@ -29,6 +29,11 @@ Range non_negative();  // v >= 0
 Range restitution();   // 0 < ε <= 1
 Range packing();       // 0 < η < 0.9069 (hexagonal close packing)
 
+// The output grid t_k = k dt_out (SPEC sections 3 and 7) must end at t_end, or a run would stop at
+// the last t_k before it: an error line naming --dt-out when t_end is not a whole number of
+// intervals (to 1e-9), else "". For Cli::rule.
+std::string whole_output_intervals(double t_end, double dt_out);
+
 class Cli {
  public:
   Cli(std::string program, std::string description);

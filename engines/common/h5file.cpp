@@ -2,9 +2,12 @@
 #include "h5file.hpp"
 
 #include <H5DSpublic.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -196,6 +199,33 @@ void H5Group::attributes(const Attributes& values) {
   for (const auto& [k, v] : values) attribute(k, v);
 }
 
+namespace {
+
+// The temporary file being written, removed when SIGINT, SIGTERM or SIGHUP ends the program (the
+// destructor does not run then; unlink is async-signal-safe). One file at a time: the engines write
+// one. SIGKILL cannot be caught: its file stays, under the .tmp- name only.
+char g_pending[4096];
+volatile std::sig_atomic_t g_has_pending = 0;
+
+extern "C" void remove_pending_and_reraise(int sig) {
+  if (g_has_pending) unlink(g_pending);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void remove_on_signal(const std::string& tmp) {
+  if (tmp.size() >= sizeof g_pending) return;
+  g_has_pending = 0;
+  std::memcpy(g_pending, tmp.c_str(), tmp.size() + 1);
+  g_has_pending = 1;
+  struct sigaction action {};
+  action.sa_handler = remove_pending_and_reraise;
+  sigemptyset(&action.sa_mask);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &action, nullptr);
+}
+
+}  // namespace
+
 H5File::H5File(std::string path) : path_(std::move(path)) {
   tmp_ = path_ + ".tmp-" + std::to_string(getpid());
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions with our own messages
@@ -207,12 +237,14 @@ H5File::H5File(std::string path) : path_(std::move(path)) {
   H5Pclose(fcpl);
   H5Pclose(fapl);
   if (f < 0) throw std::runtime_error("cannot write output file '" + path_ + "'");
+  remove_on_signal(tmp_);
   file_ = std::make_shared<H5FileState>();
   file_->id = f;
   root_ = std::make_unique<H5Group>(check_id(H5Gopen2(f, "/", H5P_DEFAULT), "open root group"), file_);
 }
 
 H5File::~H5File() {
+  g_has_pending = 0;
   if (!committed_) {
     root_.reset();
     if (file_) file_->close();
@@ -237,6 +269,7 @@ void H5File::commit() {
   file_->close();
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
+  g_has_pending = 0;
   if (ec) throw std::runtime_error("cannot rename '" + tmp_ + "' to '" + path_ + "': " + ec.message());
   committed_ = true;
 }

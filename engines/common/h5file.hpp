@@ -1,7 +1,8 @@
 // HDF5 output shared by the engines (SPEC section 7).
 //
 // * Written to "<path>.tmp-<pid>" and renamed to <path> by commit(); a file that was never committed
-//   (error, exception, kill) is removed, so nothing under the final name is ever half-written.
+//   (error, exception, SIGINT, SIGTERM, SIGHUP) is removed, so nothing under the final name is ever
+//   half-written (after SIGKILL, which cannot be caught, the .tmp- file stays behind).
 // * Coordinates are dimension scales, and variables attach them by name, so that
 //   xarray.open_dataset(path, engine="h5netcdf", group=...) returns a fully labelled Dataset.
 // * Object time stamps are off, so identical runs give identical bytes.

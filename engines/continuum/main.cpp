@@ -139,6 +139,14 @@ int main(int argc, char** argv) {
           return "--perturb: the densities 1 ± 3 sigma must stay in (0, 0.9069 / eta)";
         return "";
       })
+      .rule([&] { return whole_output_intervals(f.t_end, f.dt_out); })
+      .rule([&]() -> std::string {
+        // MUSCL needs a few cells: a --dx of the order of the length would make a one-cell grid.
+        const auto [nx, ny] = grid_cells();
+        if (nx < 4) return std::string(f.cells > 0 ? "--cells" : "--dx") + ": the grid would have " +
+                           std::to_string(static_cast<long>(nx)) + " cells along x (at least 4)";
+        return "";
+      })
       .rule([&]() -> std::string {
         // Cell indices are 32-bit: at most 2^31 - 1 cells in all.
         const auto [nx, ny] = grid_cells();
@@ -241,10 +249,14 @@ int main(int argc, char** argv) {
       }
       sim.advance_to(t_k);
       prof.sample(sim, t_k, rho_unit, T_unit, p_unit);
-    }
-    for (; next_snap < snaps.size(); ++next_snap) {  // snapshots after the last output time (<= t_end)
-      sim.advance_to(snaps[next_snap]);
-      write_snapshot(next_snap, snaps[next_snap]);
+      // The far boundary feeds undisturbed gas: once the shock (T of order u_p^2) gets there, the
+      // solution is no longer that of a semi-infinite gas. (Unshocked gas only cools: T <= T1.)
+      if (piston && f.up > 0 && prof.T.back() > 2.0) {
+        char msg[200];
+        std::snprintf(msg, sizeof msg, "the shock reached the inflow boundary x = %g by t = %g: --length is too short for --t-end",
+                      f.length, t_k);
+        throw StateError(msg);
+      }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

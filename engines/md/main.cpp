@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
                  " GiB (more than 4): raise --dx or --dt-out";
         return "";
       })
+      .rule([&] { return whole_output_intervals(t_end, dt_out); })
       .rule([&]() -> std::string {
         // The piston must leave room: the gas ahead of it stays below η = 0.8 on average.
         if (up * t_end >= lx() * (1 - eta / 0.8))

@@ -1,6 +1,9 @@
 """granular-euler at the HDF5 level (SPEC sections 4 and 7): layout and provenance, flag errors,
 the non-physical-state stop, and homogeneous cooling with the threshold against scipy's solve_ivp."""
 import math
+import signal
+import subprocess
+import time
 
 import h5py
 import numpy as np
@@ -123,13 +126,40 @@ def test_bad_flags_stop_with_one_line(bin_dir, tmp_path, args, pattern):
     assert not list(tmp_path.iterdir())
 
 
-def test_a_snapshot_after_the_last_output_time_is_written(bin_dir, tmp_path):
-    # t_end = 1, outputs every 0.3 (last at 0.9): a snapshot at 0.95 <= t_end was once dropped.
-    out = tmp_path / "late.h5"
-    run([euler(bin_dir), "--dim", "2", "--length", "12", "--height", "4", "--dx", "0.25", "--t-end", "1",
-         "--dt-out", "0.3", "--snapshots", "0.5,0.95", "--out", out])
-    with h5py.File(out) as f:
-        assert sorted(float(f["snapshots"][k].attrs["time"]) for k in f["snapshots"]) == [0.5, 0.95]
+@pytest.mark.parametrize("args, pattern", [
+    (["--t-end", "1", "--dt-out", "0.3"], "--dt-out"),  # it would stop at t = 0.9 (it once did, silently)
+    (["--dx", "20", "--length", "10"], "--dx"),  # a one-cell grid
+])
+def test_runs_that_could_not_reach_t_end_are_refused(bin_dir, tmp_path, args, pattern):
+    r = run([euler(bin_dir), *args], cwd=tmp_path)
+    assert r.returncode == 2 and pattern in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert not list(tmp_path.iterdir())
+
+
+def test_a_shock_reaching_the_inflow_boundary_stops_the_run(bin_dir, tmp_path):
+    # u_p = 20 in a 2 λ1 domain: the front (speed about u_p / 2 in the piston frame) gets there by t ≈ 0.2.
+    out = tmp_path / "short.h5"
+    r = run([euler(bin_dir), "--length", "2", "--dx", "0.05", "--t-end", "6", "--up", "20", "--out", out])
+    assert r.returncode == 1 and "inflow boundary" in r.stderr and "--length" in r.stderr, r.stderr
+    assert not list(tmp_path.iterdir())
+    # the domain of the paper's 1D runs is long enough
+    ok = run([euler(bin_dir), "--length", "20", "--dx", "0.1", "--t-end", "1", "--up", "20", "--out", out])
+    assert ok.returncode == 0, ok.stderr
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_an_interrupted_run_leaves_no_file(bin_dir, tmp_path, sig):
+    # granular-euler writes as it goes: the temporary file must go too when the run is stopped.
+    proc = subprocess.Popen([str(euler(bin_dir)), "--dim", "2", "--dx", "0.1", "--out", str(tmp_path / "y.h5")],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 20
+    while not list(tmp_path.iterdir()) and time.time() < deadline:
+        time.sleep(0.05)
+    assert list(tmp_path.iterdir()), "the run never opened its temporary file"
+    proc.send_signal(sig)
+    proc.wait(timeout=20)
+    assert proc.returncode == -sig
+    assert not list(tmp_path.iterdir())
 
 
 def test_non_physical_state_stops_without_output(bin_dir, tmp_path):

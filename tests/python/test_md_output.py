@@ -137,6 +137,7 @@ def test_same_seed_same_bytes_other_seed_other_run(bin_dir, tmp_path):
     (["--n", "abc"], "--n"),
     (["--ustar", "-1"], "--ustar"),
     (["--dt-out", "0"], "--dt-out"),
+    (["--t-end", "0.1", "--dt-out", "1"], "--dt-out"),  # the run would stop at t = 0 (it once did, silently)
     (["--walls", "sticky"], "--walls"),
     (["--snapshots", "1,x"], "--snapshots"),
     (["--cell-size", "0.01"], "--cell-size"),
