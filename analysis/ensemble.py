@@ -28,7 +28,7 @@ from typing import Iterable, Sequence
 import numpy as np
 import xarray as xr
 
-from . import closures, instability, shock
+from . import closures, instability, manifest, shock
 from .io import open_group, open_netcdf, write_netcdf
 
 MOMENTS = ("count", "sum_vx", "sum_vy", "sum_vxx", "sum_vyy", "sum_vxy")
@@ -171,8 +171,8 @@ def reduce_md(paths: Sequence[str | Path], bands=instability.DEFAULT_BANDS) -> x
     seeds = np.array([int(m.attrs.get("seed", -1)) for m in members])
     if "member" in out.dims:
         out = out.assign_coords(member=seeds)
-    for per_run in ("seed", "source", "out"):  # the first member's, not the case's
-        out.attrs.pop(per_run, None)
+    out.attrs = case_attributes(out.attrs)  # (they were the first member's)
+    out.attrs.pop("seed", None)
     out.attrs["seeds"] = seeds
     out.attrs["sources"] = ",".join(str(p) for p in paths)
     return out
@@ -187,7 +187,16 @@ def reduce_continuum(path: str | Path, bands=instability.DEFAULT_BANDS,
     if "density_rms" in prof:
         growth = instability.rms_growth(prof["density_rms"], bands=bands, planar_window=planar_window)
         out = out.assign(instability_growth=growth)
-    out.attrs = _netcdf_attrs({**prof.attrs, "model": f"cont{dim}d", "n_members": 1})
+    out.attrs = _netcdf_attrs({**case_attributes(prof.attrs), "model": f"cont{dim}d", "n_members": 1})
+    return out
+
+
+def case_attributes(run_attrs: dict) -> dict:
+    """An engine run's root attributes as those of its case: the parameters and the engine (its commit
+    as engine_git_commit), without the statistics of that one run (manifest.RUN_STATISTICS)."""
+    out = {k: v for k, v in run_attrs.items() if k not in manifest.RUN_STATISTICS}
+    if "git_commit" in out:
+        out["engine_git_commit"] = out.pop("git_commit")
     return out
 
 

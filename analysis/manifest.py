@@ -39,6 +39,56 @@ def config_digest(config: dict) -> str:
     return hashlib.sha256(json.dumps(config, sort_keys=True, default=str).encode()).hexdigest()[:12]
 
 
+# Root attributes of an engine run that describe that one run, not the case or the ensemble: a
+# product derived from several runs must not carry the first run's (its manifest checksums them).
+RUN_STATISTICS = ("source", "out", "progress", "timing", "wall_seconds", "setup_seconds",
+                  "simulation_seconds", "simulation_cpu_seconds", "events_per_second", "collisions_per_second",
+                  "collisions_per_cpu_second", "n_events", "n_collisions", "n_inelastic_collisions",
+                  "n_cell_crossings", "n_piston_hits", "n_wall_hits", "n_stale_events", "regrids", "cell_size_final",
+                  "max_overlap", "steps", "cell_updates", "cell_updates_per_second")
+DATA_SUFFIXES = (".h5", ".nc", ".json", ".tsv")
+
+
+def engines_of(paths) -> str:
+    """The engines behind data files: "granular-md 0.1.0 (git <commit>)", one per distinct build, from
+    the root attributes of engine runs and of products that carry them (engine, version, and
+    engine_git_commit, or git_commit in a raw run)."""
+    import h5py
+    seen = []
+    for p in paths:
+        if not str(p).endswith((".h5", ".nc")) or not Path(p).is_file():
+            continue
+        with h5py.File(p, "r") as f:
+            a = f.attrs
+            if "engine" not in a:
+                continue
+            text = lambda k: a[k].decode() if isinstance(a[k], bytes) else str(a[k])  # noqa: E731
+            commit = text("engine_git_commit") if "engine_git_commit" in a else text("git_commit")
+            entry = f"{text('engine')} {text('version')} (git {commit})"
+        if entry not in seen:
+            seen.append(entry)
+    return "; ".join(seen)
+
+
+def stamp(inputs, config: dict, produced_by: str, root: str | Path = ".") -> dict:
+    """The provenance every derived product carries (netCDF root attributes, a JSON "provenance"
+    entry): the commit of the code that made it, the profile and the checksum of its configuration
+    (manifest.json holds the configuration itself), the script, its data inputs and their engines."""
+    data = sorted(str(p) for p in inputs if str(p).endswith(DATA_SUFFIXES))
+    return {"git_commit": git_commit(root), "profile": str(config.get("profile")),
+            "config_sha256": config_digest(config), "produced_by": produced_by,
+            "inputs": ",".join(data), "engines": engines_of(data)}
+
+
+def markdown_footer(provenance: dict | None) -> str:
+    """The closing lines of a Markdown product: what made it, from which commit and configuration."""
+    if not provenance:
+        return ""
+    return (f"\n---\nProduced by `{provenance['produced_by']}` at git commit {provenance['git_commit']}, profile "
+            f"{provenance['profile']} (config sha256 {provenance['config_sha256']}); engines: "
+            f"{provenance['engines'] or 'none'}.\n")
+
+
 def package_versions(packages=PACKAGES) -> dict[str, str]:
     out = {}
     for p in packages:

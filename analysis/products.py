@@ -56,15 +56,22 @@ def _with(stem: Path, suffix: str) -> Path:
     return stem.with_name(stem.name + suffix)
 
 
-def save_diagnostics(diag: dict, stem: str | Path) -> list[Path]:
+def save_diagnostics(diag: dict, stem: str | Path, provenance: dict | None = None) -> list[Path]:
+    """<stem>.json and <stem>.nc; provenance (manifest.stamp) becomes the JSON's "provenance" entry and
+    the netCDF file's root attributes."""
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
     numbers = {k: v for k, v in diag.items() if not isinstance(v, (xr.DataArray, xr.Dataset))}
     if "instability" in numbers:
         numbers["instability"] = {k: v for k, v in numbers["instability"].items() if k != "series"}
+    if provenance is not None:
+        numbers["provenance"] = provenance
     js, nc = _with(stem, ".json"), _with(stem, ".nc")
     tmp_nc = nc.with_name(nc.name + ".tmp")
     mode = "w"
+    if provenance is not None:
+        xr.Dataset(attrs=provenance).to_netcdf(tmp_nc, engine="h5netcdf", mode=mode)
+        mode = "a"
     for group, names in GROUPS.items():
         if names:
             present = [n for n in names if n in diag]
@@ -108,6 +115,8 @@ def load_diagnostics(stem: str | Path) -> dict:
     return diag
 
 
-def save_families(families: xr.Dataset, path: str | Path) -> Path:
+def save_families(families: xr.Dataset, path: str | Path, provenance: dict | None = None) -> Path:
     """The characteristic families of one case (analysis.characteristics.families)."""
+    if provenance is not None:
+        families = families.assign_attrs(provenance)
     return write_netcdf(families, path, invalid_netcdf=True)

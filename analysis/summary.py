@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import manifest
 from .diagnostics import tau_summary
 from .products import flag
 
@@ -99,4 +100,4 @@ def summary_markdown(summary: dict) -> str:
                      f"{_fmt(tau.get('value'), tau.get('error'))} | {_fmt(s['equilibrium_start'])} | {onset} |")
     lines += ["", "Developed speed: slope of the front over the last third of the run; its error is the jackknife "
               "over members for MD, the least-squares error of the fit for the (deterministic) continuum."]
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n" + manifest.markdown_footer(summary.get("provenance"))

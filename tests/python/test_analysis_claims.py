@@ -70,7 +70,7 @@ def test_claims_follow_the_data(tmp_path):
     assert out["instability_window"]["holds"] is True and out["weak_stable"]["holds"] is True
     assert out["continuum_front_closer"]["holds"] is None  # no continuum case given
     claims.write_claims(list(out.values()), tmp_path / "claims.json", tmp_path / "claims.md")
-    back = json.loads((tmp_path / "claims.json").read_text())
+    back = claims.read_claims(tmp_path / "claims.json")
     assert {r["id"] for r in back} == set(out) and "strong_pullback" in (tmp_path / "claims.md").read_text()
 
 

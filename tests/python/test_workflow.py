@@ -63,7 +63,7 @@ def test_every_figure_and_artifact_exists(ci_run):
 
 
 def test_claims_are_records_computed_from_data(ci_run):
-    claims = json.loads((ci_run / "claims.json").read_text())
+    claims = json.loads((ci_run / "claims.json").read_text())["claims"]
     assert len(claims) == CLAIM_IDS
     assert len({c["id"] for c in claims}) == CLAIM_IDS
     for c in claims:
@@ -82,7 +82,7 @@ def test_artifacts_come_from_this_runs_outputs(ci_run):
     # Each figure's data names its sources, all inside this run, all older than the figure.
     for name in FIGURES:
         with h5py.File(ci_run / "figures" / f"{name}.nc", "r") as f:
-            sources = f.attrs["sources"]
+            sources = f.attrs["inputs"]
         sources = (sources.decode() if isinstance(sources, bytes) else sources).split(",")
         assert sources and all(str(ci_run) in s for s in sources), name
         png = (ci_run / "figures" / f"{name}.png").stat().st_mtime
@@ -90,6 +90,34 @@ def test_artifacts_come_from_this_runs_outputs(ci_run):
     # The raw runs record the engine, its commit and their seed.
     with h5py.File(runs[0], "r") as f:
         assert {"engine", "version", "git_commit", "seed"} <= set(f.attrs)
+
+
+def test_every_product_says_where_it_came_from(ci_run):
+    # Every derived file names the commit, profile and configuration it was made with, the script, its
+    # data inputs and the engines behind them; none carries one run's statistics as the case's.
+    from analysis import manifest
+
+    commit = manifest.git_commit(ROOT)
+    config = json.loads((ci_run / "manifest.json").read_text())["config_sha256"]
+    stamps = {}
+    for path in [*(ci_run / "reduced").glob("*.nc"), *(ci_run / "analysis").glob("*.nc"),
+                 *(ci_run / "figures").glob("*.nc")]:
+        with h5py.File(path, "r") as f:
+            stamps[path] = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+    for path in [*(ci_run / "analysis").glob("*.json"), ci_run / "claims.json", ci_run / "summary.json"]:
+        stamps[path] = json.loads(path.read_text())["provenance"]
+    assert len(stamps) > 30
+    for path, a in stamps.items():
+        assert a["git_commit"] == commit and a["profile"] == "ci" and a["config_sha256"] == config, path
+        assert a["produced_by"].startswith("workflow/scripts/") and a["inputs"], path
+        assert all(str(ci_run) in p for p in a["inputs"].split(",")), path
+        assert "wall_seconds" not in a and "n_events" not in a, path
+    md = stamps[ci_run / "reduced" / "md_up20_eps0.95.nc"]
+    assert md["engines"].startswith("granular-md ") and md["engine"] == "granular-md" and len(md["seeds"]) == 2
+    assert "seed" not in md  # (the first member's)
+    assert "granular-euler" in stamps[ci_run / "figures" / "fig2_xt_temperature.nc"]["engines"]
+    for name in ("claims.md", "summary.md"):
+        assert f"git commit {commit}" in (ci_run / name).read_text().splitlines()[-1], name
 
 
 def test_manuscript_numbers_and_figures(ci_run):

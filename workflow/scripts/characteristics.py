@@ -2,7 +2,7 @@
 import sys
 from pathlib import Path
 
-from analysis import characteristics, ensemble, products
+from analysis import characteristics, ensemble, manifest, products
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 sys.stderr = open(sm.log[0], "w")
@@ -12,4 +12,5 @@ front = products.load_diagnostics(Path(sm.input.diagnostics).with_suffix(""))["s
 tolerance = float(reduced.attrs["dx"]) * 2 if sm.wildcards.model == "md" else None
 families = characteristics.families(reduced, front, xi=sm.params.xi, sound_speed=sm.wildcards.sound_speed,
                                     interval=sm.params.interval, front_tolerance=tolerance)
-products.save_families(families, sm.output[0])
+products.save_families(families, sm.output[0],
+                       provenance=manifest.stamp(sm.input, sm.config, "workflow/scripts/characteristics.py"))

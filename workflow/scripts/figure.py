@@ -4,7 +4,7 @@ from pathlib import Path
 
 import xarray as xr
 
-from analysis import characteristics, ensemble, figures, io, products
+from analysis import characteristics, ensemble, figures, io, manifest, products
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 sys.stderr = open(sm.log[0], "w")
@@ -48,7 +48,9 @@ elif name == "figS1_sound_speed_characteristics":
 else:
     raise SystemExit(f"figure.py: unknown figure {name}")
 
-data.attrs.update({"figure": name, "sources": ",".join(sorted(str(p) for p in sm.input if not p.endswith(".py")))})
+# The drawn data say where they came from (and not, through a copied run's attributes, one run's statistics).
+data.attrs = {**{k: v for k, v in data.attrs.items() if k.startswith("max_shift_")},
+              **manifest.stamp(sm.input, sm.config, "workflow/scripts/figure.py"), "figure": name}
 if style == "manuscript":
     figures.save(fig, Path(sm.output.pdf).with_suffix(""), None, formats=("pdf",))
 else:

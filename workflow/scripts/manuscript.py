@@ -2,12 +2,12 @@
 import json
 from pathlib import Path
 
-from analysis import closures, manifest, manuscript
+from analysis import claims as claims_module, closures, manifest, manuscript
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 config = sm.config
 summary = json.loads(Path(sm.input.summary).read_text())
-claims = json.loads(Path(sm.input.claims).read_text())
+claims = claims_module.read_claims(sm.input.claims)
 commit = manifest.git_commit()
 head = manuscript.header(commit, config["profile"], manifest.config_digest(config))
 

@@ -1,7 +1,7 @@
 """Reduce the runs of one case (MD members, or one continuum run) into results/<profile>/reduced/."""
 import sys
 
-from analysis import ensemble
+from analysis import ensemble, manifest
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 sys.stderr = open(sm.log[0], "w")
@@ -11,4 +11,5 @@ if sm.wildcards.model == "md":
 else:
     reduced = ensemble.reduce_continuum(sm.input.runs[0], bands=bands)
 reduced.attrs["model"] = sm.wildcards.model
+reduced.attrs.update(manifest.stamp(sm.input.runs, sm.config, "workflow/scripts/reduce.py"))
 ensemble.write_reduced(reduced, sm.output[0])
