@@ -4,7 +4,9 @@ Every figure is a function ``figN_...(inputs..., style)`` returning (matplotlib 
 the data drawn), so the workflow can write PNG + PDF and the data behind each figure, at screen size or
 at the paper's layout (``style="manuscript"``: 0.5 of a 6.5 in line per panel, 8 pt fonts).
 Piston frame throughout: x (distance from the piston face, λ1) horizontal, t vertical. Characteristics in
-the paper's colours: particle paths P white, C+ black, C- blue.
+the paper's colours: particle paths P white, C+ black, C- blue. Every curve has a legend entry, and keys sit
+below the panels (``figure_key``, ``legend_below``) wherever a legend inside could hide data; times carry
+their unit λ1/u_rms1 (``time_title``).
 """
 from __future__ import annotations
 
@@ -18,16 +20,25 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
 from .io import write_netcdf  # noqa: E402
 
 COLOURS = {"particle_path": "white", "c_plus": "black", "c_minus": "tab:blue"}
+OVERLAY_NAMES = {"particle_path": "P", "c_plus": "C+", "c_minus": "C-"}
+OVERLAY_LABELS = {"particle_path": r"P: particle paths, $dx/dt = u$", "c_plus": r"C+: $dx/dt = u + c$",
+                  "c_minus": r"C-: $dx/dt = u - c$"}
+KEY_FACE = "0.6"  # a mid grey behind keys of white, black and blue lines, so that all three show
 LINE_WIDTH_IN = 6.5  # the paper's text width; a panel is half of it
 STYLES = {
     "screen": {"font.size": 10, "panel": (4.6, 3.6), "dpi": 150},
     "manuscript": {"font.size": 8, "panel": (0.5 * LINE_WIDTH_IN, 0.5 * LINE_WIDTH_IN * 0.8), "dpi": 300},
 }
 LABELS = {"T": r"$T/T_1$", "density": r"$\rho/\rho_1$", "p": r"$p/p_1$", "pxx": r"$p_{xx}/p_1$"}
+TIME_UNIT = r"\lambda_1/u_{rms,1}"  # SPEC section 1
+SPEED_UNIT = r"u_{rms,1}"
 
 
 @contextmanager
@@ -80,6 +91,57 @@ def overlay(ax, curves: xr.DataArray | None, kind: str, lw: float = 0.8, **kw):
     for i in range(curves.sizes[dim]):
         c = curves.isel({dim: i})
         ax.plot(c.values, c.time.values, color=COLOURS[kind], lw=lw, **kw)
+
+
+def overlay_handles(kinds=("particle_path", "c_plus", "c_minus"), **kw) -> list:
+    """Legend entries for the overlay() curves of each kind (put them on a KEY_FACE background: P is white)."""
+    kw.setdefault("lw", 1.5)
+    return [Line2D([], [], color=COLOURS[k], label=OVERLAY_LABELS[k], **kw) for k in kinds]
+
+
+def time_title(t: float, prefix: str = "") -> str:
+    """A time in the units of SPEC section 1, for panel titles: 't = 2 λ1/u_rms,1'."""
+    return prefix + rf"$t = {t:g}\,{TIME_UNIT}$"
+
+
+def _fitting_legend(make, width_in: float, ncol: int):
+    """The legend make(ncol) with the most columns (at most ncol) that is no wider than width_in."""
+    renderer = None
+    for n in range(max(ncol, 1), 0, -1):
+        leg = make(n)
+        renderer = renderer or leg.figure.canvas.get_renderer()
+        if n == 1 or leg.get_window_extent(renderer).width / leg.figure.dpi <= width_in:
+            return leg, renderer
+        leg.remove()
+
+
+def figure_key(fig, handles, ncol: int = 3, **kw):
+    """A key for the whole figure in a strip below the panels: the figure grows by the key's height and the
+    (constrained) layout keeps the panels above it, so the key hides no data."""
+    def make(n):
+        leg = fig.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=n, framealpha=1, **kw)
+        leg.set_in_layout(False)
+        return leg
+    leg, renderer = _fitting_legend(make, fig.get_figwidth(), ncol)
+    key = leg.get_window_extent(renderer).height / fig.dpi + 0.05
+    height = fig.get_figheight()
+    fig.set_figheight(height + key)
+    fig.get_layout_engine().set(rect=(0, key / (height + key), 1, 1 - key / (height + key)))
+    return leg
+
+
+def legend_below(ax, ncol: int = 1, handles=None, **kw):
+    """The axes' legend under its x label, inside the (constrained) layout, so that it hides no data."""
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    below = (ax.get_window_extent(renderer).y0 - ax.get_tightbbox(renderer).y0) / fig.dpi  # ticks and x label
+    where = ax.transAxes + ScaledTranslation(0, -below - 0.05, fig.dpi_scale_trans)
+    handles, labels = (handles, [h.get_label() for h in handles]) if handles else ax.get_legend_handles_labels()
+
+    def make(n):
+        return ax.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.0), bbox_transform=where,
+                         ncol=n, **kw)
+    return _fitting_legend(make, fig.get_figwidth() / ax.get_subplotspec().get_gridspec().ncols, ncol)[0]
 
 
 def save(fig, stem: str | Path, data: xr.Dataset, formats=("png", "pdf")) -> list[Path]:
@@ -141,12 +203,15 @@ def fig1_developed_structures(inelastic, viscoelastic, d_inel, d_visc, style_nam
     with style(style_name):
         fig, ax = panels(2, 2, style_name)
         x_max = x_extent(d_inel, d_visc)
-        for j, (ds, d, title) in enumerate(((inelastic, d_inel, r"purely inelastic, $u^*=0$"),
-                                            (viscoelastic, d_visc, r"viscoelastic, $u^*=10$"))):
+        ustar = [rf"$u^*={d['ustar']:g}" + (rf"\,{SPEED_UNIT}$" if d["ustar"] else "$") for d in (d_inel, d_visc)]
+        for j, (ds, d, title) in enumerate(((inelastic, d_inel, "purely inelastic, " + ustar[0]),
+                                            (viscoelastic, d_visc, "viscoelastic, " + ustar[1]))):
             _xt_panel(ax[0, j], ds, "T", None, x_max, f"{title}: $T/T_1$", log=True)
-            ax[0, j].plot(d["shock_front"], d["shock_front"].time, color="white", lw=0.8, ls="--")
+            ax[0, j].plot(d["shock_front"], d["shock_front"].time, color="white", lw=0.8, ls="--",
+                          label=r"shock front $x_s$")
+            ax[0, j].legend(loc="lower right", facecolor=KEY_FACE, framealpha=1)
         t_end = float(viscoelastic.time[-1])
-        for ds, label, ls in ((inelastic, r"$u^*=0$", "-"), (viscoelastic, r"$u^*=10$", "--")):
+        for ds, label, ls in ((inelastic, ustar[0], "-"), (viscoelastic, ustar[1], "--")):
             final = ds.sel(time=t_end, method="nearest").sel(x=slice(None, x_max))
             ax[1, 0].plot(final.x, final["density"], ls=ls, color="k", label=label)
             ax[1, 1].plot(final.x, final["T"], ls=ls, color="k", label=label)
@@ -154,7 +219,7 @@ def fig1_developed_structures(inelastic, viscoelastic, d_inel, d_visc, style_nam
             a.set_xlabel(r"$x/\lambda_1$ (piston frame)")
             a.set_ylabel(LABELS[name])
             a.set_xlim(0, x_max)
-            a.set_title(f"t = {t_end:g}")
+            a.set_title(time_title(t_end, "profiles at "))
             a.legend()
         ax[1, 1].set_yscale("log")
     data = xr.Dataset({"inelastic_T": inelastic["T"], "inelastic_density": inelastic["density"],
@@ -168,12 +233,14 @@ def fig2_xt_temperature(md, cont, d_md, d_cont, fam_md, fam_cont, style_name="sc
     with style(style_name):
         fig, ax = panels(1, 2, style_name)
         vmax = float(max(md["T"].sel(x=slice(None, x_max)).max(), cont["T"].sel(x=slice(None, x_max)).max()))
-        for a, ds, fam, title in ((ax[0, 0], md, fam_md, "MD"), (ax[0, 1], cont, fam_cont, "continuum 1D")):
+        for a, ds, d, fam, title in ((ax[0, 0], md, d_md, fam_md, "MD"),
+                                     (ax[0, 1], cont, d_cont, fam_cont, "continuum 1D")):
             xt_map(a, ds["T"], "T", log=True, vmin=1.0, vmax=vmax, x_max=x_max)
             for kind in ("particle_path", "c_plus", "c_minus"):
                 overlay(a, fam[kind], kind)
             a.set_xlim(0, x_max)
-            a.set_title(f"{title}: {case_label(d_md)}")
+            a.set_title(f"{title}: {case_label(d)}")
+        figure_key(fig, overlay_handles(), ncol=3, facecolor=KEY_FACE)
     data = xr.merge([_prefixed(md[["T", "T_se"]], "md"), _prefixed(cont[["T"]], "cont"),
                      _prefixed(fam_md, "md_char"), _prefixed(fam_cont, "cont_char")])
     return fig, data
@@ -190,6 +257,7 @@ def fig3_xt_density_pressure(md, d_md, fam_md, style_name="screen"):
                 overlay(a, fam_md[kind], kind)
             a.set_xlim(0, x_max)
             a.set_title(f"MD {LABELS[name]}: {case_label(d_md)}")
+        figure_key(fig, overlay_handles(), ncol=3, facecolor=KEY_FACE)
     data = xr.merge([_subset(md[["density", "density_se", "p", "p_se"]], x_max), _prefixed(fam_md, "char")])
     return fig, data
 
@@ -209,7 +277,7 @@ def fig4_morphology(md_snapshots, cont_snapshots, ly, x_max=25.0, style_name="sc
             keep = s["x"].values <= x_max
             ax[0, j].scatter(s["x"].values[keep], s["y"].values[keep], s=0.08 if style_name == "screen" else 0.02,
                              c="k", linewidths=0, rasterized=True)
-            ax[0, j].set_title(f"MD, t = {float(s.attrs['time']):g}")
+            ax[0, j].set_title(time_title(float(s.attrs["time"])))
             ax[0, j].set_ylim(0, ly)
             data[f"md_x_{j}"] = xr.DataArray(s["x"].values[keep], dims=f"disk_{j}")
             data[f"md_y_{j}"] = xr.DataArray(s["y"].values[keep], dims=f"disk_{j}")
@@ -219,15 +287,15 @@ def fig4_morphology(md_snapshots, cont_snapshots, ly, x_max=25.0, style_name="sc
             f = s["density"].sel(x=slice(None, x_max)).transpose("y", "x")
             mesh = ax[1, j].pcolormesh(f.x, f.y, f.values, shading="nearest", cmap="viridis", vmin=0, vmax=vmax,
                                        rasterized=True)
-            ax[1, j].set_title(f"continuum, t = {float(s.attrs['time']):g}")
+            ax[1, j].set_title(time_title(float(s.attrs["time"])))
             ax[1, j].set_ylim(0, cont_ly)
             data[f"cont_density_{j}"] = f.rename(x=f"x_{j}", y=f"y_{j}")
         for a in ax.flat:
             a.set_xlim(0, x_max)
             a.set_aspect("equal")
             a.set_xlabel(r"$x/\lambda_1$")
-        ax[0, 0].set_ylabel(r"$y/\lambda_1$")
-        ax[1, 0].set_ylabel(r"$y/\lambda_1$")
+        ax[0, 0].set_ylabel("MD\n" + r"$y/\lambda_1$")
+        ax[1, 0].set_ylabel("continuum 2D\n" + r"$y/\lambda_1$")
         if mesh is not None:
             fig.colorbar(mesh, ax=ax[1, :].tolist(), label=LABELS["density"], shrink=0.9)
     return fig, xr.Dataset(data)
@@ -249,6 +317,7 @@ def fig5_xt_up_ratio(cases, style_name="screen"):
                 ax[i, j].set_xlim(0, x_max)
                 ax[i, j].set_title(f"MD {LABELS[name]}: " + case_label(d))
                 data[f"{name}_up{d['up']:g}"] = ds[name].sel(x=slice(None, x_max)).rename(x=f"x_up{d['up']:g}")
+        figure_key(fig, overlay_handles(("particle_path", "c_plus")), ncol=2, facecolor=KEY_FACE)
     return fig, xr.Dataset(data)
 
 
@@ -261,6 +330,11 @@ def _tau_points(ax, relax, label, marker, colour, line=False):
                     lw=0.8, label=label)
 
 
+def _md_first(ax) -> list:
+    """The axes' legend entries, MD ones before continuum ones (so that a two-column legend has one per model)."""
+    return sorted(ax.get_legend_handles_labels()[0], key=lambda h: not h.get_label().startswith("MD"))
+
+
 def fig6_relaxation_up_ratio(md_diags, cont_diags, style_name="screen"):
     """τ_R(ξ) for u_p/u* = 1, 1.5, 2 at ε = 0.95: MD with standard errors (points), continuum (lines)."""
     colours = plt.cm.viridis(np.linspace(0.0, 0.85, max(len(md_diags), 1)))
@@ -268,17 +342,23 @@ def fig6_relaxation_up_ratio(md_diags, cont_diags, style_name="screen"):
         fig, ax = panels(1, 1, style_name)
         a = ax[0, 0]
         data = {}
+        eps = {d["eps"] for d in list(md_diags) + list(cont_diags) if d is not None}
+        if len(eps) == 1:  # said once in the title, not in every entry (the legend then fits two columns)
+            a.set_title(rf"relaxation time, $\varepsilon={eps.pop():g}$")
+            label = lambda d: rf"$u_p/u^*={d['up_over_ustar']:g}$"  # noqa: E731
+        else:
+            label = case_label
         for colour, d_md, d_c in zip(colours, md_diags, cont_diags):
             key = f"up{d_md['up']:g}"
-            _tau_points(a, d_md["relaxation"], "MD " + case_label(d_md), "o", colour)
+            _tau_points(a, d_md["relaxation"], "MD " + label(d_md), "o", colour)
             if d_c is not None:
-                _tau_points(a, d_c["relaxation"], "continuum " + case_label(d_c), None, colour, line=True)
+                _tau_points(a, d_c["relaxation"], "continuum " + label(d_c), None, colour, line=True)
                 data[f"cont_{key}"] = d_c["relaxation"][["tau_R", "tau_R_se", "ill_posed"]].rename(xi=f"xi_cont_{key}")
             data[f"md_{key}"] = d_md["relaxation"][["tau_R", "tau_R_se", "ill_posed"]].rename(xi=f"xi_md_{key}")
         a.set_xlabel(r"$\xi = x(t=0)$ [$\lambda_1$]")
         a.set_ylabel(r"$\tau_R$ [$\lambda_1/u_{rms,1}$]")
-        a.legend(fontsize="small")
         a.set_ylim(bottom=0)
+        legend_below(a, ncol=2, handles=_md_first(a), fontsize="small")
     return fig, xr.merge([v.rename({n: f"{n}_{k}" for n in v.data_vars}) for k, v in data.items()])
 
 
@@ -304,34 +384,44 @@ def fig7_front_relaxation_eps(md_diags, cont_diags, style_name="screen"):
                 data[f"cont_tau_{key}"] = d_c["relaxation"]["tau_R"].rename(xi=f"xi_cont_{key}")
         ax[0, 0].set_xlabel(r"$x_s/\lambda_1$ (piston frame)")
         ax[0, 0].set_ylabel(r"$t\,u_{rms,1}/\lambda_1$")
-        ax[0, 0].set_title(r"(a) shock front, $u_p = 20$")
+        ups = {d["up"] for d in md_diags}
+        ax[0, 0].set_title(r"(a) shock front" + (rf", $u_p = {ups.pop():g}\,{SPEED_UNIT}$" if len(ups) == 1 else ""))
         ax[0, 0].set_xlim(left=0)
         ax[0, 1].set_xlabel(r"$\xi = x(t=0)$ [$\lambda_1$]")
         ax[0, 1].set_ylabel(r"$\tau_R$ [$\lambda_1/u_{rms,1}$]")
         ax[0, 1].set_title(r"(b) relaxation time")
         ax[0, 1].set_ylim(bottom=0)
         for a in ax.flat:
-            a.legend(fontsize="small")
+            legend_below(a, ncol=2, handles=_md_first(a), fontsize="small")
     return fig, xr.Dataset(data)
 
 
 def fig8_instability(md_diags, cont_diags, style_name="screen"):
     """Instability measure near the piston versus time for every case, per band: MD long/short-mode power
-    ratio with its standard error (left), continuum 2D RMS growth (right); onsets marked."""
+    ratio with its standard error (left), continuum 2D RMS growth (right); onsets marked. A case has the
+    same colour in both columns; one key below the panels."""
     bands = None
     for d in list(md_diags) + list(cont_diags):
         if "instability" in d:
             bands = d["instability"]["bands"]
             break
     bands = bands or []
+    cases = []  # ((u_p, ε), label) of every case drawn, MD order first
+    for d in list(md_diags) + list(cont_diags):
+        if "instability" in d and (d["up"], d["eps"]) not in [c for c, _ in cases]:
+            cases.append(((d["up"], d["eps"]), case_label(d)))
+    colour_of = dict(zip([c for c, _ in cases], plt.cm.viridis(np.linspace(0, 0.85, max(len(cases), 1)))))
     with style(style_name):
         fig, ax = panels(max(len(bands), 1), 2, style_name)
         data = {}
-        for col, diags, title in ((0, md_diags, "MD: long/short-mode power"), (1, cont_diags, "continuum 2D: RMS growth")):
-            colours = plt.cm.viridis(np.linspace(0, 0.85, max(len(diags), 1)))
-            for colour, d in zip(colours, diags):
+        drawn = set()
+        for col, diags, title, ylabel in (
+                (0, md_diags, "MD", r"long/short-mode power ratio $R$"),
+                (1, cont_diags, "continuum 2D", r"RMS growth $G$")):
+            for d in diags:
                 if "instability" not in d:
                     continue
+                colour = colour_of[(d["up"], d["eps"])]
                 inst = d["instability"]
                 series = inst["series"]
                 for row, b in enumerate(series.band.values):
@@ -342,21 +432,29 @@ def fig8_instability(md_diags, cont_diags, style_name="screen"):
                     if se is not None:
                         e = se.sel(band=b)
                         a.fill_between(s.time, (s - e).clip(min=0.5 * s), s + e, color=colour, alpha=0.25, lw=0)
+                        drawn.add("se")
                     onset = inst["onset"].get(int(b), np.nan)
                     if np.isfinite(onset):
                         a.axvline(onset, color=colour, ls=":", lw=1)
+                        drawn.add("onset")
                     a.axhline(inst["threshold"], color="grey", ls="--", lw=0.8)
+                    drawn.add("threshold")
                     lo, hi = bands[row]
-                    a.set_title(f"{title}, x in [{lo:g}, {hi:g})")
+                    a.set_title(rf"{title}, $x/\lambda_1 \in [{lo:g}, {hi:g})$")
                     a.set_xlabel(r"$t\,u_{rms,1}/\lambda_1$")
+                    a.set_ylabel(ylabel)
                     a.set_yscale("log")
                 key = f"{d['model']}_up{d['up']:g}_eps{d['eps']:.2f}"
                 data[key] = series.rename(time=f"time_{d['model']}")
                 if d.get("instability_se") is not None:
                     data[key + "_se"] = d["instability_se"].rename(time=f"time_{d['model']}")
-        for a in ax.flat:
-            if a.lines:
-                a.legend(fontsize="x-small")
+        handles = [Line2D([], [], color=colour_of[c], label=label) for c, label in cases]
+        extras = {"se": Patch(color="grey", alpha=0.25, lw=0, label=r"MD $\pm$ 1 standard error"),
+                  "threshold": Line2D([], [], color="grey", ls="--", lw=0.8, label="onset level"),
+                  "onset": Line2D([], [], color="grey", ls=":", lw=1, label="onset time (case colour)")}
+        handles += [h for k, h in extras.items() if k in drawn]
+        if handles:
+            figure_key(fig, handles, ncol=4, fontsize="small")
     return fig, xr.Dataset(data)
 
 
@@ -371,9 +469,12 @@ def figS1_sound_speed_characteristics(md, d_md, fam_eos, fam_paper, shift, style
             overlay(a, fam_eos[kind], kind, lw=1.0)
             overlay(a, fam_paper[kind], kind, lw=1.0, ls="--")
             a.set_xlim(0, x_max)
-            a.set_title(f"{'C+' if kind == 'c_plus' else 'C-'}: eos (solid) vs paper (dashed)")
-        text = ", ".join(f"{k}: {v:.2f}" for k, v in shift.items())
-        fig.suptitle(f"MD {case_label(d_md)}; largest shift in x [λ1] {text}", fontsize="small")
+            a.set_title(OVERLAY_LABELS[kind])
+        text = ", ".join(rf"{OVERLAY_NAMES[k]} ${v:.2f}\,\lambda_1$" for k, v in shift.items())
+        fig.suptitle(f"MD {case_label(d_md)}; largest shift in x between the two: {text}", fontsize="small")
+        figure_key(fig, [Line2D([], [], color=COLOURS[kind], ls=ls, lw=1.0, label=f"{OVERLAY_NAMES[kind]}, {speed}")
+                         for kind in ("c_plus", "c_minus")
+                         for ls, speed in (("-", "eos sound speed"), ("--", "paper's printed sound speed"))], ncol=2)
     data = xr.merge([_prefixed(fam_eos, "eos"), _prefixed(fam_paper, "paper")])
     data.attrs.update({f"max_shift_{k}": v for k, v in shift.items()})
     return fig, data
