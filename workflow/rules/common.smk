@@ -1,6 +1,7 @@
 # Configuration, case lists, seeds and the final targets. Configs are data: workflow/config/.
 import hashlib
 import json
+import math
 import os
 import re
 import sys
@@ -12,8 +13,71 @@ ROOT = Path(workflow.basedir).parent  # the repository
 sys.path.insert(0, str(ROOT))
 os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))
 
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import update_config, validate
+
+PROFILES_DIR = "workflow/config/profiles"  # relative to the working directory, as configfile paths are
+
 configfile: "workflow/config/default.yaml"
-configfile: f"workflow/config/profiles/{config['profile']}.yaml"
+
+
+def check_profile(profile):
+    """A one-line error naming the valid profiles (the files of PROFILES_DIR) unless `profile` is one."""
+    valid = sorted(p.stem for p in Path(PROFILES_DIR).glob("*.yaml"))
+    if not isinstance(profile, str) or profile not in valid:
+        given = "no profile given" if profile in (None, "") else f"unknown profile {profile!r}"
+        raise WorkflowError(f"--config profile={'' if profile is None else profile}: {given}; "
+                            f"valid profiles: {', '.join(valid)} (the files of {PROFILES_DIR}/)")
+
+
+check_profile(config.get("profile"))
+
+configfile: f"{PROFILES_DIR}/{config['profile']}.yaml"
+
+
+def numbers_from_strings(value):
+    """A nested --config value with its numeric strings read as numbers. Snakemake 7 reads
+    `md={members: 5}` with YAML's BaseLoader, which leaves every nested scalar a string ('5'), where the
+    same line in a config file gives 5; other strings ('reflective', or 'two', for the schema to reject)
+    stay strings."""
+    if isinstance(value, dict):
+        return {k: numbers_from_strings(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [numbers_from_strings(v) for v in value]
+    if isinstance(value, str):
+        for number in (int, float):
+            try:
+                if math.isfinite(number(value)):  # 'nan' and 'inf' stay strings (and are rejected)
+                    return number(value)
+            except ValueError:
+                pass
+    return value
+
+
+update_config(config, {k: numbers_from_strings(v) for k, v in workflow.overwrite_config.items()
+                       if isinstance(v, (dict, list))})
+
+
+def validate_config():
+    """The merged configuration (default, profile, --config) against its schema, before any rule reads
+    it. Snakemake's own message prints the whole failing sub-schema and instance (for a misspelt md key,
+    sixty lines): this one names the key, what is wrong, and for a misspelt key the allowed ones."""
+    schema = "workflow/schemas/config.schema.yaml"
+    try:
+        validate(config, "../schemas/config.schema.yaml")
+    except WorkflowError as e:
+        error = e.__context__  # the jsonschema ValidationError Snakemake's message was made from
+        if not hasattr(error, "absolute_path"):
+            raise
+        key = "".join(f"[{k}]" if isinstance(k, int) else f".{k}" for k in error.absolute_path)[1:] or "(top level)"
+        allowed = ""
+        if error.validator == "additionalProperties":
+            allowed = f"; allowed keys: {', '.join(error.schema.get('properties', {}))}"
+        raise WorkflowError(f"invalid configuration, {key}: {error.message}{allowed} (checked against {schema})") \
+            from None
+
+
+validate_config()
 
 PROFILE = config["profile"]
 R = f"{config['results']}/{PROFILE}"  # every output of this profile lands here

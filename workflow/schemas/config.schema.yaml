@@ -1,0 +1,188 @@
+# JSON schema of the merged configuration (workflow/config/default.yaml, then the profile's file, then
+# --config), checked by workflow/rules/common.smk before any rule is defined. Every level sets
+# additionalProperties: false, so that a misspelt key (md={nn: 100}) is an error, not silently ignored.
+# Ranges follow the engines' own flag checks (engines/md/main.cpp, engines/continuum/main.cpp).
+# Draft 4 on purpose: its "integer" rejects 2.0 (later drafts accept it, and range(2.0) then fails);
+# its exclusiveMinimum/exclusiveMaximum are booleans that make minimum/maximum strict.
+$schema: "http://json-schema.org/draft-04/schema#"
+description: configuration of the granular shock-instability workflow
+type: object
+additionalProperties: false
+required: [profile, results, gas, md, continuum_1d, continuum_2d, inelastic_1d, analysis]
+
+definitions:
+  positive:
+    type: number
+    minimum: 0
+    exclusiveMinimum: true
+  non_negative:
+    type: number
+    minimum: 0
+  count:
+    type: integer
+    minimum: 1
+  times:
+    description: output times (later than t_end are skipped by the engines)
+    type: array
+    items: {$ref: "#/definitions/non_negative"}
+  case:
+    description: one case, piston speed up (u_rms1) and restitution eps
+    type: object
+    additionalProperties: false
+    required: [up, eps]
+    properties:
+      up:
+        description: piston speed in u_rms1
+        type: number
+        minimum: 0
+        exclusiveMinimum: true
+      eps:
+        description: coefficient of restitution, 0 < eps <= 1
+        type: number
+        minimum: 0
+        exclusiveMinimum: true
+        maximum: 1
+  cases:
+    type: array
+    minItems: 1
+    items: {$ref: "#/definitions/case"}
+
+properties:
+  profile:
+    description: name of a file of workflow/config/profiles/ (checked against that directory first)
+    type: string
+    minLength: 1
+  results:
+    description: outputs go to <results>/<profile>/
+    type: string
+    minLength: 1
+  description:
+    description: one line saying what the profile is for
+    type: string
+
+  gas:
+    type: object
+    additionalProperties: false
+    required: [eta, ustar]
+    properties:
+      eta:
+        description: initial packing fraction, 0 < eta < 0.9069 (hexagonal close packing)
+        type: number
+        minimum: 0
+        exclusiveMinimum: true
+        maximum: 0.9069
+        exclusiveMaximum: true
+      ustar:
+        description: impact-speed threshold u* in u_rms1 (0 = purely inelastic)
+        $ref: "#/definitions/non_negative"
+
+  md:
+    description: event-driven MD (engines/md), one job per case and member
+    type: object
+    additionalProperties: false
+    required: [n, ly, t_therm, t_end, dt_out, dx, walls, snapshots, members, cases, resources]
+    properties:
+      n:
+        description: number of disks (at most 2^29)
+        type: integer
+        minimum: 1
+        maximum: 536870912
+      ly: {description: box height in lambda1, $ref: "#/definitions/positive"}
+      t_therm: {description: elastic thermalisation time before the piston starts, $ref: "#/definitions/non_negative"}
+      t_end: {description: end time (piston started at t = 0), $ref: "#/definitions/positive"}
+      dt_out: {description: output interval, $ref: "#/definitions/positive"}
+      dx: {description: strip width and 2D bin side in lambda1, $ref: "#/definitions/positive"}
+      walls:
+        description: top and bottom boundaries
+        enum: [reflective, periodic]
+      snapshots: {$ref: "#/definitions/times"}
+      members: {description: ensemble members per case, $ref: "#/definitions/count"}
+      cases: {$ref: "#/definitions/cases"}
+      resources:
+        description: Snakemake resources of one member's job
+        type: object
+        additionalProperties: false
+        required: [mem_mb, runtime]
+        properties:
+          mem_mb: {description: memory in MB, $ref: "#/definitions/count"}
+          runtime: {description: wall time in minutes, $ref: "#/definitions/count"}
+
+  continuum_1d:
+    description: 1D continuum runs (engines/continuum), one per case
+    type: object
+    additionalProperties: false
+    required: [length, dx, t_end, dt_out, cases]
+    properties:
+      length: {description: domain length in lambda1, $ref: "#/definitions/positive"}
+      dx: {description: cell size in lambda1, $ref: "#/definitions/positive"}
+      t_end: {$ref: "#/definitions/positive"}
+      dt_out: {$ref: "#/definitions/positive"}
+      cases: {$ref: "#/definitions/cases"}
+
+  continuum_2d:
+    description: 2D continuum runs with density perturbations, one per case
+    type: object
+    additionalProperties: false
+    required: [length, height, dx, t_end, dt_out, perturb, perturb_cell, seed, snapshots, cases]
+    properties:
+      length: {description: domain length in lambda1, $ref: "#/definitions/positive"}
+      height: {description: domain height in lambda1, $ref: "#/definitions/positive"}
+      dx: {description: cell size in lambda1, $ref: "#/definitions/positive"}
+      t_end: {$ref: "#/definitions/positive"}
+      dt_out: {$ref: "#/definitions/positive"}
+      perturb:
+        description: standard deviation of the density perturbations (1 - 3 perturb must stay > 0)
+        type: number
+        minimum: 0
+        maximum: 0.3333333333333333
+        exclusiveMaximum: true
+      perturb_cell: {description: side of the perturbation cells in lambda1, $ref: "#/definitions/positive"}
+      seed: {description: seed of the perturbations, type: integer, minimum: 0}
+      snapshots: {$ref: "#/definitions/times"}
+      cases: {$ref: "#/definitions/cases"}
+
+  inelastic_1d:
+    description: the purely inelastic 1D comparison of figure 1 (u* = 0)
+    type: object
+    additionalProperties: false
+    required: [eta_elastic, t_end, cases]
+    properties:
+      eta_elastic:
+        description: no cooling above this packing fraction, 0 <= eta_elastic < 0.9069 (0 = off)
+        type: number
+        minimum: 0
+        maximum: 0.9069
+        exclusiveMaximum: true
+      t_end: {$ref: "#/definitions/positive"}
+      cases: {$ref: "#/definitions/cases"}
+
+  analysis:
+    type: object
+    additionalProperties: false
+    required: [sound_speed, xi_paths, relaxation_paths, characteristic_interval, instability_bands,
+               instability_threshold]
+    properties:
+      sound_speed:
+        description: eos (SPEC section 2) or paper (the printed formula)
+        enum: [eos, paper]
+      xi_paths:
+        description: particle paths drawn on the x-t maps, xi = x(t=0) from start to stop by step
+        type: object
+        additionalProperties: false
+        required: [start, stop, step]
+        properties:
+          start: {type: integer, minimum: 0}
+          stop: {type: integer, minimum: 0}
+          step: {$ref: "#/definitions/count"}
+      relaxation_paths: {description: particle paths fitted for tau_R, $ref: "#/definitions/count"}
+      characteristic_interval: {description: time between the C+ and C- characteristics drawn, $ref: "#/definitions/positive"}
+      instability_bands:
+        description: bands [lo, hi) of distance from the piston in lambda1
+        type: array
+        minItems: 1
+        items:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {$ref: "#/definitions/non_negative"}
+      instability_threshold: {description: onset threshold of the power ratio or RMS growth, $ref: "#/definitions/positive"}
