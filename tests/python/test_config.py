@@ -1,0 +1,81 @@
+"""The configuration is checked before anything runs: an unknown profile names the valid ones, and a bad
+--config value (wrong type, misspelt key) fails a dry run with a message naming the key, checked against
+workflow/schemas/config.schema.yaml. Every shipped profile passes.
+
+Dry runs only (``snakemake -n``): a few seconds each, no engine is built.
+"""
+import os
+import subprocess
+
+import pytest
+
+from conftest import ROOT
+
+PROFILES = ["ci", "paper", "quick"]
+SCHEMA = "workflow/schemas/config.schema.yaml"
+
+
+def dry_run(results, *config, args=()):
+    """`snakemake -n` with these --config entries; the exit code, and stdout and stderr together."""
+    cmd = ["snakemake", "-n", "--cores", "2", *args, "--config", f"results={results}", *config]
+    r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env={**os.environ, "MPLBACKEND": "Agg"})
+    return r.returncode, r.stdout + r.stderr
+
+
+def error_line(output, start):
+    """The line of the output that starts with `start` (Snakemake's message), or fail showing the output."""
+    lines = [line for line in output.splitlines() if line.startswith(start)]
+    assert lines, output[-3000:]
+    return lines[0]
+
+
+def assert_failed_before_planning(code, output):
+    assert code != 0, output[-3000:]
+    assert "Job stats:" not in output  # nothing was planned, let alone run
+    assert "Traceback (most recent call last)" not in output, output[-3000:]
+
+
+def test_shipped_profiles_are_the_files_of_the_profiles_directory():
+    assert sorted(p.stem for p in (ROOT / "workflow/config/profiles").glob("*.yaml")) == PROFILES
+
+
+@pytest.mark.parametrize("profile", PROFILES)
+def test_shipped_profile_passes_a_dry_run(tmp_path, profile):
+    code, output = dry_run(tmp_path, f"profile={profile}")
+    assert code == 0, output[-3000:]
+    assert "Job stats:" in output and "invalid configuration" not in output
+
+
+@pytest.mark.parametrize("value, shown", [("nosuch", "unknown profile 'nosuch'"), ("", "no profile given")])
+def test_unknown_profile_names_the_valid_ones(tmp_path, value, shown):
+    code, output = dry_run(tmp_path, f"profile={value}")
+    assert_failed_before_planning(code, output)
+    message = output.splitlines()[output.splitlines().index(error_line(output, "WorkflowError")) + 1]
+    assert message == f"--config profile={value}: {shown}; valid profiles: ci, paper, quick " \
+                      "(the files of workflow/config/profiles/)"
+    assert "None.yaml" not in output and "not present or accessible" not in output
+
+
+@pytest.mark.parametrize("override, key, problem", [
+    ("md={n: abc}", "md.n", "'abc' is not of type 'integer'"),
+    ("md={members: two}", "md.members", "'two' is not of type 'integer'"),
+    ("md={nn: 100}", "md", "Additional properties are not allowed ('nn' was unexpected); allowed keys: n, ly,"),
+    ("md={cases: [{up: 20, eps: 1.5}]}", "md.cases[0].eps", "1.5 is greater than the maximum of 1"),
+    ("continuum_1d={dx: 0}", "continuum_1d.dx", "0 is less than or equal to the minimum of 0"),
+])
+def test_bad_override_fails_the_dry_run_naming_the_key(tmp_path, override, key, problem):
+    code, output = dry_run(tmp_path, "profile=ci", override)
+    assert_failed_before_planning(code, output)
+    line = error_line(output, "invalid configuration")
+    assert line.startswith(f"invalid configuration, {key}: {problem}"), line
+    assert line.endswith(f"(checked against {SCHEMA})"), line
+    assert "TypeError" not in output
+
+
+def test_nested_override_is_read_as_numbers(tmp_path):
+    # Snakemake reads md={members: 3} as {'members': '3'}: the workflow must see the number 3.
+    code, output = dry_run(tmp_path, "profile=ci", "md={members: 3, snapshots: [0.3, 1.2]}", args=["-p"])
+    assert code == 0, output[-3000:]
+    md_jobs = [line.split() for line in output.splitlines() if line.startswith("md_member ")]
+    assert md_jobs and md_jobs[0][1] == "15", output[-3000:]  # 5 cases x 3 members
+    assert output.count("--snapshots 0.3,1.2 ") == 15  # each member's engine command
