@@ -50,23 +50,31 @@ DATA_SUFFIXES = (".h5", ".nc", ".json", ".tsv")
 
 
 def engines_of(paths) -> str:
-    """The engines behind data files: "granular-md 0.1.0 (git <commit>)", one per distinct build, from
-    the root attributes of engine runs and of products that carry them (engine, version, and
-    engine_git_commit, or git_commit in a raw run)."""
+    """The engines behind data files, "granular-md 0.1.0 (git <commit>)" once per distinct build: from an
+    engine run's root attributes (engine, version, git_commit), and through derived products from
+    their own record (the "engines" of their stamp)."""
     import h5py
     seen = []
-    for p in paths:
-        if not str(p).endswith((".h5", ".nc")) or not Path(p).is_file():
+
+    def add(entries):
+        seen.extend(e for e in entries if e and e not in seen)
+
+    for p in map(Path, paths):
+        if not p.is_file():
+            continue
+        if p.suffix == ".json":
+            record = json.loads(p.read_text())
+            if isinstance(record, dict) and isinstance(record.get("provenance"), dict):
+                add(record["provenance"].get("engines", "").split("; "))
+            continue
+        if p.suffix not in (".h5", ".nc"):
             continue
         with h5py.File(p, "r") as f:
-            a = f.attrs
-            if "engine" not in a:
-                continue
-            text = lambda k: a[k].decode() if isinstance(a[k], bytes) else str(a[k])  # noqa: E731
-            commit = text("engine_git_commit") if "engine_git_commit" in a else text("git_commit")
-            entry = f"{text('engine')} {text('version')} (git {commit})"
-        if entry not in seen:
-            seen.append(entry)
+            a = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+        if "engines" in a:
+            add(str(a["engines"]).split("; "))
+        elif "engine" in a:
+            add([f"{a['engine']} {a.get('version', '?')} (git {a.get('engine_git_commit', a.get('git_commit', '?'))})"])
     return "; ".join(seen)
 
 

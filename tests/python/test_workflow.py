@@ -115,7 +115,8 @@ def test_every_product_says_where_it_came_from(ci_run):
     md = stamps[ci_run / "reduced" / "md_up20_eps0.95.nc"]
     assert md["engines"].startswith("granular-md ") and md["engine"] == "granular-md" and len(md["seeds"]) == 2
     assert "seed" not in md  # (the first member's)
-    assert "granular-euler" in stamps[ci_run / "figures" / "fig2_xt_temperature.nc"]["engines"]
+    for path in (ci_run / "figures" / "fig2_xt_temperature.nc", ci_run / "claims.json", ci_run / "summary.json"):
+        assert "granular-md" in stamps[path]["engines"] and "granular-euler" in stamps[path]["engines"], path
     for name in ("claims.md", "summary.md"):
         assert f"git commit {commit}" in (ci_run / name).read_text().splitlines()[-1], name
 
