@@ -1,5 +1,8 @@
-# Writes build_info.cpp with the version and git commit of the source tree; touches it only on change.
-execute_process(COMMAND git -C ${SRC} rev-parse HEAD OUTPUT_VARIABLE commit
+# Writes build_info.cpp with the version and the git commit of the engine sources; touches it only on
+# change. The commit is the last one that changed what the compiler reads (engines/, CMakeLists.txt,
+# cmake/), not HEAD: a commit elsewhere (documentation, analysis, results) leaves the binaries, and so
+# the workflow's engine runs, as they are.
+execute_process(COMMAND git -C ${SRC} log -1 --format=%H -- engines CMakeLists.txt cmake OUTPUT_VARIABLE commit
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR commit STREQUAL "")
   set(commit "unknown")
