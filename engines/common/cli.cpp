@@ -186,12 +186,31 @@ Cli& Cli::rule(std::function<std::string()> check) {
   return *this;
 }
 
+Cli& Cli::times(const std::string& flag, std::vector<double>& value, const std::string& help) {
+  reals(flag, value, help, non_negative());
+  rules_.push_back([&value, flag]() -> std::string {
+    std::vector<double> sorted = value;
+    std::sort(sorted.begin(), sorted.end());
+    const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+    if (twice == sorted.end()) return "";
+    char msg[128];
+    std::snprintf(msg, sizeof msg, "%s: the time %g is given twice", flag.c_str(), *twice);
+    return msg;
+  });
+  return *this;
+}
+
 void Cli::parse(int argc, char** argv) {
   try {
     app_->parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
     std::cout << app_->help();
     std::exit(0);
+  } catch (const CLI::ExtrasError&) {
+    // (CLI11's own message lists them last first)
+    std::string extras;
+    for (const auto& a : app_->remaining()) extras += (extras.empty() ? "" : " ") + a;
+    fail("unexpected arguments: " + extras);
   } catch (const CLI::ParseError& e) {
     fail(e.what());
   }

@@ -46,6 +46,8 @@ class Cli {
   // Comma-separated reals; count 0 means any length.
   Cli& reals(const std::string& flag, std::vector<double>& value, const std::string& help,
              Range range = any(), std::size_t count = 0);
+  // Comma-separated times >= 0, each at most once (snapshot times: a repeated one is a typo).
+  Cli& times(const std::string& flag, std::vector<double>& value, const std::string& help);
   // A word; with choices, only those are accepted.
   Cli& word(const std::string& flag, std::string& value, const std::string& help,
             std::vector<std::string> choices = {});

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
       .real("--perturb", f.perturb, "standard deviation of the 2D density perturbations", non_negative())
       .real("--perturb-cell", f.perturb_cell, "side of the perturbation cells (lambda1)", positive())
       .integer("--seed", f.seed, "seed of the perturbations", non_negative())
-      .reals("--snapshots", f.snapshots, "times of the full 2D fields", non_negative())
+      .times("--snapshots", f.snapshots, "times of the full 2D fields")
       .word("--problem", f.problem, "problem", {"piston", "riemann"})
       .word("--eos", f.eos, "equation of state", {"granular", "ideal"})
       .real("--gamma", f.gamma, "ideal-gas ratio of specific heats", {1.0, 1e300, true, false})

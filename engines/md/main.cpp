@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
       .real("--t-end", t_end, "end time (piston started at t = 0)", positive())
       .real("--dt-out", dt_out, "output interval", positive())
       .real("--dx", dx, "strip width and 2D bin side, lambda1", positive())
-      .reals("--snapshots", snapshots, "times of the disk snapshots (later than t-end: skipped)", non_negative())
+      .times("--snapshots", snapshots, "times of the disk snapshots (later than t-end: skipped)")
       .word("--walls", walls, "top and bottom boundaries", {"reflective", "periodic"})
       .integer("--seed", seed, "random seed", non_negative())
       .output("--out", out, "output HDF5 file")

@@ -112,6 +112,8 @@ def test_planar_piston_shock_stays_planar_in_2d(bin_dir, tmp_path, riemann, plan
     (["--dim", "3"], "--dim"),
     (["--dx", "-1"], "--dx"),
     (["--limiter", "fancy"], "--limiter"),
+    (["--dim", "2", "--snapshots", "0.3,1,0.3"], "--snapshots"),  # a repeated time
+    (["--bogus", "3"], "unexpected arguments: --bogus 3"),  # in the order given
     (["--problem", "riemann", "--left", "1,0"], "--left"),
     (["--problem", "riemann", "--right", "1,0,-1"], "--right"),
     (["--out", "/nonexistent/x.h5"], "--out"),

@@ -140,6 +140,7 @@ def test_same_seed_same_bytes_other_seed_other_run(bin_dir, tmp_path):
     (["--t-end", "0.1", "--dt-out", "1"], "--dt-out"),  # the run would stop at t = 0 (it once did, silently)
     (["--walls", "sticky"], "--walls"),
     (["--snapshots", "1,x"], "--snapshots"),
+    (["--snapshots", "0.3,1,0.3"], "--snapshots"),  # a repeated time
     (["--cell-size", "0.01"], "--cell-size"),
     (["--walls", "periodic", "--cell-size", "4"], "--cell-size"),  # 17.2 / 4: 4 rows, periodic needs 5
     (["--walls", "periodic", "--ly", "0.15"], "--ly"),  # 3.8 d: fewer than 5 diameters
