@@ -195,3 +195,27 @@ def test_homogeneous_cooling_with_threshold_against_solve_ivp(bin_dir, tmp_path)
     T_engine = ds["T"].sel(x=slice(0, 10)).mean("x").values * 0.5  # T/T1 -> code units
     np.testing.assert_allclose(T_engine, sol.y[0], rtol=1e-5)
     assert T_engine[-1] < 0.5 * T_engine[0]
+
+
+def test_inflowing_perturbations_are_those_of_the_gas_advected_at_u_p(bin_dir, tmp_path):
+    # SPEC section 4: the perturbation cells are fixed in the gas, which enters at x = L and moves at
+    # -u_p (piston frame), so ahead of the shock ρ(x, y, t) = ρ(x + u_p t, y, 0) of an (unbounded)
+    # initial field: read off a longer domain at t = 0. Numerical diffusion blurs the advected
+    # field, so the test asks for a clear correlation with the right shift and none with the wrong ones.
+    args = ["--dim", "2", "--height", "4", "--dx", "0.25", "--perturb", "0.1", "--seed", "7", "--eps", "1"]
+    field0 = tmp_path / "t0.h5"
+    run([euler(bin_dir), *args, "--length", "40", "--t-end", "0", "--snapshots", "0", "--out", field0])
+    moved = tmp_path / "t05.h5"
+    run([euler(bin_dir), *args, "--length", "20", "--up", "20", "--t-end", "0.5", "--dt-out", "0.5",
+         "--snapshots", "0.5", "--out", moved])
+    rho0 = open_group(field0, "snapshots/0")["density"]
+    rho = open_group(moved, "snapshots/0")["density"].sel(x=slice(10, 18))  # ahead of the shock (x_s ≈ 5)
+    assert float(rho.std()) > 0.02  # still perturbed
+
+    def correlation(shift):
+        expected = rho0.interp(x=rho.x + shift)
+        return float(np.corrcoef(rho.values.ravel(), expected.values.ravel())[0, 1])
+
+    assert correlation(20 * 0.5) > 0.5
+    for wrong in (0.0, -10.0, 5.0):
+        assert abs(correlation(wrong)) < 0.25, wrong
