@@ -65,7 +65,7 @@ cat > "$here/RESULTS.md" <<MD
 
 Produced by \`benchmarks/continuum/run.sh\` on $(date -u +%Y-%m-%d) at commit $(git rev-parse --short HEAD),
 $cpu, one core (the machine was shared; rates vary by ~20 % between runs).
-Scheme: unsplit MUSCL-Hancock, van Leer limiter, HLLC (HLLE fallback), granular EOS, Strang-split cooling, CFL 0.4.
+Scheme: unsplit MUSCL-Hancock, van Leer limiter, hybrid Riemann solver (HLLC, HLLE across strong shocks and where HLLC fails positivity), granular EOS, Strang-split cooling, CFL 0.4.
 
 ## Throughput, 2D 256 x 256
 
