@@ -173,6 +173,8 @@ def reduce_md(paths: Sequence[str | Path], bands=instability.DEFAULT_BANDS) -> x
         out = out.assign_coords(member=seeds)
     out.attrs = case_attributes(out.attrs)  # (they were the first member's)
     out.attrs.pop("seed", None)
+    builds = sorted({str(m.attrs.get("git_commit", "unknown")) for m in members})
+    out.attrs["engine_git_commit"] = builds[0] if len(builds) == 1 else "mixed: " + ", ".join(builds)
     out.attrs["seeds"] = seeds
     out.attrs["sources"] = ",".join(str(p) for p in paths)
     return out

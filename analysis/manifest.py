@@ -19,7 +19,7 @@ def git_commit(root: str | Path = ".") -> str:
         head = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
                               check=True).stdout.strip()
         dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no", "--",
-                                "engines", "analysis", "workflow", "CMakeLists.txt"],
+                                "engines", "analysis", "workflow", "CMakeLists.txt", "cmake"],
                                capture_output=True, text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
@@ -41,7 +41,7 @@ def config_digest(config: dict) -> str:
 
 # Root attributes of an engine run that describe that one run, not the case or the ensemble: a
 # product derived from several runs must not carry the first run's (its manifest checksums them).
-RUN_STATISTICS = ("source", "out", "progress", "timing", "wall_seconds", "setup_seconds",
+RUN_STATISTICS = ("source", "out", "counts_note", "progress", "timing", "wall_seconds", "setup_seconds",
                   "simulation_seconds", "simulation_cpu_seconds", "events_per_second", "collisions_per_second",
                   "collisions_per_cpu_second", "n_events", "n_collisions", "n_inelastic_collisions",
                   "n_cell_crossings", "n_piston_hits", "n_wall_hits", "n_stale_events", "regrids", "cell_size_final",

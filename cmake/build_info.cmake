@@ -1,13 +1,14 @@
 # Writes build_info.cpp with the version and the git commit of the engine sources; touches it only on
-# change. The commit is the last one that changed what the compiler reads (engines/, CMakeLists.txt,
-# cmake/), not HEAD: a commit elsewhere (documentation, analysis, results) leaves the binaries, and so
-# the workflow's engine runs, as they are.
-execute_process(COMMAND git -C ${SRC} log -1 --format=%H -- engines CMakeLists.txt cmake OUTPUT_VARIABLE commit
+# change. The commit is the last one that changed the engine sources (engines/, CMakeLists.txt, cmake/,
+# their Markdown excepted), not HEAD: a commit elsewhere (documentation, analysis, results) leaves the
+# binaries, and so the workflow's engine runs, as they are.
+set(sources engines CMakeLists.txt cmake ":(exclude)*.md")
+execute_process(COMMAND git -C ${SRC} log -1 --format=%H -- ${sources} OUTPUT_VARIABLE commit
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR commit STREQUAL "")
   set(commit "unknown")
 else()
-  execute_process(COMMAND git -C ${SRC} status --porcelain --untracked-files=no -- engines CMakeLists.txt cmake
+  execute_process(COMMAND git -C ${SRC} status --porcelain --untracked-files=no -- ${sources}
                   OUTPUT_VARIABLE dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   if(NOT dirty STREQUAL "")
     set(commit "${commit}-dirty")

@@ -48,6 +48,8 @@ Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), fal
 Range restitution() { return {0.0, 1.0, true, false}; }
 Range packing() { return {0.0, 0.9069, true, true}; }
 
+long output_intervals(double t_end, double dt_out) { return std::lround(t_end / dt_out); }
+
 std::string whole_output_intervals(double t_end, double dt_out) {
   const double k = t_end / dt_out;
   if (std::fabs(k - std::round(k)) <= 1e-9 * std::max(1.0, k)) return "";

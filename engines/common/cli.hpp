@@ -33,6 +33,8 @@ Range packing();       // 0 < η < 0.9069 (hexagonal close packing)
 // the last t_k before it: an error line naming --dt-out when t_end is not a whole number of
 // intervals (to 1e-9), else "". For Cli::rule.
 std::string whole_output_intervals(double t_end, double dt_out);
+// The number of those intervals (once whole_output_intervals has passed): the engines' output count.
+long output_intervals(double t_end, double dt_out);
 
 class Cli {
  public:

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -203,7 +204,8 @@ namespace {
 
 // The temporary file being written, removed when SIGINT, SIGTERM or SIGHUP ends the program (the
 // destructor does not run then; unlink is async-signal-safe). One file at a time: the engines write
-// one. SIGKILL cannot be caught: its file stays, under the .tmp- name only.
+// one. A signal the program inherited as ignored (nohup, background jobs) stays ignored. SIGKILL
+// cannot be caught: its file stays, under the .tmp- name only.
 char g_pending[4096];
 volatile std::sig_atomic_t g_has_pending = 0;
 
@@ -216,18 +218,25 @@ extern "C" void remove_pending_and_reraise(int sig) {
 void remove_on_signal(const std::string& tmp) {
   if (tmp.size() >= sizeof g_pending) return;
   g_has_pending = 0;
+  std::atomic_signal_fence(std::memory_order_seq_cst);
   std::memcpy(g_pending, tmp.c_str(), tmp.size() + 1);
+  std::atomic_signal_fence(std::memory_order_seq_cst);  // (the path is complete before the flag says so)
   g_has_pending = 1;
   struct sigaction action {};
   action.sa_handler = remove_pending_and_reraise;
   sigemptyset(&action.sa_mask);
-  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &action, nullptr);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    sigaction(sig, &action, nullptr);
+  }
 }
 
 }  // namespace
 
 H5File::H5File(std::string path) : path_(std::move(path)) {
   tmp_ = path_ + ".tmp-" + std::to_string(getpid());
+  remove_on_signal(tmp_);  // (before the file exists: no window in which a signal leaves it)
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions with our own messages
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
   hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
@@ -236,21 +245,23 @@ H5File::H5File(std::string path) : path_(std::move(path)) {
   hid_t f = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl, fapl);
   H5Pclose(fcpl);
   H5Pclose(fapl);
-  if (f < 0) throw std::runtime_error("cannot write output file '" + path_ + "'");
-  remove_on_signal(tmp_);
+  if (f < 0) {
+    g_has_pending = 0;
+    throw std::runtime_error("cannot write output file '" + path_ + "'");
+  }
   file_ = std::make_shared<H5FileState>();
   file_->id = f;
   root_ = std::make_unique<H5Group>(check_id(H5Gopen2(f, "/", H5P_DEFAULT), "open root group"), file_);
 }
 
 H5File::~H5File() {
-  g_has_pending = 0;
   if (!committed_) {
     root_.reset();
     if (file_) file_->close();
     std::error_code ec;
     std::filesystem::remove(tmp_, ec);
   }
+  g_has_pending = 0;  // (after the removal: a signal before it still removes the file)
 }
 
 void H5File::provenance(const std::string& engine, const Attributes& parameters) {

@@ -154,6 +154,14 @@ int main(int argc, char** argv) {
           return std::string(f.cells > 0 ? "--cells" : "--dx") + ": the grid would have " + std::to_string(nx * ny) +
                  " cells (at most 2^31 - 1)";
         return "";
+      })
+      .rule([&]() -> std::string {
+        // The profile series (8 per cell column and output time, 8 bytes each) must fit in memory.
+        const double bytes = 64.0 * grid_cells().first * (std::floor(f.t_end / f.dt_out) + 1);
+        if (bytes > 4.0 * (1u << 30))
+          return "--dt-out: the profiles would need " + std::to_string(bytes / (1u << 30)) +
+                 " GiB (more than 4): raise --dt-out";
+        return "";
       });
   cli.parse(argc, argv);
 
@@ -209,7 +217,7 @@ int main(int argc, char** argv) {
     const double rho_unit = 1.0, T_unit = piston ? kT1 : 1.0, p_unit = piston ? kT1 * z_henderson(f.eta) : 1.0;
 
     // Output times t_k = k Δt_out and snapshot times, in order.
-    const long n_out = static_cast<long>(std::floor(f.t_end / f.dt_out + 1e-9));
+    const long n_out = output_intervals(f.t_end, f.dt_out);
     std::vector<double> snaps;
     for (double t : f.snapshots)
       if (t <= f.t_end && f.dim == 2) snaps.push_back(t);
@@ -241,7 +249,7 @@ int main(int argc, char** argv) {
     std::size_t next_snap = 0;
     while (next_snap < snaps.size() && snaps[next_snap] <= 0.0) write_snapshot(next_snap++, 0.0);
     for (long k = 1; k <= n_out; ++k) {
-      const double t_k = k * f.dt_out;
+      const double t_k = k == n_out ? f.t_end : k * f.dt_out;  // (the last exactly t_end: no snapshot lost)
       while (next_snap < snaps.size() && snaps[next_snap] <= t_k) {
         sim.advance_to(snaps[next_snap]);
         write_snapshot(next_snap, snaps[next_snap]);
@@ -249,9 +257,9 @@ int main(int argc, char** argv) {
       }
       sim.advance_to(t_k);
       prof.sample(sim, t_k, rho_unit, T_unit, p_unit);
-      // The far boundary feeds undisturbed gas: once the shock (T of order u_p^2) gets there, the
-      // solution is no longer that of a semi-infinite gas. (Unshocked gas only cools: T <= T1.)
-      if (piston && f.up > 0 && prof.T.back() > 2.0) {
+      // The far boundary feeds undisturbed gas at u = -u_p: once the shock, which brings the gas to
+      // rest, gets there, the solution is no longer that of a semi-infinite gas.
+      if (piston && f.up > 0 && prof.ux.back() > -0.5 * f.up) {
         char msg[200];
         std::snprintf(msg, sizeof msg, "the shock reached the inflow boundary x = %g by t = %g: --length is too short for --t-end",
                       f.length, t_k);

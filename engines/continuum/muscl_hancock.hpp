@@ -85,7 +85,7 @@ template <class Eos, class Solver, class Limiter>
 void muscl_hancock_step(const Eos& eos, const Grid& g, Fields& f, double dt, std::vector<Flux>& row) {
   predict<Eos, Limiter>(eos, g, f, dt);
   if constexpr (Solver::kShockSensor)
-    if (g.dim == 2) mark_strong_shocks(g, f);  // (1D: no y faces, no y shocks: the flags stay 0)
+    if (g.dim == 2) mark_strong_shocks(eos, g, f);  // (1D: no y faces, no y shocks: the flags stay 0)
   row.resize(static_cast<std::size_t>(g.NX()) + 1);
   double* U[4] = {f.U[0].data(), f.U[1].data(), f.U[2].data(), f.U[3].data()};
   // x faces: pencil j, faces i = 0..nx (face i between cells i-1 and i).

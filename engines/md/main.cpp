@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
     // (5), (6) the schedule of sampling actions.
     std::vector<Step> steps;
     const long k_first = -static_cast<long>(std::floor(t_therm / dt_out + 1e-9));
-    const long k_last = static_cast<long>(std::floor(t_end / dt_out + 1e-9));
+    const long k_last = output_intervals(t_end, dt_out);
     for (long k = k_first; k <= k_last; ++k) steps.push_back({k * dt_out, k < 0 ? Action::Reset : Action::Record});
     steps.push_back({0.0, Action::StartPiston});
     std::vector<double> written;

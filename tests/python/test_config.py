@@ -79,3 +79,19 @@ def test_nested_override_is_read_as_numbers(tmp_path):
     md_jobs = [line.split() for line in output.splitlines() if line.startswith("md_member ")]
     assert md_jobs and md_jobs[0][1] == "15", output[-3000:]  # 5 cases x 3 members
     assert output.count("--snapshots 0.3,1.2 ") == 15  # each member's engine command
+
+
+@pytest.mark.parametrize("override, key, problem", [
+    ("md={snapshots: [0.3, 0.3]}", "md.snapshots", "[0.3, 0.3] has non-unique elements"),
+    ("md={dt_out: 0.3}", "md.t_end", "2 is not a whole number of md.dt_out = 0.3 intervals"),
+    ("continuum_1d={dt_out: 0.3}", "continuum_1d.t_end",
+     "2 is not a whole number of continuum_1d.dt_out = 0.3 intervals"),
+    ("inelastic_1d={t_end: 1.95}", "inelastic_1d.t_end", "1.95 is not a whole number of continuum_1d.dt_out"),
+])
+def test_values_the_engines_would_refuse_fail_the_dry_run(tmp_path, override, key, problem):
+    # (the engines refuse a repeated snapshot time, and a t_end that is not a whole number of output
+    # intervals, only when the job runs: the dry run must catch them first)
+    code, output = dry_run(tmp_path, "profile=ci", override)
+    assert_failed_before_planning(code, output)
+    line = error_line(output, "invalid configuration")
+    assert line.startswith(f"invalid configuration, {key}: {problem}"), line

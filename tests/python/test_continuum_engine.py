@@ -114,6 +114,7 @@ def test_planar_piston_shock_stays_planar_in_2d(bin_dir, tmp_path, riemann, plan
     (["--limiter", "fancy"], "--limiter"),
     (["--dim", "2", "--snapshots", "0.3,1,0.3"], "--snapshots"),  # a repeated time
     (["--bogus", "3"], "unexpected arguments: --bogus 3"),  # in the order given
+    (["--t-end", "6", "--dt-out", "1e-9"], "--dt-out"),  # profiles beyond memory
     (["--problem", "riemann", "--left", "1,0"], "--left"),
     (["--problem", "riemann", "--right", "1,0,-1"], "--right"),
     (["--out", "/nonexistent/x.h5"], "--out"),
@@ -138,10 +139,11 @@ def test_runs_that_could_not_reach_t_end_are_refused(bin_dir, tmp_path, args, pa
     assert not list(tmp_path.iterdir())
 
 
-def test_a_shock_reaching_the_inflow_boundary_stops_the_run(bin_dir, tmp_path):
-    # u_p = 20 in a 2 λ1 domain: the front (speed about u_p / 2 in the piston frame) gets there by t ≈ 0.2.
+@pytest.mark.parametrize("up", ["20", "1"])  # strong, and weak (the shocked gas below 2 T1)
+def test_a_shock_reaching_the_inflow_boundary_stops_the_run(bin_dir, tmp_path, up):
+    # A 2 λ1 domain: the front gets there by t ≈ 0.2 (u_p = 20) or 1.9 (u_p = 1).
     out = tmp_path / "short.h5"
-    r = run([euler(bin_dir), "--length", "2", "--dx", "0.05", "--t-end", "6", "--up", "20", "--out", out])
+    r = run([euler(bin_dir), "--length", "2", "--dx", "0.05", "--t-end", "3", "--up", up, "--out", out])
     assert r.returncode == 1 and "inflow boundary" in r.stderr and "--length" in r.stderr, r.stderr
     assert not list(tmp_path.iterdir())
     # the domain of the paper's 1D runs is long enough
@@ -149,19 +151,71 @@ def test_a_shock_reaching_the_inflow_boundary_stops_the_run(bin_dir, tmp_path):
     assert ok.returncode == 0, ok.stderr
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
-def test_an_interrupted_run_leaves_no_file(bin_dir, tmp_path, sig):
-    # granular-euler writes as it goes: the temporary file must go too when the run is stopped.
+def _long_run(tmp_path, bin_dir, **popen):
     proc = subprocess.Popen([str(euler(bin_dir)), "--dim", "2", "--dx", "0.1", "--out", str(tmp_path / "y.h5")],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, **popen)
     deadline = time.time() + 20
     while not list(tmp_path.iterdir()) and time.time() < deadline:
         time.sleep(0.05)
-    assert list(tmp_path.iterdir()), "the run never opened its temporary file"
-    proc.send_signal(sig)
-    proc.wait(timeout=20)
-    assert proc.returncode == -sig
-    assert not list(tmp_path.iterdir())
+    return proc
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_an_interrupted_run_leaves_no_file(bin_dir, tmp_path, sig):
+    # granular-euler writes as it goes: the temporary file must go too when the run is stopped.
+    proc = _long_run(tmp_path, bin_dir)
+    try:
+        assert list(tmp_path.iterdir()), "the run never opened its temporary file"
+        proc.send_signal(sig)
+        proc.wait(timeout=20)
+        assert proc.returncode == -sig
+        assert not list(tmp_path.iterdir())
+    finally:
+        proc.kill()
+
+
+def test_a_signal_ignored_at_start_stays_ignored(bin_dir, tmp_path):
+    # nohup (SIGHUP ignored) and background jobs (SIGINT ignored) must keep protecting the run.
+    def ignore():
+        signal.signal(signal.SIGHUP, signal.SIG_IGN)
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+    proc = _long_run(tmp_path, bin_dir, preexec_fn=ignore)
+    try:
+        proc.send_signal(signal.SIGHUP)
+        proc.send_signal(signal.SIGINT)
+        time.sleep(0.5)
+        assert proc.poll() is None, "an ignored signal ended the run"
+        proc.send_signal(signal.SIGTERM)
+        proc.wait(timeout=20)
+        assert not list(tmp_path.iterdir())
+    finally:
+        proc.kill()
+
+
+def test_a_snapshot_at_t_end_is_written(bin_dir, tmp_path):
+    # 0.9 / 0.03 is 30 intervals, but 30 * 0.03 = 0.8999999999999999 < 0.9: the last output time is
+    # t_end itself, so the snapshot at t_end (once dropped) is written.
+    out = tmp_path / "end.h5"
+    run([euler(bin_dir), "--dim", "2", "--length", "12", "--height", "4", "--dx", "0.25", "--t-end", "0.9",
+         "--dt-out", "0.03", "--snapshots", "0.3,0.9", "--out", out])
+    with h5py.File(out) as f:
+        assert sorted(float(f["snapshots"][k].attrs["time"]) for k in f["snapshots"]) == [0.3, 0.9]
+        assert f["profiles/time"][-1] == 0.9
+
+
+def test_the_shock_sensor_never_fires_in_unshocked_gas(bin_dir, tmp_path):
+    # Piston at rest, strong perturbations (σ = 0.3: density ratios up to 19 between neighbours): the
+    # hybrid must be plain HLLC, bit for bit (the sensor wants a compression faster than sound too).
+    outs = []
+    for riemann in ("hybrid", "hllc"):
+        outs.append(tmp_path / f"{riemann}.h5")
+        run([euler(bin_dir), "--dim", "2", "--up", "0", "--length", "10", "--height", "4", "--dx", "0.25",
+             "--perturb", "0.3", "--t-end", "1", "--dt-out", "0.5", "--riemann", riemann, "--out", outs[-1]])
+    a, b = (open_group(p, "profiles") for p in outs)
+    assert float(a["density_rms"].isel(time=-1).mean()) > 0.05  # the gas is perturbed and moving
+    for name in ("density", "ux", "T", "density_rms"):
+        np.testing.assert_array_equal(a[name], b[name], err_msg=name)
 
 
 def test_non_physical_state_stops_without_output(bin_dir, tmp_path):

@@ -79,6 +79,23 @@ def validate_config():
 
 validate_config()
 
+
+def check_output_grids():
+    """What the schema cannot say and the engines would refuse only when their job runs: each run's
+    t_end must be a whole number of its output intervals (the inelastic 1D runs use continuum_1d's)."""
+    grids = [("md", config["md"]["t_end"], "md", config["md"]["dt_out"]),
+             ("continuum_1d", config["continuum_1d"]["t_end"], "continuum_1d", config["continuum_1d"]["dt_out"]),
+             ("continuum_2d", config["continuum_2d"]["t_end"], "continuum_2d", config["continuum_2d"]["dt_out"]),
+             ("inelastic_1d", config["inelastic_1d"]["t_end"], "continuum_1d", config["continuum_1d"]["dt_out"])]
+    for section, t_end, dt_section, dt_out in grids:
+        k = t_end / dt_out
+        if abs(k - round(k)) > 1e-9 * max(1.0, k):
+            raise WorkflowError(f"invalid configuration, {section}.t_end: {t_end:g} is not a whole number of "
+                                f"{dt_section}.dt_out = {dt_out:g} intervals (the engines would refuse the run)")
+
+
+check_output_grids()
+
 PROFILE = config["profile"]
 R = f"{config['results']}/{PROFILE}"  # every output of this profile lands here
 PY = "/usr/bin/python3"            # Debian's interpreter (the one on PATH cannot see numpy & co.)

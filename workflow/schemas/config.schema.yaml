@@ -22,8 +22,9 @@ definitions:
     type: integer
     minimum: 1
   times:
-    description: output times (later than t_end are skipped by the engines)
+    description: output times (later than t_end are skipped by the engines), each at most once
     type: array
+    uniqueItems: true
     items: {$ref: "#/definitions/non_negative"}
   case:
     description: one case, piston speed up (u_rms1) and restitution eps

@@ -4,7 +4,9 @@
 // contacts exactly, so it has no dissipation along a shock front: a planar piston shock breaks up
 // into a zigzag of two-cell wavelength across y, seeded by round-off. HLLE damps it.
 //  1. A cell is in a strong shock along x if the pressures of its x neighbours differ by more than a
-//     factor kStrongShock and the flow is compressed there (u_{i+1} < u_{i-1}); likewise along y.
+//     factor kStrongShock and the flow is compressed there by more than the smaller of their sound
+//     speeds (u_{i-1} - u_{i+1} > c: a shock of Mach number above about 2); likewise along y. In
+//     unshocked gas, perturbed or not, velocity differences are a fraction of c and it never fires.
 //  2. A y face next to a cell in an x shock takes the HLLE flux (its states differ little, so HLLE
 //     costs no accuracy there); so does an x face next to a y shock; every other face HLLC.
 // In 1D there are no y faces: the fluxes are those of HLLC, bit for bit.
@@ -18,22 +20,28 @@
 
 namespace granular::euler {
 
-// Pressure ratio across a cell above which it counts as in a strong shock: above the ±3σ clipped
-// density perturbations of the inflow (0.7 to 1.3 at constant T, a ratio of 1.86), below the jump
-// across a piston shock spread over two or three cells.
+// Pressure ratio across a cell above which it can count as in a strong shock (with the compression
+// of step 1), well below the jump across a piston shock spread over two or three cells.
 inline constexpr double kStrongShock = 2.0;
 
 // Step 1: flags shock_x, shock_y of the interior cells and one ghost layer, from the primitive
 // state W at time n (ghosts filled).
-inline void mark_strong_shocks(const Grid& g, Fields& f) {
+template <class Eos>
+void mark_strong_shocks(const Eos& eos, const Grid& g, Fields& f) {
   const int NX = g.NX();
-  const double *p = f.W[PP].data(), *u = f.W[PU].data(), *v = f.W[PV].data();
-  auto strong = [](double a, double b) { return std::max(a, b) > kStrongShock * std::min(a, b); };
+  const double *rho = f.W[PRHO].data(), *p = f.W[PP].data(), *u = f.W[PU].data(), *v = f.W[PV].data();
+  auto c2 = [&](int k) { return eos.sound_speed2(rho[k], p[k]); };
+  // neighbours a (lower) and b (upper) along one axis, with velocities wa, wb along it
+  auto shocked = [&](int a, int b, double wa, double wb) {
+    const double compression = wa - wb;
+    return std::max(p[a], p[b]) > kStrongShock * std::min(p[a], p[b]) && compression > 0.0 &&
+           compression * compression > std::min(c2(a), c2(b));
+  };
   for (int j = -1; j <= g.ny; ++j) {
     const int k0 = g.index(0, j);
     for (int k = k0 - 1; k <= k0 + g.nx; ++k) {
-      f.shock_x[k] = strong(p[k - 1], p[k + 1]) && u[k + 1] < u[k - 1];
-      f.shock_y[k] = strong(p[k - NX], p[k + NX]) && v[k + NX] < v[k - NX];
+      f.shock_x[k] = shocked(k - 1, k + 1, u[k - 1], u[k + 1]);
+      f.shock_y[k] = shocked(k - NX, k + NX, v[k - NX], v[k + NX]);
     }
   }
 }
