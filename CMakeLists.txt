@@ -16,12 +16,21 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(CLI11 CONFIG REQUIRED)
 
-# Git commit of the sources, regenerated at every build (written only when it changes).
-add_custom_target(build_info
-  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/build_info.cpp
-          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
-  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/build_info.cpp
-  COMMENT "Recording git commit")
+# record_git_commit(target path...): the target records the version and the last git commit of its own
+# sources (the paths, their Markdown excepted), regenerated at every build and written only when it
+# changes. So a commit to one engine leaves the other's binary, and the workflow's runs of it, alone.
+function(record_git_commit target)
+  string(REPLACE ";" "," paths "${ARGN}")
+  set(out ${CMAKE_BINARY_DIR}/generated/${target}_build_info.cpp)
+  add_custom_target(${target}_build_info
+    COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${out} -DVERSION=${PROJECT_VERSION} -DPATHS=${paths}
+            -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+    BYPRODUCTS ${out}
+    COMMENT "Recording the git commit of ${target}'s sources"
+    VERBATIM)
+  target_sources(${target} PRIVATE ${out})
+  add_dependencies(${target} ${target}_build_info)
+endfunction()
 
 add_subdirectory(engines/common)
 foreach(engine md continuum)

@@ -1,8 +1,9 @@
-# Writes build_info.cpp with the version and the git commit of the engine sources; touches it only on
-# change. The commit is the last one that changed the engine sources (engines/, CMakeLists.txt, cmake/,
-# their Markdown excepted), not HEAD: a commit elsewhere (documentation, analysis, results) leaves the
-# binaries, and so the workflow's engine runs, as they are.
-set(sources engines CMakeLists.txt cmake ":(exclude)*.md")
+# Writes OUT (a build_info.cpp) with the version and the git commit of one program's sources; touches
+# it only on change. PATHS (comma-separated) are those sources; the commit is the last one that changed
+# them, their Markdown excepted, not HEAD: a commit elsewhere (documentation, analysis, results, the
+# other engine) leaves the binary, and so the workflow's runs of it, as they are.
+string(REPLACE "," ";" sources "${PATHS}")
+list(APPEND sources ":(exclude)*.md")
 execute_process(COMMAND git -C ${SRC} log -1 --format=%H -- ${sources} OUTPUT_VARIABLE commit
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR commit STREQUAL "")

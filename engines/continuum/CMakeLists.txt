@@ -6,3 +6,4 @@ target_link_libraries(granular_euler_core PUBLIC granular_common)
 
 add_executable(granular-euler main.cpp)
 target_link_libraries(granular-euler PRIVATE granular_euler_core granular_common)
+record_git_commit(granular-euler engines/common engines/continuum CMakeLists.txt cmake)

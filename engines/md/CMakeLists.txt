@@ -6,6 +6,7 @@ target_link_libraries(granular_md PUBLIC granular_common)
 
 add_executable(granular-md main.cpp)
 target_link_libraries(granular-md PRIVATE granular_md)
+record_git_commit(granular-md engines/common engines/md CMakeLists.txt cmake)
 
 # The pair scans use 8- and 4-wide vectors: AVX2 (x86-64-v3) when the build machine has it, else the
 # baseline ISA. No contraction into FMA, so that the results are bit for bit the same either way.
@@ -19,6 +20,7 @@ target_compile_options(granular_md PRIVATE ${GRANULAR_MD_ARCH} -ffp-contract=off
 # Benchmark tool (benchmarks/md): cost of the event loop against the cell size within one run.
 add_executable(md-cell-size-scan ${CMAKE_SOURCE_DIR}/benchmarks/md/cell_size_scan.cpp)
 target_link_libraries(md-cell-size-scan PRIVATE granular_md)
+record_git_commit(md-cell-size-scan engines/common engines/md benchmarks/md CMakeLists.txt cmake)
 target_compile_options(md-cell-size-scan PRIVATE ${GRANULAR_MD_ARCH} -ffp-contract=off)
 
 # Benchmark tool (benchmarks/md): memory latency and parallelism of the machine, for the bounds of
