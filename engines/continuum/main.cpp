@@ -39,10 +39,13 @@ struct Flags {
   std::string limiter = "vanleer", riemann = "hybrid", walls = "reflective", out = "run.h5";
 };
 
-// Output series: y-averaged profiles per output time (1D: the cells themselves).
+// Output series: y-averaged profiles per output time (1D: the cells themselves). In 2D they are strip
+// averages as the MD engine's are over its disks: velocities mass-weighted, and temperatures and
+// pressures moments about that mean velocity, so that velocity differences across y count as the
+// disks' would (T_xx = <ρT>/<ρ> + <ρ(u - ū)²>/<ρ>, P_xx = <p> + <ρ(u - ū)²>; T, p the half traces).
 struct Profiles {
   std::vector<double> time;
-  std::vector<double> density, ux, uy, T, p, c, density_rms;
+  std::vector<double> density, ux, uy, T, Txx, Tyy, p, pxx, c, density_rms;
   void sample(const Simulation& s, double t, double rho_unit, double T_unit, double p_unit) {
     const Grid& g = s.grid();
     time.push_back(t);
@@ -57,18 +60,23 @@ struct Profiles {
         sp += w.p;
         sc += s.sound_speed(i, j);
       }
-      const double mean = m / g.ny;
-      double var = 0;
+      const double mean = m / g.ny, u_mean = mu / m, v_mean = mv / m;
+      double var = 0, sxx = 0, syy = 0;  // Σ (ρ/ρ̄ - 1)², Σ ρ (u - ū)², Σ ρ (v - v̄)²
       for (int j = 0; j < g.ny; ++j) {
-        const double r = s.primitive(i, j).rho / mean - 1.0;
+        const PrimState w = s.primitive(i, j);
+        const double r = w.rho / mean - 1.0, du = w.u - u_mean, dv = w.v - v_mean;
         var += r * r;
+        sxx += w.rho * du * du;
+        syy += w.rho * dv * dv;
       }
-      // Mass-weighted (Favre) velocity and temperature, as the MD strip averages are per disk.
       density.push_back(mean / rho_unit);
-      ux.push_back(mu / m);
-      uy.push_back(mv / m);
-      T.push_back(mT / m / T_unit);
-      p.push_back(sp / g.ny / p_unit);
+      ux.push_back(u_mean);
+      uy.push_back(v_mean);
+      Txx.push_back((mT + sxx) / m / T_unit);
+      Tyy.push_back((mT + syy) / m / T_unit);
+      T.push_back((mT + 0.5 * (sxx + syy)) / m / T_unit);
+      pxx.push_back((sp + sxx) / g.ny / p_unit);
+      p.push_back((sp + 0.5 * (sxx + syy)) / g.ny / p_unit);
       c.push_back(sc / g.ny);
       density_rms.push_back(std::sqrt(var / g.ny));
     }
@@ -229,18 +237,25 @@ int main(int argc, char** argv) {
     auto write_snapshot = [&](std::size_t index, double t) {
       H5Group s = snap_root.group(std::to_string(index));
       s.attribute("time", t);
-      std::vector<double> xs(grid.nx), ys(grid.ny), rho(grid.cells()), T(grid.cells());
+      std::vector<double> xs(grid.nx), ys(grid.ny), rho(grid.cells()), T(grid.cells()), u(grid.cells()),
+          v(grid.cells());
       for (int i = 0; i < grid.nx; ++i) xs[i] = grid.xc(i);
       for (int j = 0; j < grid.ny; ++j) ys[j] = grid.yc(j);
       for (int i = 0; i < grid.nx; ++i)
         for (int j = 0; j < grid.ny; ++j) {
-          rho[static_cast<std::size_t>(i) * grid.ny + j] = sim.primitive(i, j).rho / rho_unit;
-          T[static_cast<std::size_t>(i) * grid.ny + j] = sim.temperature(i, j) / T_unit;
+          const std::size_t k = static_cast<std::size_t>(i) * grid.ny + j;
+          const PrimState w = sim.primitive(i, j);
+          rho[k] = w.rho / rho_unit;
+          T[k] = sim.temperature(i, j) / T_unit;
+          u[k] = w.u;
+          v[k] = w.v;
         }
       s.coordinate("x", xs, "lambda1", "distance from the piston face");
       s.coordinate("y", ys, "lambda1", "transverse position");
       s.variable("density", {"x", "y"}, rho, "rho1", "density");
       s.variable("T", {"x", "y"}, T, "T1", "granular temperature");
+      s.variable("ux", {"x", "y"}, u, "u_rms1", "velocity along x, piston frame");
+      s.variable("uy", {"x", "y"}, v, "u_rms1", "velocity along y");
     };
 
     Profiles prof;
@@ -277,11 +292,11 @@ int main(int argc, char** argv) {
     g.variable("density", tx, prof.density, "rho1", "density (y-averaged in 2D)");
     g.variable("ux", tx, prof.ux, "u_rms1", "velocity along x, piston frame (mass-weighted)");
     g.variable("uy", tx, prof.uy, "u_rms1", "velocity along y (mass-weighted)");
-    g.variable("T", tx, prof.T, "T1", "granular temperature (mass-weighted)");
-    g.variable("Txx", tx, prof.T, "T1", "continuum: equal to T");
-    g.variable("Tyy", tx, prof.T, "T1", "continuum: equal to T");
-    g.variable("p", tx, prof.p, "p1", "pressure from the EOS");
-    g.variable("pxx", tx, prof.p, "p1", "continuum: equal to p");
+    g.variable("T", tx, prof.T, "T1", "granular temperature (2D: about the strip's mean velocity)");
+    g.variable("Txx", tx, prof.Txx, "T1", "T + velocity variance along x across y (1D: T)");
+    g.variable("Tyy", tx, prof.Tyy, "T1", "T + velocity variance along y across y (1D: T)");
+    g.variable("p", tx, prof.p, "p1", "pressure from the EOS (2D: + the half trace of the Reynolds stress across y)");
+    g.variable("pxx", tx, prof.pxx, "p1", "p_xx (EOS + Reynolds stress across y; 1D: p)");
     g.variable("c", tx, prof.c, "u_rms1", "EOS sound speed c^2 = T[Z + eta Z' + Z^2]");
     if (grid.dim == 2) g.variable("density_rms", tx, prof.density_rms, "1", "RMS over y of rho/mean_y(rho) - 1");
 

@@ -273,3 +273,25 @@ def test_inflowing_perturbations_are_those_of_the_gas_advected_at_u_p(bin_dir, t
     assert correlation(20 * 0.5) > 0.5
     for wrong in (0.0, -10.0, 5.0):
         assert abs(correlation(wrong)) < 0.25, wrong
+
+
+def test_2d_profiles_are_strip_moments_of_the_cells(bin_dir, tmp_path):
+    # The y-averaged profiles, rebuilt from a snapshot's cells (taken at an output time) as the MD
+    # engine builds its strips from disks: ρ̄ the mean, ū the mass-weighted mean, and T, T_xx, T_yy
+    # moments about ū, so that velocity differences across y count as temperature.
+    out = tmp_path / "strips.h5"
+    run([euler(bin_dir), "--dim", "2", "--length", "12", "--height", "4", "--dx", "0.25", "--t-end", "0.6",
+         "--dt-out", "0.1", "--snapshots", "0.6", "--perturb", "0.3", "--seed", "2", "--out", out])
+    snap = open_group(out, "snapshots/0")
+    prof = open_group(out, "profiles").isel(time=-1)
+    rho, T, u, v = snap["density"], snap["T"] * 0.5, snap["ux"], snap["uy"]  # T in code units (T1 = 1/2)
+    m = rho.sum("y")
+    u_mean, v_mean = (rho * u).sum("y") / m, (rho * v).sum("y") / m
+    sxx, syy = (rho * (u - u_mean) ** 2).sum("y"), (rho * (v - v_mean) ** 2).sum("y")
+    np.testing.assert_allclose(prof["density"], rho.mean("y"), rtol=1e-12)
+    np.testing.assert_allclose(prof["ux"], u_mean, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(prof["Txx"], ((rho * T).sum("y") + sxx) / m / 0.5, rtol=1e-12)
+    np.testing.assert_allclose(prof["Tyy"], ((rho * T).sum("y") + syy) / m / 0.5, rtol=1e-12)
+    np.testing.assert_allclose(prof["T"], 0.5 * (prof["Txx"] + prof["Tyy"]), rtol=1e-12)
+    # behind the shock the perturbed gas moves across y: the variance is there and counts
+    assert float((syy / m).isel(x=slice(0, 8)).max()) > 1e-4 * float((T * rho).sum("y").isel(x=0) / m.isel(x=0))
