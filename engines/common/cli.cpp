@@ -120,6 +120,7 @@ Cli& Cli::reals(const std::string& flag, std::vector<double>& value, const std::
   const std::string name = attr_name(flag);
   auto* opt = app_->add_option(flag, value, help + " [comma-separated, each " + range.describe(name) + "]");
   opt->delimiter(',');
+  list_flags_.push_back(flag);
   opt->check(CLI::Validator(
       [range, name](const std::string& text) -> std::string {
         try {
@@ -203,6 +204,18 @@ Cli& Cli::times(const std::string& flag, std::vector<double>& value, const std::
 }
 
 void Cli::parse(int argc, char** argv) {
+  // An empty item ("1,,2", "1,") is a typo CLI11 would silently drop.
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    for (const auto& flag : list_flags_) {
+      std::string list;
+      if (arg == flag && i + 1 < argc) list = argv[i + 1];
+      else if (arg.rfind(flag + "=", 0) == 0) list = arg.substr(flag.size() + 1);
+      else continue;
+      if (list.empty() || list.front() == ',' || list.back() == ',' || list.find(",,") != std::string::npos)
+        fail(flag + ": an empty item in '" + list + "'");
+    }
+  }
   try {
     app_->parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

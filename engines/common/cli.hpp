@@ -73,6 +73,7 @@ class Cli {
   CLI::App* app_;
   std::vector<std::function<void(Attributes&)>> recorders_;
   std::vector<std::function<std::string()>> rules_;
+  std::vector<std::string> list_flags_;  // comma-separated flags (CLI11 drops their empty items)
 };
 
 }  // namespace granular

@@ -113,6 +113,7 @@ def test_planar_piston_shock_stays_planar_in_2d(bin_dir, tmp_path, riemann, plan
     (["--dx", "-1"], "--dx"),
     (["--limiter", "fancy"], "--limiter"),
     (["--dim", "2", "--snapshots", "0.3,1,0.3"], "--snapshots"),  # a repeated time
+    (["--left=1,0,"], "--left"),  # an empty item (CLI11 alone drops it)
     (["--bogus", "3"], "unexpected arguments: --bogus 3"),  # in the order given
     (["--t-end", "6", "--dt-out", "1e-9"], "--dt-out"),  # profiles beyond memory
     (["--problem", "riemann", "--left", "1,0"], "--left"),

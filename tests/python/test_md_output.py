@@ -141,6 +141,7 @@ def test_same_seed_same_bytes_other_seed_other_run(bin_dir, tmp_path):
     (["--walls", "sticky"], "--walls"),
     (["--snapshots", "1,x"], "--snapshots"),
     (["--snapshots", "0.3,1,0.3"], "--snapshots"),  # a repeated time
+    (["--snapshots", "1,,2"], "--snapshots"),  # an empty item (CLI11 alone drops it)
     (["--cell-size", "0.01"], "--cell-size"),
     (["--walls", "periodic", "--cell-size", "4"], "--cell-size"),  # 17.2 / 4: 4 rows, periodic needs 5
     (["--walls", "periodic", "--ly", "0.15"], "--ly"),  # 3.8 d: fewer than 5 diameters
