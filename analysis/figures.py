@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
-from matplotlib.colors import LogNorm  # noqa: E402
+from matplotlib.colors import ListedColormap, LogNorm  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
@@ -270,7 +270,7 @@ def fig4_morphology(md_snapshots, cont_snapshots, ly, x_max=25.0, style_name="sc
         w, _ = STYLES[style_name]["panel"]
         width = min(2 * w + 0.8, LINE_WIDTH_IN) if style_name == "manuscript" else 2 * w + 0.8
         col = (width - 0.8) / n
-        fig, ax = plt.subplots(2, n, figsize=(width, col * (ly + cont_ly) / x_max + 1.6), squeeze=False,
+        fig, ax = plt.subplots(2, n, figsize=(width, col * (ly + cont_ly) / x_max + 1.1), squeeze=False,
                                constrained_layout=True, gridspec_kw={"height_ratios": [ly, cont_ly]})
         data = {}
         for j, s in enumerate(md_snapshots):
@@ -464,8 +464,10 @@ def figS1_sound_speed_characteristics(md, d_md, fam_eos, fam_paper, shift, style
     x_max = x_extent(d_md)
     with style(style_name):
         fig, ax = panels(1, 2, style_name)
+        # light greys only: the black C+ lines must stay visible over the hottest gas
+        light_greys = ListedColormap(plt.get_cmap("Greys")(np.linspace(0.0, 0.6, 256)))
         for a, kind in ((ax[0, 0], "c_plus"), (ax[0, 1], "c_minus")):
-            xt_map(a, md["T"], "T", log=True, x_max=x_max, cmap="Greys")
+            xt_map(a, md["T"], "T", log=True, x_max=x_max, cmap=light_greys)
             overlay(a, fam_eos[kind], kind, lw=1.0)
             overlay(a, fam_paper[kind], kind, lw=1.0, ls="--")
             a.set_xlim(0, x_max)
