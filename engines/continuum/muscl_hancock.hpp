@@ -8,7 +8,8 @@
 //     a cell whose predicted face values are not physical falls back to first order;
 //  3. face states W^{n+1/2} ± Δ/2, a Riemann flux per face, one pencil (row of faces) at a time,
 //     the same routine for x and y faces (the y pencil runs along x with stride NX); a solver with
-//     a shock sensor (rsolvers/hybrid.hpp) also learns whether a face runs across a strong shock;
+//     a shock sensor (rsolvers/hybrid.hpp, set by Solver::prepare) also learns whether a face runs
+//     across a strong shock;
 //  4. conservative update of U from both directions' fluxes.
 // Templates are instantiated per (EOS, solver, limiter) and chosen once per run, so there is no
 // run-time dispatch inside the loops.
@@ -18,7 +19,6 @@
 #include <vector>
 
 #include "grid.hpp"
-#include "rsolvers/hybrid.hpp"
 #include "rsolvers/state.hpp"
 
 namespace granular::euler {
@@ -84,8 +84,7 @@ void pencil_fluxes(const Eos& eos, const Fields& f, const std::array<std::vector
 template <class Eos, class Solver, class Limiter>
 void muscl_hancock_step(const Eos& eos, const Grid& g, Fields& f, double dt, std::vector<Flux>& row) {
   predict<Eos, Limiter>(eos, g, f, dt);
-  if constexpr (Solver::kShockSensor)
-    if (g.dim == 2) mark_strong_shocks(eos, g, f);  // (1D: no y faces, no y shocks: the flags stay 0)
+  Solver::prepare(eos, g, f);  // (the hybrid's shock sensor; nothing for the others)
   row.resize(static_cast<std::size_t>(g.NX()) + 1);
   double* U[4] = {f.U[0].data(), f.U[1].data(), f.U[2].data(), f.U[3].data()};
   // x faces: pencil j, faces i = 0..nx (face i between cells i-1 and i).

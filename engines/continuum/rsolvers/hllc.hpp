@@ -46,6 +46,8 @@ inline Flux hllc_flux(const Eos& eos, const FaceState& l, const FaceState& r) {
 struct SolverHllc {
   static constexpr bool kShockSensor = false;
   template <class Eos>
+  static void prepare(const Eos&, const Grid&, Fields&) {}
+  template <class Eos>
   static Flux flux(const Eos& eos, const FaceState& l, const FaceState& r, bool /*transverse_shock*/) {
     return hllc_flux(eos, l, r);
   }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../grid.hpp"
 #include "state.hpp"
 
 namespace granular::euler {
@@ -38,6 +39,8 @@ inline Flux hlle_flux(const Eos& eos, const FaceState& l, const FaceState& r) {
 
 struct SolverHlle {
   static constexpr bool kShockSensor = false;
+  template <class Eos>
+  static void prepare(const Eos&, const Grid&, Fields&) {}
   template <class Eos>
   static Flux flux(const Eos& eos, const FaceState& l, const FaceState& r, bool /*transverse_shock*/) {
     return hlle_flux(eos, l, r);

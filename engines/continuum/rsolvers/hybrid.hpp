@@ -48,6 +48,11 @@ void mark_strong_shocks(const Eos& eos, const Grid& g, Fields& f) {
 
 struct SolverHybrid {
   static constexpr bool kShockSensor = true;
+  // Before the fluxes of a step: step 1 (1D has no y faces and no y shocks, so the flags stay 0).
+  template <class Eos>
+  static void prepare(const Eos& eos, const Grid& g, Fields& f) {
+    if (g.dim == 2) mark_strong_shocks(eos, g, f);
+  }
   // Step 2: transverse_shock says whether either cell of the face is in a shock running along it.
   template <class Eos>
   static Flux flux(const Eos& eos, const FaceState& l, const FaceState& r, bool transverse_shock) {
