@@ -35,6 +35,14 @@ def assert_failed_before_planning(code, output):
     assert "Traceback (most recent call last)" not in output, output[-3000:]
 
 
+def refusal(tmp_path, override):
+    """The dry run of the ci profile with this override must fail before planning: the output, and the
+    line of its "invalid configuration" message."""
+    code, output = dry_run(tmp_path, "profile=ci", override)
+    assert_failed_before_planning(code, output)
+    return output, error_line(output, "invalid configuration")
+
+
 def test_shipped_profiles_are_the_files_of_the_profiles_directory():
     assert sorted(p.stem for p in (ROOT / "workflow/config/profiles").glob("*.yaml")) == PROFILES
 
@@ -64,9 +72,7 @@ def test_unknown_profile_names_the_valid_ones(tmp_path, value, shown):
     ("continuum_1d={dx: 0}", "continuum_1d.dx", "0 is less than or equal to the minimum of 0"),
 ])
 def test_bad_override_fails_the_dry_run_naming_the_key(tmp_path, override, key, problem):
-    code, output = dry_run(tmp_path, "profile=ci", override)
-    assert_failed_before_planning(code, output)
-    line = error_line(output, "invalid configuration")
+    output, line = refusal(tmp_path, override)
     assert line.startswith(f"invalid configuration, {key}: {problem}"), line
     assert line.endswith(f"(checked against {SCHEMA})"), line
     assert "TypeError" not in output
@@ -91,7 +97,5 @@ def test_nested_override_is_read_as_numbers(tmp_path):
 def test_values_the_engines_would_refuse_fail_the_dry_run(tmp_path, override, key, problem):
     # (the engines refuse a repeated snapshot time, and a t_end that is not a whole number of output
     # intervals, only when the job runs: the dry run must catch them first)
-    code, output = dry_run(tmp_path, "profile=ci", override)
-    assert_failed_before_planning(code, output)
-    line = error_line(output, "invalid configuration")
+    _, line = refusal(tmp_path, override)
     assert line.startswith(f"invalid configuration, {key}: {problem}"), line

@@ -83,11 +83,9 @@ validate_config()
 def check_output_grids():
     """What the schema cannot say and the engines would refuse only when their job runs: each run's
     t_end must be a whole number of its output intervals (the inelastic 1D runs use continuum_1d's)."""
-    grids = [("md", config["md"]["t_end"], "md", config["md"]["dt_out"]),
-             ("continuum_1d", config["continuum_1d"]["t_end"], "continuum_1d", config["continuum_1d"]["dt_out"]),
-             ("continuum_2d", config["continuum_2d"]["t_end"], "continuum_2d", config["continuum_2d"]["dt_out"]),
-             ("inelastic_1d", config["inelastic_1d"]["t_end"], "continuum_1d", config["continuum_1d"]["dt_out"])]
-    for section, t_end, dt_section, dt_out in grids:
+    for section in ("md", "continuum_1d", "continuum_2d", "inelastic_1d"):
+        dt_section = "continuum_1d" if section == "inelastic_1d" else section
+        t_end, dt_out = config[section]["t_end"], config[dt_section]["dt_out"]
         k = t_end / dt_out
         if abs(k - round(k)) > 1e-9 * max(1.0, k):
             raise WorkflowError(f"invalid configuration, {section}.t_end: {t_end:g} is not a whole number of "
