@@ -55,6 +55,17 @@ class Cases:
                 return self._diag[i]
         return None
 
+    def md_continuum_pairs(self):
+        """(u_p, ε, MD diagnostics, continuum-1D diagnostics) of every MD case that has its 1D twin."""
+        for ds in self.datasets:
+            a = ds.attrs
+            if a.get("model") != "md":
+                continue
+            up, eps = float(a["up"]), float(a["eps"])
+            cont = self.get("cont1d", up, eps)
+            if cont is not None:
+                yield up, eps, self.get("md", up, eps), cont
+
     def ratio(self, model: str, up_over_ustar: float, eps: float) -> dict | None:
         for ds in self.datasets:
             a = ds.attrs
@@ -187,16 +198,9 @@ def claim_intermediate_stall(cases: Cases) -> dict:
 
 def claim_continuum_front_closer(cases: Cases) -> dict:
     st = "The continuum front does not get as far from the piston as the MD front."
-    pairs = []
-    for ds in cases.datasets:
-        a = ds.attrs
-        if a.get("model") != "md":
-            continue
-        md, cont = cases.get("md", float(a["up"]), float(a["eps"])), cases.get("cont1d", float(a["up"]), float(a["eps"]))
-        if cont is not None:
-            pairs.append(dict(up=float(a["up"]), eps=float(a["eps"]), md_x_s_max=md["x_s_max"],
-                              cont_x_s_max=cont["x_s_max"],
-                              holds=bool(cont["x_s_max"] < md["x_s_max"]) if _finite(cont["x_s_max"], md["x_s_max"]) else None))
+    pairs = [dict(up=up, eps=eps, md_x_s_max=md["x_s_max"], cont_x_s_max=cont["x_s_max"],
+                  holds=bool(cont["x_s_max"] < md["x_s_max"]) if _finite(cont["x_s_max"], md["x_s_max"]) else None)
+             for up, eps, md, cont in cases.md_continuum_pairs()]
     holds = _all_checks(p["holds"] for p in pairs) if pairs else None
     return _record("continuum_front_closer", st, holds, cases=pairs, criterion="max over t of x_s, per case")
 
@@ -275,12 +279,8 @@ def _late_trend(good):
 def claim_continuum_tau_lower_early(cases: Cases) -> dict:
     st = "Continuum τ_R is lower than MD τ_R at early ξ."
     rows = []
-    for ds in cases.datasets:
-        a = ds.attrs
-        if a.get("model") != "md":
-            continue
-        md, cont = cases.get("md", float(a["up"]), float(a["eps"])), cases.get("cont1d", float(a["up"]), float(a["eps"]))
-        if cont is None or "relaxation" not in md or "relaxation" not in cont:
+    for up, eps, md, cont in cases.md_continuum_pairs():
+        if "relaxation" not in md or "relaxation" not in cont:
             continue
         tm, tc = tau_summary(md["relaxation"], "early"), tau_summary(cont["relaxation"], "early")
         if np.isfinite(tm["tau_R"]) and np.isfinite(tc["tau_R"]):
@@ -289,7 +289,7 @@ def claim_continuum_tau_lower_early(cases: Cases) -> dict:
             error = math.hypot(tm["tau_R_se"], tc["tau_R_se"])
             difference = tm["tau_R"] - tc["tau_R"]
             resolved = abs(difference) > RESOLUTION * error
-            rows.append(dict(up=float(a["up"]), eps=float(a["eps"]), md=tm, cont=tc, difference=difference,
+            rows.append(dict(up=up, eps=eps, md=tm, cont=tc, difference=difference,
                              error=error, holds=bool(difference > 0) if resolved else None))
     holds = _all_checks(r["holds"] for r in rows) if rows else None
     return _record("continuum_tau_lower_early", st, holds, cases=rows,
