@@ -9,7 +9,12 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <unistd.h>
+
+#include "h5file.hpp"
 
 namespace granular {
 
@@ -81,6 +86,11 @@ long output_intervals(double t_end, double dt_out) { return std::lround(t_end / 
 
 std::string whole_output_intervals(double t_end, double dt_out) {
   const double k = t_end / dt_out;
+  if (t_end > 0 && k < 0.5) {  // (it would round to no interval at all: a run that does nothing)
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "--dt-out: %g is longer than --t-end = %g (no output interval)", dt_out, t_end);
+    return msg;
+  }
   if (std::fabs(k - std::round(k)) <= 1e-9 * std::max(1.0, k)) return "";
   char msg[256];
   std::snprintf(msg, sizeof msg,
@@ -207,11 +217,21 @@ Cli& Cli::output(const std::string& flag, std::string& value, const std::string&
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) return flag + ": directory '" + dir.string() + "' does not exist";
     if (fs::is_directory(fs::path(value), ec)) return flag + ": '" + value + "' is a directory";
-    // A file created and removed there, as the writer will (access(W_OK) says yes to root even
-    // on a read-only or pseudo file system, and the run would fail only at its end).
-    std::string probe = (dir / ".granular-probe-XXXXXX").string();
-    const int fd = mkstemp(probe.data());
-    if (fd < 0) return flag + ": directory '" + dir.string() + "' is not writable";
+    // The finished file is renamed over the path: that would replace a link, device or FIFO there
+    // (as root, even /dev/null) instead of writing to it.
+    const fs::file_status existing = fs::symlink_status(fs::path(value), ec);
+    if (fs::exists(existing) && !fs::is_regular_file(existing))
+      return flag + ": '" + value + "' exists and is not a regular file (" +
+             (fs::is_symlink(existing) ? "a symbolic link: give the path it points to" : "a device, FIFO or socket") + ")";
+    // The writer's temporary file created and removed, by its own name (access(W_OK) says yes to
+    // root even on a read-only or pseudo file system, and a name too long shows only here).
+    const std::string probe = H5File::temporary_path(value);
+    const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+    if (fd < 0) {
+      const int err = errno;
+      if (err == ENAMETOOLONG) return flag + ": file name too long (the writer adds '.tmp-<pid>' to it)";
+      return flag + ": cannot create files in directory '" + dir.string() + "' (" + std::strerror(err) + ")";
+    }
     close(fd);
     unlink(probe.c_str());
     return "";

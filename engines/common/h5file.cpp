@@ -235,7 +235,7 @@ void remove_on_signal(const std::string& tmp) {
 }  // namespace
 
 H5File::H5File(std::string path) : path_(std::move(path)) {
-  tmp_ = path_ + ".tmp-" + std::to_string(getpid());
+  tmp_ = temporary_path(path_);
   remove_on_signal(tmp_);  // (before the file exists: no window in which a signal leaves it)
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions with our own messages
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "attribute.hpp"
 
 namespace granular {
@@ -65,6 +67,8 @@ class H5File {
   H5File& operator=(const H5File&) = delete;
 
   H5Group& root() { return *root_; }
+  // The temporary file written before the rename: path.tmp-<pid>, beside the final file.
+  static std::string temporary_path(const std::string& path) { return path + ".tmp-" + std::to_string(getpid()); }
   // Provenance of SPEC section 7: engine, version, git commit, every parameter.
   void provenance(const std::string& engine, const Attributes& parameters);
   // Closes the file (and every group still open in it) and renames it to its final name.

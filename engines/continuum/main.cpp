@@ -25,6 +25,10 @@ using namespace granular::euler;
 
 namespace {
 
+// Limits of the flags beyond their physical ranges: speeds whose square still leaves the internal
+// energy (T1 = 1/2) above round-off, states far from overflow, fields and steps this machine can do.
+constexpr double kMaxSpeed = 1e4, kMaxState = 1e30, kMaxFieldGiB = 8.0, kMaxSteps = 1e9;
+
 struct Flags {
   long dim = 1;
   double eps = 0.95, ustar = 10.0, up = 20.0, eta = 0.012, length = 60.0, height = 17.2, dx = 0.039;
@@ -92,7 +96,7 @@ int main(int argc, char** argv) {
   cli.integer("--dim", f.dim, "spatial dimension", dims)
       .real("--eps", f.eps, "coefficient of restitution", restitution())
       .real("--ustar", f.ustar, "impact-velocity threshold u*/u_rms1 (0: purely inelastic)", non_negative())
-      .real("--up", f.up, "piston speed u_p/u_rms1", non_negative())
+      .real("--up", f.up, "piston speed u_p/u_rms1", {0.0, kMaxSpeed, false, false})
       .real("--eta", f.eta, "initial packing fraction", packing())
       .real("--length", f.length, "domain length in x (lambda1)", positive())
       .real("--height", f.height, "domain height in y (lambda1, 2D)", positive())
@@ -106,7 +110,7 @@ int main(int argc, char** argv) {
       .times("--snapshots", f.snapshots, "times of the full 2D fields")
       .word("--problem", f.problem, "problem", {"piston", "riemann"})
       .word("--eos", f.eos, "equation of state", {"granular", "ideal"})
-      .real("--gamma", f.gamma, "ideal-gas ratio of specific heats", {1.0, 1e300, true, false})
+      .real("--gamma", f.gamma, "ideal-gas ratio of specific heats", {1.0, 10.0, true, false})
       .reals("--left", f.left, "Riemann problem: left state rho,u,p", any(), 3)
       .reals("--right", f.right, "Riemann problem: right state rho,u,p", any(), 3)
       .real("--x0", f.x0, "Riemann problem: initial discontinuity", any())
@@ -127,6 +131,10 @@ int main(int argc, char** argv) {
   auto state_rule = [&](const char* flag, const std::vector<double>& w) -> std::string {
     if (w.size() == 3 && !(w[0] > 0.0 && w[2] > 0.0 && std::isfinite(w[1])))
       return std::string(flag) + ": density and pressure must be > 0 (rho,u,p)";
+    // (products such as ρu² and E must stay far from overflow and round-off)
+    if (w.size() == 3 && !(w[0] <= kMaxState && w[2] <= kMaxState && w[0] >= 1.0 / kMaxState &&
+                           w[2] >= 1.0 / kMaxState && std::fabs(w[1]) <= kMaxSpeed))
+      return std::string(flag) + ": expected 1e-30 <= rho, p <= 1e30 and |u| <= 1e4 (rho,u,p)";
     if (w.size() == 3 && f.eos == "granular" && !(w[0] * f.eta < kCloseHexPacking))
       return std::string(flag) + ": density beyond close packing for --eta (eta * rho < 0.9069)";
     return "";
@@ -156,16 +164,37 @@ int main(int argc, char** argv) {
         return "";
       })
       .rule([&]() -> std::string {
-        // Cell indices are 32-bit: at most 2^31 - 1 cells in all.
-        const auto [nx, ny] = grid_cells();
-        if (nx * ny > 2147483647.0)
-          return std::string(f.cells > 0 ? "--cells" : "--dx") + ": the grid would have " + std::to_string(nx * ny) +
-                 " cells (at most 2^31 - 1)";
+        // Square cells in 2D: at least one row of them across the height.
+        const double side = f.length / grid_cells().first;
+        if (f.dim == 2 && std::round(f.height / side) < 1.0) {
+          char msg[200];
+          std::snprintf(msg, sizeof msg, "--height: %g is below half a cell side (%g): no row of square cells", f.height, side);
+          return msg;
+        }
         return "";
       })
       .rule([&]() -> std::string {
-        // The profile series (8 per cell column and output time, 8 bytes each) must fit in memory.
-        const double bytes = 64.0 * grid_cells().first * (std::floor(f.t_end / f.dt_out) + 1);
+        // Cell indices are 32-bit (at most 2^31 - 1 cells, ghosts included), and the fields (20
+        // doubles and 2 flags a cell, Grid/Fields) must fit in memory.
+        const auto [nx, ny] = grid_cells();
+        const double cells = (nx + 4) * (f.dim == 2 ? ny + 4 : 1.0), gib = cells * 162.0 / (1u << 30);
+        const std::string flag = f.cells > 0 ? "--cells" : (f.dim == 2 ? "--dx/--height" : "--dx");
+        char msg[200] = "";
+        if (cells > 2147483647.0)
+          std::snprintf(msg, sizeof msg, "%s: the grid would have %.3g cells with its ghosts (at most 2^31 - 1)", flag.c_str(), cells);
+        else if (gib > kMaxFieldGiB)
+          std::snprintf(msg, sizeof msg, "%s: the grid's fields would need %.3g GiB (more than %g)", flag.c_str(), gib, kMaxFieldGiB);
+        return msg;
+      })
+      .rule([&]() -> std::string {
+        // The set-up averages the perturbation cells over each grid cell: (Δx / cell)² of them.
+        if (f.dim == 2 && f.perturb > 0 && f.perturb_cell < 1e-3 * f.length / grid_cells().first)
+          return "--perturb-cell: below a thousandth of a grid cell (the set-up would average over 10^6 of them per cell)";
+        return "";
+      })
+      .rule([&]() -> std::string {
+        // The profile series (10 per cell column and output time, 8 bytes each) must fit in memory.
+        const double bytes = 80.0 * grid_cells().first * (std::floor(f.t_end / f.dt_out) + 1);
         if (bytes > 4.0 * (1u << 30))
           return "--dt-out: the profiles would need " + std::to_string(bytes / (1u << 30)) +
                  " GiB (more than 4): raise --dt-out";
@@ -196,11 +225,14 @@ int main(int argc, char** argv) {
     const Bc walls = f.walls == "periodic" ? Bc::periodic : Bc::reflective;
     bc.y_lo = bc.y_hi = walls;
     const Perturbation perturbation(f.dim == 2 ? f.perturb : 0.0, f.perturb_cell, static_cast<std::uint64_t>(f.seed));
-    // Unshocked gas: ρ1 (1 + δ), T1, u = -u_p (code units ρ1 = 1, T1 = 1/2).
-    auto gas = [&](double x, double y, double t) {
+    // Unshocked gas: ρ1 (1 + δ), u = -u_p, at T1 when t = 0 (code units ρ1 = 1, T1 = 1/2). The gas
+    // entering has cooled homogeneously since t = 0 (to cooled_to), as the gas upstream of the shock
+    // does in an unbounded box (at u* = 0 Haff's law; a fixed T1 was a heat bath at the far end).
+    auto gas = [&](double x, double y, double t, double cooled_to) {
       const double rho = perturbation.factor(x - 0.5 * dx + f.up * t, x + 0.5 * dx + f.up * t, y - 0.5 * dy,
                                              y + 0.5 * dy);
-      return PrimState{rho, -f.up, 0.0, opt.granular.pressure(rho, kT1)};
+      const double T = opt.cooling.on ? opt.cooling.cool(kT1, rho, std::max(cooled_to, 0.0)) : kT1;
+      return PrimState{rho, -f.up, 0.0, opt.granular.pressure(rho, T)};
     };
     if (piston) {
       bc.x_lo = Bc::reflective;  // the piston face
@@ -213,13 +245,22 @@ int main(int argc, char** argv) {
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i) {
         if (piston) {
-          sim.set_primitive(i, j, gas(grid.xc(i), grid.dim == 2 ? grid.yc(j) : 0.5, 0.0));
+          sim.set_primitive(i, j, gas(grid.xc(i), grid.dim == 2 ? grid.yc(j) : 0.5, 0.0, 0.0));
         } else {
           const auto& w = grid.xc(i) < f.x0 ? f.left : f.right;
           sim.set_primitive(i, j, {w[0], w[1], 0.0, w[2]});
         }
       }
     sim.initialise(0.0);
+    // The CFL step at t = 0 bounds the steps from below (signal speeds only grow behind a shock):
+    // a run that needs more than 10^9 of them is a flag error, not a hang.
+    if (const double steps = f.t_end * sim.signal_speed() / f.cfl; steps > kMaxSteps) {
+      char msg[300];
+      std::snprintf(msg, sizeof msg, "--t-end: the run would take at least %.3g time steps (t-end x the signal speed / "
+                    "(cfl dx) at t = 0; more than 10^9): check --t-end, --dx%s", steps,
+                    piston ? ", --up" : ", --left/--right, --gamma");
+      cli.fail(msg);
+    }
 
     // Units of the outputs (SPEC section 1): ρ/ρ1, T/T1, p/p1 with p1 = ρ1 T1 Z_H(η1).
     const double rho_unit = 1.0, T_unit = piston ? kT1 : 1.0, p_unit = piston ? kT1 * z_henderson(f.eta) : 1.0;
@@ -234,6 +275,8 @@ int main(int argc, char** argv) {
     granular::H5File file(f.out);
     file.provenance("granular-euler", cli.parameters());
     H5Group snap_root = file.root().group("snapshots");
+    // Units: SPEC section 1 for the piston; a Riemann problem is in the units of its given states.
+    auto unit = [&](const char* spec_unit) { return std::string(piston ? spec_unit : "code (of --left, --right)"); };
     auto write_snapshot = [&](std::size_t index, double t) {
       H5Group s = snap_root.group(std::to_string(index));
       s.attribute("time", t);
@@ -250,12 +293,12 @@ int main(int argc, char** argv) {
           u[k] = w.u;
           v[k] = w.v;
         }
-      s.coordinate("x", xs, "lambda1", "distance from the piston face");
-      s.coordinate("y", ys, "lambda1", "transverse position");
-      s.variable("density", {"x", "y"}, rho, "rho1", "density");
-      s.variable("T", {"x", "y"}, T, "T1", "granular temperature");
-      s.variable("ux", {"x", "y"}, u, "u_rms1", "velocity along x, piston frame");
-      s.variable("uy", {"x", "y"}, v, "u_rms1", "velocity along y");
+      s.coordinate("x", xs, unit("lambda1"), "distance from the piston face");
+      s.coordinate("y", ys, unit("lambda1"), "transverse position");
+      s.variable("density", {"x", "y"}, rho, unit("rho1"), "density");
+      s.variable("T", {"x", "y"}, T, unit("T1"), "granular temperature");
+      s.variable("ux", {"x", "y"}, u, unit("u_rms1"), "velocity along x, piston frame");
+      s.variable("uy", {"x", "y"}, v, unit("u_rms1"), "velocity along y");
     };
 
     Profiles prof;
@@ -286,18 +329,18 @@ int main(int argc, char** argv) {
     H5Group g = file.root().group("profiles");
     std::vector<double> xs(grid.nx);
     for (int i = 0; i < grid.nx; ++i) xs[i] = grid.xc(i);
-    g.coordinate("time", prof.time, "lambda1/u_rms1", "time since the piston started");
-    g.coordinate("x", xs, "lambda1", "cell centre, distance from the piston face");
+    g.coordinate("time", prof.time, unit("lambda1/u_rms1"), "time since the piston started");
+    g.coordinate("x", xs, unit("lambda1"), "cell centre, distance from the piston face");
     const std::vector<std::string> tx{"time", "x"};
-    g.variable("density", tx, prof.density, "rho1", "density (y-averaged in 2D)");
-    g.variable("ux", tx, prof.ux, "u_rms1", "velocity along x, piston frame (mass-weighted)");
-    g.variable("uy", tx, prof.uy, "u_rms1", "velocity along y (mass-weighted)");
-    g.variable("T", tx, prof.T, "T1", "granular temperature (2D: about the strip's mean velocity)");
-    g.variable("Txx", tx, prof.Txx, "T1", "T + velocity variance along x across y (1D: T)");
-    g.variable("Tyy", tx, prof.Tyy, "T1", "T + velocity variance along y across y (1D: T)");
-    g.variable("p", tx, prof.p, "p1", "pressure from the EOS (2D: + the half trace of the Reynolds stress across y)");
-    g.variable("pxx", tx, prof.pxx, "p1", "p_xx (EOS + Reynolds stress across y; 1D: p)");
-    g.variable("c", tx, prof.c, "u_rms1", "EOS sound speed c^2 = T[Z + eta Z' + Z^2]");
+    g.variable("density", tx, prof.density, unit("rho1"), "density (y-averaged in 2D)");
+    g.variable("ux", tx, prof.ux, unit("u_rms1"), "velocity along x, piston frame (mass-weighted)");
+    g.variable("uy", tx, prof.uy, unit("u_rms1"), "velocity along y (mass-weighted)");
+    g.variable("T", tx, prof.T, unit("T1"), "granular temperature (2D: about the strip's mean velocity)");
+    g.variable("Txx", tx, prof.Txx, unit("T1"), "T + velocity variance along x across y (1D: T)");
+    g.variable("Tyy", tx, prof.Tyy, unit("T1"), "T + velocity variance along y across y (1D: T)");
+    g.variable("p", tx, prof.p, unit("p1"), "pressure from the EOS (2D: + the half trace of the Reynolds stress across y)");
+    g.variable("pxx", tx, prof.pxx, unit("p1"), "p_xx (EOS + Reynolds stress across y; 1D: p)");
+    g.variable("c", tx, prof.c, unit("u_rms1"), "EOS sound speed c^2 = T[Z + eta Z' + Z^2]");
     if (grid.dim == 2) g.variable("density_rms", tx, prof.density_rms, "1", "RMS over y of rho/mean_y(rho) - 1");
 
     const double updates = static_cast<double>(sim.cell_updates());

@@ -139,7 +139,7 @@ double Simulation::step(double dt_max) {
   dt = std::min(dt, dt_max);
   const bool cooling = options_.eos == "granular" && options_.cooling.on;
   if (cooling) to_primitive(0.5 * dt);  // C(Δt/2); the CFL step of the uncooled state is safe
-  boundaries_.apply(grid_, fields_, time_);
+  boundaries_.apply(grid_, fields_, time_, cooling ? time_ + 0.5 * dt : time_);
   hydro_(options_, grid_, fields_, dt, row_);
   time_ += dt;
   ++steps_;

@@ -58,6 +58,8 @@ class Simulation {
   double sound_speed(int i, int j) const;
   double total_mass() const;                // Σ ρ ΔV over the interior
   double total_energy() const;
+  // max Σ_d (|u_d| + c) / Δx_d of the current state: the next step is cfl / signal_speed().
+  double signal_speed() const { return signal_; }
 
  private:
   // Cooling by dt (if dt > 0) fused with the conversion U -> W; returns max Σ_d (|u_d|+c)/Δx_d.

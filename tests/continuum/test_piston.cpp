@@ -64,9 +64,9 @@ TEST(Piston, ElasticShockSpeedMatchesRankineHugoniot) {
     Boundaries bc;
     bc.x_lo = Bc::reflective;
     bc.x_hi = Bc::inflow;
-    bc.inflow = [&](double, double, double) { return PrimState{1.0, -up, 0.0, o.granular.pressure(1.0, T1)}; };
+    bc.inflow = [&](double, double, double, double) { return PrimState{1.0, -up, 0.0, o.granular.pressure(1.0, T1)}; };
     Simulation s(Grid::make(1, n, 1, L / n, 1.0), o, bc);
-    for (int i = 0; i < n; ++i) s.set_primitive(i, 0, bc.inflow(0, 0, 0));
+    for (int i = 0; i < n; ++i) s.set_primitive(i, 0, bc.inflow(0, 0, 0, 0));
     s.initialise();
     const Hugoniot h = rankine_hugoniot(o.granular, up, T1);
     const double level = 0.5 * (1.0 + h.rho2);

@@ -30,6 +30,8 @@ def test_riemann_output_layout_and_provenance(bin_dir, tmp_path):
     np.testing.assert_allclose(ds["time"], [0, 0.05, 0.1, 0.15, 0.2, 0.25], atol=1e-12)
     assert ds.sizes["x"] == 400
     np.testing.assert_allclose(ds["pxx"], ds["p"])
+    # in the units of the given states, not SPEC's (which the piston's outputs carry)
+    assert {ds[v].attrs["units"] for v in ("density", "T", "p", "ux", "time", "x")} == {"code (of --left, --right)"}
     # Sod at t = 0.25: star-region plateau p* = 0.30313, u* = 0.92745 (Toro table 4.2).
     final = ds.sel(time=0.25)
     plateau = final.where((final.x > 0.55) & (final.x < 0.65), drop=True)
@@ -121,6 +123,16 @@ def test_planar_piston_shock_stays_planar_in_2d(bin_dir, tmp_path, riemann, plan
     (["--out", "/nonexistent/x.h5"], "--out"),
     (["--dim", "2", "--perturb", "0.4"], "--perturb"),  # 1 - 3σ < 0
     (["--cells", "4294967396"], "--cells"),  # beyond 32-bit cell indices
+    # (the next ones had hung, failed after the set-up with exit 1, or run doing nothing)
+    (["--dim", "2", "--length", "5", "--dx", "0.1", "--height", "1e-9"], "--height"),  # no row of cells
+    (["--problem", "riemann", "--eos", "ideal", "--gamma", "1e300"], "--gamma"),
+    (["--dim", "2", "--perturb-cell", "1e-300"], "--perturb-cell"),
+    (["--up", "1e9"], "--up"),
+    (["--problem", "riemann", "--eos", "ideal", "--left", "1,1e200,1"], "--left"),
+    (["--dim", "2", "--length", "4", "--cells", "4", "--height", "5e8"], "--cells"),  # ghosts included
+    (["--dim", "2", "--dx", "0.002"], "--dx/--height"),  # 39 GiB of fields
+    (["--length", "5", "--dx", "0.1", "--t-end", "1e12", "--dt-out", "1e11"], "--t-end"),  # 5e14 steps
+    (["--length", "5", "--dx", "0.1", "--t-end", "6", "--dt-out", "1e10"], "--dt-out"),  # no interval
 ])
 def test_bad_flags_stop_with_one_line(bin_dir, tmp_path, args, pattern):
     r = run([euler(bin_dir), *args], cwd=tmp_path)
@@ -236,8 +248,9 @@ def test_non_physical_state_stops_without_output(bin_dir, tmp_path):
 
 
 def test_homogeneous_cooling_with_threshold_against_solve_ivp(bin_dir, tmp_path):
-    # Piston at rest: a uniform gas at rest that cools; far from the inflow end (x = 60) it is
-    # homogeneous for t < 20. dT/dt = -(4/(d√π))(1-ε²) η g2 T^{3/2} e^{-s}(1+s), s = u*²/(4T).
+    # Piston at rest: a uniform gas at rest that cools homogeneously, up to the far end, whose gas
+    # has cooled alike (a fixed T1 there had heated the gas from x = 60 on). dT/dt =
+    # -(4/(d√π))(1-ε²) η g2 T^{3/2} e^{-s}(1+s), s = u*²/(4T).
     out = tmp_path / "hcs.h5"
     eps, ustar, eta = 0.8, 1.0, 0.012
     r = run([euler(bin_dir), "--up", "0", "--eps", str(eps), "--ustar", str(ustar), "--eta", str(eta),
@@ -254,9 +267,32 @@ def test_homogeneous_cooling_with_threshold_against_solve_ivp(bin_dir, tmp_path)
         return [-k * T ** 1.5 * math.exp(-s) * (1 + s)]
 
     sol = solve_ivp(rhs, (0, 20), [0.5], t_eval=ds["time"].values, rtol=1e-11, atol=1e-14, method="RK45")
-    T_engine = ds["T"].sel(x=slice(0, 10)).mean("x").values * 0.5  # T/T1 -> code units
-    np.testing.assert_allclose(T_engine, sol.y[0], rtol=1e-5)
-    assert T_engine[-1] < 0.5 * T_engine[0]
+    T_engine = ds["T"] * 0.5  # T/T1 -> code units
+    for x in (0.0, 30.0, float(ds.x.max())):  # the piston, the middle, the far end
+        np.testing.assert_allclose(T_engine.sel(x=x, method="nearest").values, sol.y[0], rtol=1e-5)
+    assert float(T_engine.isel(time=-1).max()) < 0.5 * float(T_engine.isel(time=0).max())
+    np.testing.assert_allclose(ds["ux"].values, 0.0, atol=1e-6)  # (the far end's RK4 in one go, the interior's by steps)
+
+
+def test_upstream_gas_cools_by_haffs_law_up_to_the_inflow_end(bin_dir, tmp_path):
+    # u* = 0: every collision is inelastic, so the gas ahead of the shock cools homogeneously,
+    # T = T1 / (1 + t/t0)² (Haff), the gas entering at x = L as well as the gas already inside.
+    out = tmp_path / "haff.h5"
+    eps, eta, t_end = 0.95, 0.012, 2.0
+    r = run([euler(bin_dir), "--up", "20", "--eps", str(eps), "--ustar", "0", "--eta", str(eta),
+             "--eta-elastic", "0.5", "--length", "80", "--dx", "0.1", "--t-end", str(t_end), "--dt-out", "0.5",
+             "--out", out])
+    assert r.returncode == 0, r.stderr
+    ds = open_group(out, "profiles")
+    d = ds.attrs["d"]
+    g2 = (1 - 7 * eta / 16) / (1 - eta) ** 2
+    k = 4 / (d * math.sqrt(math.pi)) * (1 - eps ** 2) * eta * g2
+    for t in ds.time.values[1:]:
+        haff = 1.0 / (1 + 0.5 * k * math.sqrt(0.5) * t) ** 2  # T/T1
+        upstream = ds["T"].sel(time=t).where(ds["ux"].sel(time=t) < -20 * (1 - 1e-9), drop=True)  # (not the cell at the shock)
+        assert upstream.sizes["x"] > 100
+        np.testing.assert_allclose(upstream.values, haff, rtol=1e-9)
+    assert haff < 0.96  # (the cooling is resolved: a fixed T1 at the inflow had been off by 4 %)
 
 
 def test_inflowing_perturbations_are_those_of_the_gas_advected_at_u_p(bin_dir, tmp_path):

@@ -4,9 +4,11 @@ KE(t) - KE(0) = W_piston - Q at every sample (1e-9), per-strip tallies adding up
 diagnostics, seeds (same seed: identical bytes with --timing off; other seed: another run), flag
 errors and the atomic write."""
 import filecmp
+import os
 import signal
 import subprocess
 import time
+from pathlib import Path
 
 import h5py
 import numpy as np
@@ -178,6 +180,25 @@ def test_unwritable_output(bin_dir, tmp_path):
     assert r.returncode == 2 and "--out" in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
 
 
+@pytest.mark.parametrize("engine", ["granular-md", "granular-euler"])
+def test_an_output_path_that_is_no_regular_file_is_left_alone(bin_dir, tmp_path, engine):
+    # The finished file is renamed over --out: it had replaced a FIFO, a symbolic link (not its
+    # target), and as root /dev/null itself, with an HDF5 file.
+    fifo, link = tmp_path / "f.h5", tmp_path / "l.h5"
+    os.mkfifo(fifo)
+    link.symlink_to(tmp_path / "target.h5")
+    for out, kind in ((fifo, "FIFO"), (link, "symbolic link"), (Path("/dev/null"), "device")):
+        r = run([bin_dir / engine, "--out", out, "--t-end", "0.1", "--dt-out", "0.1"], cwd=tmp_path)
+        lines = r.stderr.strip().splitlines()
+        assert r.returncode == 2 and len(lines) == 1 and "--out" in lines[0] and kind in lines[0], r.stderr
+    assert fifo.is_fifo() and link.is_symlink() and not (tmp_path / "target.h5").exists()
+    assert Path("/dev/null").is_char_device()
+    # a name whose temporary file (name.tmp-<pid>) would be too long: refused before the run
+    r = run([bin_dir / engine, "--out", tmp_path / ("a" * 250 + ".h5")], cwd=tmp_path)
+    assert r.returncode == 2 and "--out: file name too long" in r.stderr, r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f.h5", "l.h5"]
+
+
 def test_snapshots_written_in_the_order_of_their_groups(bin_dir, tmp_path):
     # Times given out of order (one after t_end): /snapshots/<i> are in time order, and so is the
     # list of times written. The thermalisation's samples (not stored) do not count against the
@@ -190,7 +211,7 @@ def test_snapshots_written_in_the_order_of_their_groups(bin_dir, tmp_path):
         times = [f[f"snapshots/{i}"].attrs["time"] for i in range(3)]
         np.testing.assert_allclose(times, [0.002, 0.004, 0.006])
         np.testing.assert_allclose(f.attrs["snapshots_written"], times)
-    assert not list(tmp_path.glob(".granular-probe-*"))  # the --out check's probe file is gone
+    assert not list(tmp_path.glob("*.tmp-*"))  # the --out check's probe file is gone
 
 
 def test_killed_run_leaves_no_finished_file(bin_dir, tmp_path):

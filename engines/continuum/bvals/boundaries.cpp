@@ -13,7 +13,7 @@ inline void copy_cell(Fields& f, int ghost, int src, int normal, bool flip) {
   if (flip) f.W[normal][ghost] = -f.W[normal][ghost];
 }
 
-void fill_x(const Grid& g, Fields& f, double t, Bc bc, bool hi, const Boundaries& b) {
+void fill_x(const Grid& g, Fields& f, double t, double cooled_to, Bc bc, bool hi, const Boundaries& b) {
   for (int j = 0; j < g.ny; ++j) {
     for (int m = 1; m <= g.gx; ++m) {
       const int i_ghost = hi ? g.nx - 1 + m : -m;
@@ -23,7 +23,7 @@ void fill_x(const Grid& g, Fields& f, double t, Bc bc, bool hi, const Boundaries
         case Bc::outflow: copy_cell(f, ghost, g.index(hi ? g.nx - 1 : 0, j), PU, false); break;
         case Bc::periodic: copy_cell(f, ghost, g.index(hi ? m - 1 : g.nx - m, j), PU, false); break;
         case Bc::inflow: {
-          const PrimState s = b.inflow(g.xc(i_ghost), g.yc(j), t);
+          const PrimState s = b.inflow(g.xc(i_ghost), g.yc(j), t, cooled_to);
           f.W[PRHO][ghost] = s.rho;
           f.W[PU][ghost] = s.u;
           f.W[PV][ghost] = s.v;
@@ -49,9 +49,9 @@ void fill_y(const Grid& g, Fields& f, Bc bc, bool hi) {
 
 }  // namespace
 
-void Boundaries::apply(const Grid& g, Fields& f, double t) const {
-  fill_x(g, f, t, x_lo, false, *this);
-  fill_x(g, f, t, x_hi, true, *this);
+void Boundaries::apply(const Grid& g, Fields& f, double t, double cooled_to) const {
+  fill_x(g, f, t, cooled_to, x_lo, false, *this);
+  fill_x(g, f, t, cooled_to, x_hi, true, *this);
   if (g.dim == 2) {
     fill_y(g, f, y_lo, false);
     fill_y(g, f, y_hi, true);
