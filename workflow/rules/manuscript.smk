@@ -28,7 +28,13 @@ rule reproduction_pdf:
         f"{M}/reproduction.pdf",
     log:
         f"{R}/logs/manuscript/pdflatex.log",
+    # Compiled in {M} (its \input files and figures/ are relative to it) with the by-products
+    # (.aux, .out, .log) in a fresh directory below it (TeX writes neither to dot names nor outside
+    # its working directory): an .aux truncated by an interrupted run had made every later run fail
+    # until removed by hand.
     shell:
-        "log=$(realpath -m {log}) && cp {input.tex} {M}/reproduction.tex && cd {M} && "
-        "(pdflatex -interaction=nonstopmode -halt-on-error reproduction.tex && "
-        " pdflatex -interaction=nonstopmode -halt-on-error reproduction.tex) > $log 2>&1"
+        "log=$(realpath -m {log}) && tex=$(realpath {input.tex}) && pdf=$(realpath -m {output}) && "
+        "cd {M} && work=$(mktemp -d pdflatex-XXXXXX) && trap 'rm -rf \"$PWD/$work\"' EXIT && "
+        "(pdflatex -interaction=nonstopmode -halt-on-error -output-directory=$work $tex && "
+        " pdflatex -interaction=nonstopmode -halt-on-error -output-directory=$work $tex) > $log 2>&1 && "
+        "mv $work/reproduction.pdf $pdf"
