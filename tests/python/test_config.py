@@ -99,3 +99,44 @@ def test_values_the_engines_would_refuse_fail_the_dry_run(tmp_path, override, ke
     # intervals, only when the job runs: the dry run must catch them first)
     _, line = refusal(tmp_path, override)
     assert line.startswith(f"invalid configuration, {key}: {problem}"), line
+
+
+@pytest.mark.parametrize("override, key, problem", [
+    # (ε = 0.951 had been named up20_eps0.95 and overwritten the main case's runs, with its seeds)
+    ("md={cases: [{up: 20, eps: 0.95}, {up: 20, eps: 0.951}]}", "md.cases[1]",
+     "{up: 20, eps: 0.951} is not spelt exactly by its file name up20_eps0.95"),
+    ("md={cases: [{up: 20, eps: 0.95}, {up: 20, eps: 0.95}]}", "md.cases[1]", "the case up20_eps0.95 is given twice"),
+    # (these had failed with a KeyError traceback in a rule's input function)
+    ("md={cases: [{up: 10, eps: 0.95}]}", "md.cases", "no {up: 20, eps: 0.95}, the paper's main case"),
+    ("md={cases: [{up: 20, eps: 0.95}, {up: 25, eps: 0.95}]}", "continuum_1d.cases",
+     "no {up: 25, eps: 0.95}, the 1D twin of that md case"),
+    ("analysis={instability_bands: [[1.5, 0.0]]}", "analysis.instability_bands[0]", "[1.5, 0) is empty"),
+    ("analysis={xi_paths: {start: 50, stop: 10, step: 4}}", "analysis.xi_paths", "start 50 is not below stop 10"),
+])
+def test_case_lists_and_ranges_the_figures_cannot_use_fail_the_dry_run(tmp_path, override, key, problem):
+    output, line = refusal(tmp_path, override)
+    assert line.startswith(f"invalid configuration, {key}: {problem}"), line
+    assert "KeyError" not in output
+
+
+def test_a_section_given_as_a_value_is_named(tmp_path):
+    # (md=5 replaced the section, and Snakemake's merge of the profile failed with a TypeError)
+    code, output = dry_run(tmp_path, "profile=ci", "md=5")
+    assert_failed_before_planning(code, output)
+    assert error_line(output, "--config md=5").startswith("--config md=5: md is a section, given as a mapping"), output
+    assert "TypeError" not in output
+
+
+@pytest.mark.parametrize("args, where", [
+    ([], "results/paper"),
+    (["--cores", "1", "--config", "profile=quick"], "results/quick"),
+    (["--config=profile=ci", "results=/tmp/r"], "/tmp/r/ci"),
+    (["--configfile", "{ci}"], "results/ci"),  # (scripts/reproduce had written the report to results/paper)
+    (["--configfile", "{ci}", "--config", "profile=quick"], "results/quick"),  # --config wins
+])
+def test_scripts_reproduce_finds_the_results_of_its_options(tmp_path, args, where):
+    ci = tmp_path / "use-ci.yaml"
+    ci.write_text("profile: ci\n")
+    r = subprocess.run([ROOT / "workflow/scripts/results_dir", *(a.format(ci=ci) for a in args)], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.strip() == where, r.stderr

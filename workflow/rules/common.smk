@@ -32,6 +32,21 @@ def check_profile(profile):
 
 check_profile(config.get("profile"))
 
+
+def check_sections_given_whole():
+    """`--config md=5` replaces the section md by a number, and Snakemake's own merge of the profile
+    then fails with a TypeError: named here instead."""
+    import yaml
+    schema = yaml.safe_load(Path(workflow.basedir, "schemas/config.schema.yaml").read_text())["properties"]
+    for key, value in workflow.overwrite_config.items():
+        section = schema.get(key, {})
+        if section.get("type") == "object" and not isinstance(value, dict):
+            raise WorkflowError(f"--config {key}={value}: {key} is a section, given as a mapping, "
+                                f"e.g. {key}={{{next(iter(section['properties']))}: ...}}")
+
+
+check_sections_given_whole()
+
 configfile: f"{PROFILES_DIR}/{config['profile']}.yaml"
 
 
@@ -94,6 +109,21 @@ def check_output_grids():
 
 check_output_grids()
 
+
+def check_analysis_ranges():
+    """Orders the schema cannot state: each instability band [lo, hi) with lo < hi, ξ paths start < stop."""
+    a = config["analysis"]
+    for k, (lo, hi) in enumerate(a["instability_bands"]):
+        if not lo < hi:
+            raise WorkflowError(f"invalid configuration, analysis.instability_bands[{k}]: [{lo:g}, {hi:g}) is empty "
+                                "(the lower bound must be below the upper)")
+    if not a["xi_paths"]["start"] < a["xi_paths"]["stop"]:
+        raise WorkflowError(f"invalid configuration, analysis.xi_paths: start {a['xi_paths']['start']:g} is not below "
+                            f"stop {a['xi_paths']['stop']:g} (no particle path would be drawn)")
+
+
+check_analysis_ranges()
+
 PROFILE = config["profile"]
 R = f"{config['results']}/{PROFILE}"  # every output of this profile lands here
 PY = "/usr/bin/python3"            # Debian's interpreter (the one on PATH cannot see numpy & co.)
@@ -107,10 +137,42 @@ def case_name(case):
     return case_tag(case["up"], case["eps"])
 
 
-MD_CASES = {case_name(c): c for c in config["md"]["cases"]}
-CONT1D_CASES = {case_name(c): c for c in config["continuum_1d"]["cases"]}
-CONT2D_CASES = {case_name(c): c for c in config["continuum_2d"]["cases"]}
-INELASTIC_CASES = {case_name(c): c for c in config["inelastic_1d"]["cases"]}
+def cases_by_name(section):
+    """The cases of a config section by file name. A name keeps u_p as %g and ε to two decimals
+    (SPEC section 7), so a case it does not spell exactly (ε = 0.951 as eps0.95), or one given twice,
+    would overwrite another's files: refused."""
+    named = {}
+    for k, c in enumerate(config[section]["cases"]):
+        name = case_name(c)
+        if float(name.split("_eps")[1]) != c["eps"] or float(name.split("_")[0][2:]) != c["up"]:
+            raise WorkflowError(f"invalid configuration, {section}.cases[{k}]: {{up: {c['up']}, eps: {c['eps']}}} is not "
+                                f"spelt exactly by its file name {name} (u_p to 6 digits, eps to 2 decimals)")
+        if name in named:
+            raise WorkflowError(f"invalid configuration, {section}.cases[{k}]: the case {name} is given twice")
+        named[name] = c
+    return named
+
+
+MD_CASES, CONT1D_CASES, CONT2D_CASES, INELASTIC_CASES = (
+    cases_by_name(s) for s in ("md", "continuum_1d", "continuum_2d", "inelastic_1d"))
+
+
+def check_case_lists():
+    """What the figures read off the case lists (figures.smk): the paper's main case in every section,
+    and a 1D twin for each MD case of the u_p series (ε = 0.95) and the ε series (u_p = 20)."""
+    main = case_name({"up": 20, "eps": 0.95})
+    for section, cases in (("md", MD_CASES), ("continuum_1d", CONT1D_CASES), ("continuum_2d", CONT2D_CASES),
+                           ("inelastic_1d", INELASTIC_CASES)):
+        if main not in cases:
+            raise WorkflowError(f"invalid configuration, {section}.cases: no {{up: 20, eps: 0.95}}, the paper's main "
+                                "case, which figures 1-4 and S1 draw")
+    for name, c in MD_CASES.items():
+        if (c["eps"] == 0.95 or c["up"] == 20) and name not in CONT1D_CASES:
+            raise WorkflowError(f"invalid configuration, continuum_1d.cases: no {{up: {c['up']}, eps: {c['eps']}}}, the "
+                                "1D twin of that md case (figures 6 and 7 pair every MD case at eps = 0.95 or u_p = 20 with it)")
+
+
+check_case_lists()
 MEMBERS = list(range(config["md"]["members"]))
 
 wildcard_constraints:

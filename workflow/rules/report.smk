@@ -47,7 +47,11 @@ rule manifest:
     input:
         artifacts=[*all_figures(), f"{R}/claims.json", f"{R}/claims.md", f"{R}/summary.json", f"{R}/summary.md",
                    *expand(f"{R}/reduced/{{name}}.nc", name=DIAGNOSED), *diagnostics_files(),
-                   *diagnostics_files(CLAIMED, front="density_front/")],
+                   *diagnostics_files(CLAIMED, front="density_front/"),
+                   *sorted({path for inputs in FIGURE_INPUTS.values() for path in inputs().get("families", [])}),
+                   *(f"{R}/manuscript/{name}" for name in ("numbers.tex", "numbers_table.tex", "claims.tex",
+                                                          "figures.tex", "reproduction.pdf")),
+                   *(f"{R}/manuscript/figures/{figure}.pdf" for figure in FIGURE_INPUTS)],
         runs=[*expand(f"{R}/runs/md/{{case}}/member{{m}}.h5", case=MD_CASES, m=MEMBERS),
               *(f"{R}/runs/{model}/{c}.h5" for model, cases in CONTINUUM_CASES.items() for c in cases)],
         code=["analysis/manifest.py"],
