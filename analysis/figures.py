@@ -24,7 +24,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
-from .io import write_netcdf  # noqa: E402
+from .io import temporary_path, write_netcdf  # noqa: E402
 
 COLOURS = {"particle_path": "white", "c_plus": "black", "c_minus": "tab:blue"}
 OVERLAY_NAMES = {"particle_path": "P", "c_plus": "C+", "c_minus": "C-"}
@@ -145,14 +145,19 @@ def legend_below(ax, ncol: int = 1, handles=None, **kw):
 
 
 def save(fig, stem: str | Path, data: xr.Dataset, formats=("png", "pdf")) -> list[Path]:
-    """Write the figure in each format and the data behind it as <stem>.nc (h5netcdf)."""
+    """Write the figure in each format and the data behind it as <stem>.nc (h5netcdf). The PNG and PDF
+    carry the data's provenance (commit, profile, configuration digest) in their own metadata."""
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
+    attrs = data.attrs if data is not None else {}
+    origin = "; ".join(f"{k} {attrs[k]}" for k in ("git_commit", "profile", "config_sha256") if k in attrs)
+    metadata = {"png": {"Software": "granular-shocks workflow", "Description": origin},
+                "pdf": {"Creator": "granular-shocks workflow", "Subject": origin}}
     out = []
     for ext in formats:
         p = stem.with_name(f"{stem.name}.{ext}")
-        tmp = p.with_name(p.stem + ".tmp." + ext)
-        fig.savefig(tmp, metadata={"Creator": "granular-shocks workflow"} if ext == "pdf" else None)
+        tmp = temporary_path(p)
+        fig.savefig(tmp, format=ext, metadata=metadata.get(ext))
         tmp.replace(p)
         out.append(p)
     if data is not None:

@@ -1,6 +1,7 @@
 """Reading engine outputs (SPEC section 7) as labelled xarray Datasets."""
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import h5py
@@ -20,12 +21,19 @@ def open_netcdf(path: str | Path, group: str | None = None) -> xr.Dataset:
         return ds.load()
 
 
+def temporary_path(path: str | Path) -> Path:
+    """Where a product is written before it is renamed to ``path``: ``<name>.tmp-<pid>`` beside it, as the
+    engines do (so no half-written file stands under the final name, and .gitignore covers it)."""
+    path = Path(path)
+    return path.with_name(f"{path.name}.tmp-{os.getpid()}")
+
+
 def write_netcdf(ds: xr.Dataset, path: str | Path, **to_netcdf) -> Path:
     """Write through h5netcdf to a temporary name renamed when complete, so no half-written file ever
     stands under the final name."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
+    tmp = temporary_path(path)
     ds.to_netcdf(tmp, engine="h5netcdf", **to_netcdf)
     tmp.replace(path)
     return path

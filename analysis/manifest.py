@@ -35,8 +35,10 @@ def sha256(path: str | Path) -> str:
 
 
 def config_digest(config: dict) -> str:
-    """A short checksum of a configuration (sorted JSON), quoted in every generated file's header."""
-    return hashlib.sha256(json.dumps(config, sort_keys=True, default=str).encode()).hexdigest()[:12]
+    """A short checksum of a configuration (sorted JSON), quoted in every generated file's header; without
+    its `results` key, which says where the products go, not what they are."""
+    what = {k: v for k, v in config.items() if k != "results"}
+    return hashlib.sha256(json.dumps(what, sort_keys=True, default=str).encode()).hexdigest()[:12]
 
 
 # Root attributes of an engine run that describe that one run, not the case or the ensemble: a

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .io import open_netcdf, write_netcdf
+from .io import open_netcdf, temporary_path, write_netcdf
 
 GROUPS = {"front": ("shock_front", "shock_front_density", "front_velocity"),
           "particle_paths": ("particle_paths",), "relaxation": (), "repressurisation": ()}
@@ -67,7 +67,7 @@ def save_diagnostics(diag: dict, stem: str | Path, provenance: dict | None = Non
     if provenance is not None:
         numbers["provenance"] = provenance
     js, nc = _with(stem, ".json"), _with(stem, ".nc")
-    tmp_nc = nc.with_name(nc.name + ".tmp")
+    tmp_nc = temporary_path(nc)
     mode = "w"
     if provenance is not None:
         xr.Dataset(attrs=provenance).to_netcdf(tmp_nc, engine="h5netcdf", mode=mode)
@@ -90,7 +90,7 @@ def save_diagnostics(diag: dict, stem: str | Path, provenance: dict | None = Non
         mode = "a"
     if mode == "w":  # nothing but numbers: still leave a valid file
         xr.Dataset().to_netcdf(tmp_nc, engine="h5netcdf")
-    tmp_js = js.with_name(js.name + ".tmp")
+    tmp_js = temporary_path(js)
     tmp_js.write_text(json.dumps(plain(numbers), indent=1))
     tmp_nc.replace(nc)
     tmp_js.replace(js)

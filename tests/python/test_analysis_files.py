@@ -51,7 +51,7 @@ def test_reduce_md_files(tmp_path):
     assert list(red.attrs["seeds"]) == [1, 2] and red.attrs["model"] == "md"
     assert red.count2d.dims == ("time", "x2d", "y") and red.instability_ratio.sizes["band"] == 3
     out = ensemble.write_reduced(red, tmp_path / "reduced" / f"{ensemble.case_name(red.attrs)}.nc")
-    assert out.name == "md_up20_eps0.95.nc" and not out.with_name(out.name + ".tmp").exists()
+    assert out.name == "md_up20_eps0.95.nc" and not list(out.parent.glob(out.name + ".tmp*"))
     back = ensemble.open_reduced(out)
     xr.testing.assert_allclose(back["T"], red["T"])
 
@@ -113,3 +113,25 @@ def test_open_members_stacks_seeds(tmp_path):
     # The stacked form reduces like the list of members.
     red = ensemble.reduce_members(open_members(paths))
     xr.testing.assert_allclose(red.density, ensemble.reduce_md(paths).density)
+
+
+def test_config_digest_ignores_where_the_results_go():
+    from analysis.manifest import config_digest
+    config = {"profile": "paper", "results": "results", "md": {"members": 25}}
+    assert config_digest({**config, "results": "/elsewhere"}) == config_digest(config)
+    assert config_digest({**config, "md": {"members": 24}}) != config_digest(config)
+
+
+def test_figure_files_carry_the_provenance_of_their_data(tmp_path):
+    import matplotlib.pyplot as plt
+    from PIL import Image
+    from analysis import figures
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    data = xr.Dataset({"y": ("x", [0.0, 1.0])}, attrs={"git_commit": "abc123", "profile": "ci", "config_sha256": "f00"})
+    out = figures.save(fig, tmp_path / "figX", data)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["figX.nc", "figX.pdf", "figX.png"]  # no temporary left
+    origin = "git_commit abc123; profile ci; config_sha256 f00"
+    assert Image.open(tmp_path / "figX.png").text["Description"] == origin
+    assert f"/Subject ({origin})".encode() in (tmp_path / "figX.pdf").read_bytes()
+    assert len(out) == 3

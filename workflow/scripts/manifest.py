@@ -1,11 +1,11 @@
 """Provenance manifest: git commit, configuration, packages, checksums of every artifact and raw run."""
 import json
-from pathlib import Path
 
 from analysis import manifest
+from analysis.io import temporary_path
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 record = manifest.manifest(sm.input.artifacts, sm.input.runs, sm.config, sm.config["profile"])
-tmp = Path(sm.output[0] + ".tmp")
+tmp = temporary_path(sm.output[0])
 tmp.write_text(json.dumps(record, indent=1))
 tmp.replace(sm.output[0])
