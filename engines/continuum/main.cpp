@@ -355,6 +355,7 @@ int main(int argc, char** argv) {
                             {"T1_code", kT1},
                             {"cooling", std::string(opt.cooling.on ? "on" : "off")},
                             {"perturbation_statistic", std::string("standard deviation")},
+                            {"snapshots_written", snaps},  // (/snapshots/<i> in this order; none in 1D)
                             {"steps", static_cast<std::int64_t>(sim.steps())},
                             {"cell_updates", updates},
                             {"wall_seconds", wall},

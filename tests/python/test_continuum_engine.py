@@ -46,7 +46,7 @@ def test_riemann_output_layout_and_provenance(bin_dir, tmp_path):
 def test_piston_2d_profiles_and_snapshots(bin_dir, tmp_path):
     out = tmp_path / "p2.h5"
     r = run([euler(bin_dir), "--dim", "2", "--length", "12", "--height", "4", "--dx", "0.25", "--t-end", "0.6",
-             "--dt-out", "0.1", "--snapshots", "0.3,0.5", "--perturb", "0.1", "--seed", "3", "--out", out])
+             "--dt-out", "0.1", "--snapshots", "0.5,0.3,2", "--perturb", "0.1", "--seed", "3", "--out", out])
     assert r.returncode == 0, r.stderr
     ds = open_group(out, "profiles")
     assert ds["density_rms"].dims == ("time", "x")
@@ -56,6 +56,8 @@ def test_piston_2d_profiles_and_snapshots(bin_dir, tmp_path):
     np.testing.assert_allclose(first["ux"], -20.0, rtol=1e-12)
     a = provenance(out)
     assert a["ny"] == 16 and a["nx"] == 48 and abs(a["d"] - 0.039028) < 1e-5
+    # given out of order, one after t_end: the groups in time order, and the list of those written
+    np.testing.assert_allclose(a["snapshots_written"], [0.3, 0.5])
     for i, t in enumerate((0.3, 0.5)):
         snap = open_group(out, f"snapshots/{i}")
         assert snap["density"].dims == ("x", "y") and snap["T"].shape == (48, 16)
