@@ -115,20 +115,28 @@ void Cli::fail(const std::string& message) const {
   std::exit(2);
 }
 
+namespace {
+// "" if text is a number within range, else why not (what follows "<flag>: " in the message).
+std::string check_real(const std::string& text, const Range& range, const std::string& name) {
+  const std::string expected = " (expected " + range.describe(name) + ")";
+  double v = 0;
+  try {
+    std::size_t used = 0;
+    v = std::stod(text, &used);
+    if (used != text.size()) return "'" + text + "' is not a number" + expected;
+  } catch (const std::invalid_argument&) {
+    return "'" + text + "' is not a number" + expected;
+  } catch (const std::out_of_range&) {  // beyond a double's range, or below its normal numbers (1e-310)
+    return "value " + text + " is out of range" + expected;
+  }
+  if (!range.contains(v)) return "value " + text + " is out of range" + expected;
+  return "";
+}
+}  // namespace
+
 Cli& Cli::real(const std::string& flag, double& value, const std::string& help, Range range) {
   const std::string name = attr_name(flag);
-  auto check = [range, flag, name](const std::string& text) -> std::string {
-    double v = 0;
-    try {
-      std::size_t used = 0;
-      v = std::stod(text, &used);
-      if (used != text.size()) throw std::invalid_argument(text);
-    } catch (const std::exception&) {
-      return "'" + text + "' is not a number (expected " + range.describe(name) + ")";
-    }
-    if (!range.contains(v)) return "value " + text + " is out of range (expected " + range.describe(name) + ")";
-    return "";
-  };
+  auto check = [range, name](const std::string& text) { return check_real(text, range, name); };
   app_->add_option(flag, value, help + " [" + range.describe(name) + "]")->check(CLI::Validator(check, "REAL"));
   recorders_.push_back([name, &value](Attributes& a) { a.emplace_back(name, value); });
   return *this;
@@ -161,20 +169,7 @@ Cli& Cli::reals(const std::string& flag, std::vector<double>& value, const std::
   opt->delimiter(',');
   list_flags_.push_back(flag);
   opt->check(CLI::Validator(
-      [range, name](const std::string& text) -> std::string {
-        try {
-          std::size_t used = 0;
-          const double v = std::stod(text, &used);
-          if (used != text.size()) throw std::invalid_argument(text);
-          if (!range.contains(v)) return "value " + text + " is out of range (expected " + range.describe(name) + ")";
-        } catch (const std::invalid_argument&) {
-          return "'" + text + "' is not a number";
-        } catch (const std::out_of_range&) {
-          return "'" + text + "' is not a finite number";
-        }
-        return "";
-      },
-      "REAL,..."));
+      [range, name](const std::string& text) { return check_real(text, range, name); }, "REAL,..."));
   if (count > 0) {
     rules_.push_back([&value, count, flag]() -> std::string {
       if (value.size() != count)

@@ -135,6 +135,8 @@ def test_planar_piston_shock_stays_planar_in_2d(bin_dir, tmp_path, riemann, plan
     (["--dim", "2", "--dx", "0.002"], "--dx/--height"),  # 39 GiB of fields
     (["--length", "5", "--dx", "0.1", "--t-end", "1e12", "--dt-out", "1e11"], "--t-end"),  # 5e14 steps
     (["--length", "5", "--dx", "0.1", "--t-end", "6", "--dt-out", "1e10"], "--dt-out"),  # no interval
+    (["--eta", "1e-310"], "--eta: value 1e-310 is out of range"),  # (a subnormal: was "not a number")
+    (["--dim", "2", "--snapshots", "1e400"], "--snapshots: value 1e400 is out of range"),
 ])
 def test_bad_flags_stop_with_one_line(bin_dir, tmp_path, args, pattern):
     r = run([euler(bin_dir), *args], cwd=tmp_path)
