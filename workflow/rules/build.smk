@@ -17,6 +17,8 @@ rule build_engine:
     log:
         "build/logs/{engine}.log",
     threads: workflow.cores
+    # (flock: both engines share build/, and a cluster's local jobs are not bound by the cores as here)
     shell:
-        "(cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
-        " cmake --build build --target {wildcards.engine} -j {threads}) > {log} 2>&1 && touch {output}"
+        "mkdir -p build && flock build/.cmake.lock sh -c '"
+        "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
+        "cmake --build build --target {wildcards.engine} -j {threads}' > {log} 2>&1 && touch {output}"
