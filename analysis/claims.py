@@ -20,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from . import manifest, relaxation
+from .io import write_text
 from .diagnostics import case_diagnostics, tau_summary
 from .products import flag as _check  # (True, False or None: an undefined flag read back as NaN is None)
 
@@ -429,10 +430,9 @@ def claims_markdown(claims: list[dict]) -> str:
 def write_claims(claims: list[dict], json_path: str | Path, md_path: str | Path | None = None,
                  provenance: dict | None = None) -> None:
     """claims.json as {"provenance": ..., "claims": [...]} and claims.md with the same provenance line."""
-    json_path = Path(json_path)
-    json_path.write_text(json.dumps({"provenance": provenance or {}, "claims": claims}, indent=1, ensure_ascii=False))
+    write_text(json_path, json.dumps({"provenance": provenance or {}, "claims": claims}, indent=1, ensure_ascii=False))
     if md_path is not None:
-        Path(md_path).write_text(claims_markdown(claims) + manifest.markdown_footer(provenance))
+        write_text(md_path, claims_markdown(claims) + manifest.markdown_footer(provenance))
 
 
 def read_claims(json_path: str | Path) -> list[dict]:

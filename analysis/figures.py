@@ -24,7 +24,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
-from .io import temporary_path, write_netcdf  # noqa: E402
+from .io import replacing, write_netcdf  # noqa: E402
 
 COLOURS = {"particle_path": "white", "c_plus": "black", "c_minus": "tab:blue"}
 OVERLAY_NAMES = {"particle_path": "P", "c_plus": "C+", "c_minus": "C-"}
@@ -156,9 +156,8 @@ def save(fig, stem: str | Path, data: xr.Dataset, formats=("png", "pdf")) -> lis
     out = []
     for ext in formats:
         p = stem.with_name(f"{stem.name}.{ext}")
-        tmp = temporary_path(p)
-        fig.savefig(tmp, format=ext, metadata=metadata.get(ext))
-        tmp.replace(p)
+        with replacing(p) as tmp:
+            fig.savefig(tmp, format=ext, metadata=metadata.get(ext))
         out.append(p)
     if data is not None:
         out.append(write_netcdf(data, stem.with_name(stem.name + ".nc"), invalid_netcdf=True))

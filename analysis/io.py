@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+from contextlib import contextmanager
 from pathlib import Path
 
 import h5py
@@ -28,14 +29,33 @@ def temporary_path(path: str | Path) -> Path:
     return path.with_name(f"{path.name}.tmp-{os.getpid()}")
 
 
+@contextmanager
+def replacing(path: str | Path):
+    """The temporary path to write instead of ``path``: renamed to it when the block completes, removed
+    if the block fails, so that neither a half-written product nor a stray temporary is left."""
+    path = Path(path)
+    tmp = temporary_path(path)
+    try:
+        yield tmp
+        tmp.replace(path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def write_text(path: str | Path, text: str) -> Path:
+    """A text product (JSON, Markdown, TeX), written through replacing()."""
+    with replacing(path) as tmp:
+        tmp.write_text(text)
+    return Path(path)
+
+
 def write_netcdf(ds: xr.Dataset, path: str | Path, **to_netcdf) -> Path:
-    """Write through h5netcdf to a temporary name renamed when complete, so no half-written file ever
-    stands under the final name."""
+    """Write through h5netcdf to a temporary name renamed when complete (replacing())."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = temporary_path(path)
-    ds.to_netcdf(tmp, engine="h5netcdf", **to_netcdf)
-    tmp.replace(path)
+    with replacing(path) as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf", **to_netcdf)
     return path
 
 

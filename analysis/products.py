@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .io import open_netcdf, temporary_path, write_netcdf
+from .io import open_netcdf, replacing, write_netcdf, write_text
 
 GROUPS = {"front": ("shock_front", "shock_front_density", "front_velocity"),
           "particle_paths": ("particle_paths",), "relaxation": (), "repressurisation": ()}
@@ -56,21 +56,12 @@ def _with(stem: Path, suffix: str) -> Path:
     return stem.with_name(stem.name + suffix)
 
 
-def save_diagnostics(diag: dict, stem: str | Path, provenance: dict | None = None) -> list[Path]:
-    """<stem>.json and <stem>.nc; provenance (manifest.stamp) becomes the JSON's "provenance" entry and
-    the netCDF file's root attributes."""
-    stem = Path(stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    numbers = {k: v for k, v in diag.items() if not isinstance(v, (xr.DataArray, xr.Dataset))}
-    if "instability" in numbers:
-        numbers["instability"] = {k: v for k, v in numbers["instability"].items() if k != "series"}
-    if provenance is not None:
-        numbers["provenance"] = provenance
-    js, nc = _with(stem, ".json"), _with(stem, ".nc")
-    tmp_nc = temporary_path(nc)
+def _write_groups(diag: dict, path: Path, provenance: dict | None) -> None:
+    """The diagnostics' arrays in the groups of GROUPS (and the instability series), provenance as root
+    attributes; a valid file even with nothing but numbers."""
     mode = "w"
     if provenance is not None:
-        xr.Dataset(attrs=provenance).to_netcdf(tmp_nc, engine="h5netcdf", mode=mode)
+        xr.Dataset(attrs=provenance).to_netcdf(path, engine="h5netcdf", mode=mode)
         mode = "a"
     for group, names in GROUPS.items():
         if names:
@@ -82,18 +73,31 @@ def save_diagnostics(diag: dict, stem: str | Path, provenance: dict | None = Non
             ds = diag[group]
         else:
             continue
-        ds.to_netcdf(tmp_nc, engine="h5netcdf", group=group, mode=mode, invalid_netcdf=True)
+        ds.to_netcdf(path, engine="h5netcdf", group=group, mode=mode, invalid_netcdf=True)
         mode = "a"
     if "instability" in diag:
         diag["instability"]["series"].to_dataset(name="series").to_netcdf(
-            tmp_nc, engine="h5netcdf", group="instability", mode=mode, invalid_netcdf=True)
+            path, engine="h5netcdf", group="instability", mode=mode, invalid_netcdf=True)
         mode = "a"
-    if mode == "w":  # nothing but numbers: still leave a valid file
-        xr.Dataset().to_netcdf(tmp_nc, engine="h5netcdf")
-    tmp_js = temporary_path(js)
-    tmp_js.write_text(json.dumps(plain(numbers), indent=1))
-    tmp_nc.replace(nc)
-    tmp_js.replace(js)
+    if mode == "w":
+        xr.Dataset().to_netcdf(path, engine="h5netcdf")
+
+
+def save_diagnostics(diag: dict, stem: str | Path, provenance: dict | None = None) -> list[Path]:
+    """<stem>.json and <stem>.nc; provenance (manifest.stamp) becomes the JSON's "provenance" entry and
+    the netCDF file's root attributes."""
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    numbers = {k: v for k, v in diag.items() if not isinstance(v, (xr.DataArray, xr.Dataset))}
+    if "instability" in numbers:
+        numbers["instability"] = {k: v for k, v in numbers["instability"].items() if k != "series"}
+    if provenance is not None:
+        numbers["provenance"] = provenance
+    js, nc = _with(stem, ".json"), _with(stem, ".nc")
+    text = json.dumps(plain(numbers), indent=1)  # (before either file: a failure here leaves both as they were)
+    with replacing(nc) as tmp_nc:
+        _write_groups(diag, tmp_nc, provenance)
+    write_text(js, text)
     return [js, nc]
 
 

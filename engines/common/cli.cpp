@@ -86,7 +86,7 @@ long output_intervals(double t_end, double dt_out) { return std::lround(t_end / 
 
 std::string whole_output_intervals(double t_end, double dt_out) {
   const double k = t_end / dt_out;
-  if (t_end > 0 && k < 0.5) {  // (it would round to no interval at all: a run that does nothing)
+  if (t_end > 0 && k < 1.0 - 1e-9) {  // (not even one interval)
     char msg[160];
     std::snprintf(msg, sizeof msg, "--dt-out: %g is longer than --t-end = %g (no output interval)", dt_out, t_end);
     return msg;
@@ -221,7 +221,9 @@ Cli& Cli::output(const std::string& flag, std::string& value, const std::string&
     // The writer's temporary file created and removed, by its own name (access(W_OK) says yes to
     // root even on a read-only or pseudo file system, and a name too long shows only here).
     const std::string probe = H5File::temporary_path(value);
-    const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+    // (not O_EXCL: a temporary of that name is one left by a killed run whose pid was ours, and the
+    // writer truncates it anyway)
+    const int fd = open(probe.c_str(), O_WRONLY | O_CREAT, 0600);
     if (fd < 0) {
       const int err = errno;
       if (err == ENAMETOOLONG) return flag + ": file name too long (the writer adds '.tmp-<pid>' to it)";

@@ -168,7 +168,8 @@ int main(int argc, char** argv) {
         const double side = f.length / grid_cells().first;
         if (f.dim == 2 && std::round(f.height / side) < 1.0) {
           char msg[200];
-          std::snprintf(msg, sizeof msg, "--height: %g is below half a cell side (%g): no row of square cells", f.height, side);
+          std::snprintf(msg, sizeof msg, "--height: %g is below half a cell side (%g of %g): no row of square cells",
+                        f.height, 0.5 * side, side);
           return msg;
         }
         return "";
@@ -178,7 +179,7 @@ int main(int argc, char** argv) {
         // doubles and 2 flags a cell, Grid/Fields) must fit in memory.
         const auto [nx, ny] = grid_cells();
         const double cells = (nx + 4) * (f.dim == 2 ? ny + 4 : 1.0), gib = cells * 162.0 / (1u << 30);
-        const std::string flag = f.cells > 0 ? "--cells" : (f.dim == 2 ? "--dx/--height" : "--dx");
+        const std::string flag = std::string(f.cells > 0 ? "--cells" : "--dx") + (f.dim == 2 ? "/--height" : "");
         char msg[200] = "";
         if (cells > 2147483647.0)
           std::snprintf(msg, sizeof msg, "%s: the grid would have %.3g cells with its ghosts (at most 2^31 - 1)", flag.c_str(), cells);
@@ -187,9 +188,10 @@ int main(int argc, char** argv) {
         return msg;
       })
       .rule([&]() -> std::string {
-        // The set-up averages the perturbation cells over each grid cell: (Δx / cell)² of them.
-        if (f.dim == 2 && f.perturb > 0 && f.perturb_cell < 1e-3 * f.length / grid_cells().first)
-          return "--perturb-cell: below a thousandth of a grid cell (the set-up would average over 10^6 of them per cell)";
+        // Each grid cell (and each inflow ghost cell, every step) averages the (Δx / cell)² perturbation
+        // cells it covers: at most 100.
+        if (f.dim == 2 && f.perturb > 0 && f.perturb_cell < 0.1 * f.length / grid_cells().first)
+          return "--perturb-cell: below a tenth of a grid cell (each cell would average over more than 100 of them, every step at the inflow)";
         return "";
       })
       .rule([&]() -> std::string {
@@ -252,8 +254,9 @@ int main(int argc, char** argv) {
         }
       }
     sim.initialise(0.0);
-    // The CFL step at t = 0 bounds the steps from below (signal speeds only grow behind a shock):
-    // a run that needs more than 10^9 of them is a flag error, not a hang.
+    // The steps a run would take at the CFL step of t = 0: more than 10^9 is a flag error, not a hang.
+    // (Behind a shock signal speeds only grow; a gas at rest that cools slows down, and so a contrived
+    // run of it, over 10^7 time units, may be refused that would have finished.)
     if (const double steps = f.t_end * sim.signal_speed() / f.cfl; steps > kMaxSteps) {
       char msg[300];
       std::snprintf(msg, sizeof msg, "--t-end: the run would take at least %.3g time steps (t-end x the signal speed / "

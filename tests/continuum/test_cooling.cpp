@@ -119,3 +119,12 @@ TEST(Cooling, StepIsPositiveForAnyDt) {
   c.eta_elastic = 0.2;  // η = 0.3 is above the cut-off: no cooling
   EXPECT_EQ(c.cool(500.0, 1.0, 1.0), 500.0);
 }
+
+// Cold gas far below the threshold (T1 = 1/2 at u* = 10: e^{-50}) cools by less than round-off over any
+// time: the temperature comes back exactly, also in one call over a whole run (the inflow's gas).
+// (1/w² of the unchanged w = T^{-1/2} had given 0.5000000000000001 once the RK4 path was taken.)
+TEST(Cooling, ColdGasBelowTheThresholdIsUnchangedExactly) {
+  granular::euler::Cooling c{true, 0.012, 0.8, 10.0, granular::diameter(0.012), 0.0};
+  for (double rho : {0.7, 1.0, 1.3})
+    for (double dt : {1e-3, 1.0, 6.0, 20.0, 1e3}) EXPECT_EQ(c.cool(0.5, rho, dt), 0.5) << rho << " " << dt;
+}

@@ -1,6 +1,7 @@
 """Reduction from engine-shaped HDF5 files (SPEC section 7 layout) for MD members and a continuum 2D run."""
 import h5py
 import numpy as np
+import pytest
 import xarray as xr
 
 from analysis import closures, ensemble
@@ -135,3 +136,14 @@ def test_figure_files_carry_the_provenance_of_their_data(tmp_path):
     assert Image.open(tmp_path / "figX.png").text["Description"] == origin
     assert f"/Subject ({origin})".encode() in (tmp_path / "figX.pdf").read_bytes()
     assert len(out) == 3
+
+
+def test_a_product_that_fails_midway_leaves_the_old_one_and_no_temporary(tmp_path):
+    from analysis.io import replacing, write_text
+    target = tmp_path / "claims.json"
+    write_text(target, "old")
+    with pytest.raises(RuntimeError):
+        with replacing(target) as tmp:
+            tmp.write_text("half")
+            raise RuntimeError("killed mid-write")
+    assert target.read_text() == "old" and [p.name for p in tmp_path.iterdir()] == ["claims.json"]

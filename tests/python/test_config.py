@@ -121,9 +121,8 @@ def test_case_lists_and_ranges_the_figures_cannot_use_fail_the_dry_run(tmp_path,
 
 def test_a_section_given_as_a_value_is_named(tmp_path):
     # (md=5 replaced the section, and Snakemake's merge of the profile failed with a TypeError)
-    code, output = dry_run(tmp_path, "profile=ci", "md=5")
-    assert_failed_before_planning(code, output)
-    assert error_line(output, "--config md=5").startswith("--config md=5: md is a section, given as a mapping"), output
+    output, line = refusal(tmp_path, "md=5")
+    assert line.startswith("invalid configuration, md: 5 where a section (a mapping) is expected"), line
     assert "TypeError" not in output
 
 
@@ -133,6 +132,7 @@ def test_a_section_given_as_a_value_is_named(tmp_path):
     (["--config=profile=ci", "results=/tmp/r"], "/tmp/r/ci"),
     (["--configfile", "{ci}"], "results/ci"),  # (scripts/reproduce had written the report to results/paper)
     (["--configfile", "{ci}", "--config", "profile=quick"], "results/quick"),  # --config wins
+    (["-Cprofile=ci", 'results="/tmp/a b"'], "/tmp/a b/ci"),
 ])
 def test_scripts_reproduce_finds_the_results_of_its_options(tmp_path, args, where):
     ci = tmp_path / "use-ci.yaml"

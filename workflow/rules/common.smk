@@ -34,15 +34,15 @@ check_profile(config.get("profile"))
 
 
 def check_sections_given_whole():
-    """`--config md=5` replaces the section md by a number, and Snakemake's own merge of the profile
-    then fails with a TypeError: named here instead."""
+    """`--config md=5` (or `md: 5` in a --configfile) replaces the section md by a number, and
+    Snakemake's own merge of the profile then fails with a TypeError: named here instead."""
     import yaml
     schema = yaml.safe_load(Path(workflow.basedir, "schemas/config.schema.yaml").read_text())["properties"]
     for key, value in workflow.overwrite_config.items():
         section = schema.get(key, {})
         if section.get("type") == "object" and not isinstance(value, dict):
-            raise WorkflowError(f"--config {key}={value}: {key} is a section, given as a mapping, "
-                                f"e.g. {key}={{{next(iter(section['properties']))}: ...}}")
+            raise WorkflowError(f"invalid configuration, {key}: {value!r} where a section (a mapping) is expected, "
+                                f"e.g. --config '{key}={{{next(iter(section['properties']))}: ...}}'")
 
 
 check_sections_given_whole()

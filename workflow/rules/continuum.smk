@@ -31,4 +31,4 @@ rule continuum:
         f"{R}/benchmarks/{{model}}/{{case}}.tsv"
     threads: 1
     shell:
-        "rm -f {output}.tmp-*; {input.engine} {params.flags} --out {output} 2> {log}"
+        "rm -f {output:q}.tmp-*; {input.engine:q} {params.flags} --out {output:q} 2> {log:q}"

@@ -33,8 +33,8 @@ rule reproduction_pdf:
     # its working directory): an .aux truncated by an interrupted run had made every later run fail
     # until removed by hand.
     shell:
-        "log=$(realpath -m {log}) && tex=$(realpath {input.tex}) && pdf=$(realpath -m {output}) && "
-        "cd {M} && work=$(mktemp -d pdflatex-XXXXXX) && trap 'rm -rf \"$PWD/$work\"' EXIT && "
-        "(pdflatex -interaction=nonstopmode -halt-on-error -output-directory=$work $tex && "
-        " pdflatex -interaction=nonstopmode -halt-on-error -output-directory=$work $tex) > $log 2>&1 && "
-        "mv $work/reproduction.pdf $pdf"
+        "log=$(realpath -m {log:q}) && tex=$(realpath {input.tex:q}) && pdf=$(realpath -m {output:q}) && "
+        "cd {M:q} && work=$(mktemp -d pdflatex-XXXXXX) && trap 'rm -rf \"$PWD/$work\"' EXIT && "
+        "(pdflatex -interaction=nonstopmode -halt-on-error -output-directory=\"$work\" \"$tex\" && "
+        " pdflatex -interaction=nonstopmode -halt-on-error -output-directory=\"$work\" \"$tex\") > \"$log\" 2>&1 && "
+        "mv \"$work/reproduction.pdf\" \"$pdf\""

@@ -29,4 +29,4 @@ rule md_member:
         mem_mb=MD["resources"]["mem_mb"],
         runtime=MD["resources"]["runtime"],
     shell:
-        "rm -f {output}.tmp-*; {input.engine} {params.flags} --out {output} 2> {log}"
+        "rm -f {output:q}.tmp-*; {input.engine:q} {params.flags} --out {output:q} 2> {log:q}"

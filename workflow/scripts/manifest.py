@@ -2,10 +2,8 @@
 import json
 
 from analysis import manifest
-from analysis.io import temporary_path
+from analysis.io import write_text
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 record = manifest.manifest(sm.input.artifacts, sm.input.runs, sm.config, sm.config["profile"])
-tmp = temporary_path(sm.output[0])
-tmp.write_text(json.dumps(record, indent=1))
-tmp.replace(sm.output[0])
+write_text(sm.output[0], json.dumps(record, indent=1))

@@ -3,6 +3,7 @@ import json
 from pathlib import Path
 
 from analysis import claims as claims_module, closures, manifest, manuscript
+from analysis.io import write_text
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 config = sm.config
@@ -16,12 +17,12 @@ lx = md["n"] / (closures.number_density(config["gas"]["eta"]) * md["ly"])  # the
 numbers = manuscript.numbers_from(summary, lx)
 text = manuscript.numbers_tex(numbers, head)
 text += f"\\newcommand{{\\ProfileName}}{{{config['profile']}}}\n\\newcommand{{\\CommitShort}}{{{commit[:12]}}}\n"
-Path(sm.output.numbers).write_text(text)
-Path(sm.output.table).write_text(manuscript.numbers_table_tex(numbers, head))
-Path(sm.output.claims).write_text(manuscript.claims_tex(
+write_text(sm.output.numbers, text)
+write_text(sm.output.table, manuscript.numbers_table_tex(numbers, head))
+write_text(sm.output.claims, manuscript.claims_tex(
     [{**c, "evidence": c["evidence"].get("criterion", "") if isinstance(c["evidence"], dict) else str(c["evidence"])}
      for c in claims], head))
 captions = manuscript.figure_captions(config)
-Path(sm.output.figures).write_text(manuscript.figures_tex(
+write_text(sm.output.figures, manuscript.figures_tex(
     [{"file": f"figures/{name}.pdf", "caption": captions[name], "label": f"fig:{name}"}
      for name in sm.params.figures], head))

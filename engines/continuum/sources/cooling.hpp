@@ -35,8 +35,13 @@ struct Cooling {
       return T / (a * a);
     }
     const double u2 = ustar * ustar;
-    // s > 40: F < 2e-16, so the relative change K √T F Δt is below round-off (cold upstream gas).
-    if (u2 > 160.0 * T && k * sqrtT * dt < 1.0) return T;
+    // s > 40: F < 2e-16, so the relative change K √T F Δt is below round-off (cold upstream gas), for
+    // a step (K √T Δt < 1) or any time whose bound by F(s) is below it (the inflow's gas, cooled
+    // over the whole run in one call: through the loop below, 1/w² gave back 0.5000000000000001).
+    if (u2 > 160.0 * T) {
+      const double s = 0.25 * u2 / T;
+      if (k * sqrtT * dt < 1.0 || k * sqrtT * std::exp(-s) * (1.0 + s) * dt < 0x1p-53) return T;
+    }
     auto f = [&](double w) {
       const double s = 0.25 * u2 * w * w;
       return 0.5 * k * std::exp(-s) * (1.0 + s);
