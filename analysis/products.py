@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .io import open_netcdf, replacing, write_netcdf, write_text
+from .io import open_netcdf, replacing, write_netcdf
 
 GROUPS = {"front": ("shock_front", "shock_front_density", "front_velocity"),
           "particle_paths": ("particle_paths",), "relaxation": (), "repressurisation": ()}
@@ -94,10 +94,9 @@ def save_diagnostics(diag: dict, stem: str | Path, provenance: dict | None = Non
     if provenance is not None:
         numbers["provenance"] = provenance
     js, nc = _with(stem, ".json"), _with(stem, ".nc")
-    text = json.dumps(plain(numbers), indent=1)  # (before either file: a failure here leaves both as they were)
-    with replacing(nc) as tmp_nc:
+    with replacing(nc) as tmp_nc, replacing(js) as tmp_js:  # (both renamed only once both are written)
         _write_groups(diag, tmp_nc, provenance)
-    write_text(js, text)
+        tmp_js.write_text(json.dumps(plain(numbers), indent=1))
     return [js, nc]
 
 

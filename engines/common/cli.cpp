@@ -221,9 +221,12 @@ Cli& Cli::output(const std::string& flag, std::string& value, const std::string&
     // The writer's temporary file created and removed, by its own name (access(W_OK) says yes to
     // root even on a read-only or pseudo file system, and a name too long shows only here).
     const std::string probe = H5File::temporary_path(value);
-    // (not O_EXCL: a temporary of that name is one left by a killed run whose pid was ours, and the
-    // writer truncates it anyway)
-    const int fd = open(probe.c_str(), O_WRONLY | O_CREAT, 0600);
+    // (not O_EXCL: a regular file of that name is a temporary left by a killed run whose pid was
+    // ours, which the writer truncates anyway; anything else there is neither followed nor opened)
+    const fs::file_status stale = fs::symlink_status(fs::path(probe), ec);
+    if (fs::exists(stale) && !fs::is_regular_file(stale))
+      return flag + ": '" + probe + "', the writer's temporary file, exists and is not a regular file";
+    const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_NONBLOCK, 0600);
     if (fd < 0) {
       const int err = errno;
       if (err == ENAMETOOLONG) return flag + ": file name too long (the writer adds '.tmp-<pid>' to it)";

@@ -129,10 +129,13 @@ def test_a_section_given_as_a_value_is_named(tmp_path):
 @pytest.mark.parametrize("args, where", [
     ([], "results/paper"),
     (["--cores", "1", "--config", "profile=quick"], "results/quick"),
-    (["--config=profile=ci", "results=/tmp/r"], "/tmp/r/ci"),
+    (["--config", "profile=ci", "results=/tmp/r"], "/tmp/r/ci"),
+    (["--config=profile=ci", "results=/tmp/r"], "results/ci"),  # (as Snakemake: results=... is then a target)
     (["--configfile", "{ci}"], "results/ci"),  # (scripts/reproduce had written the report to results/paper)
     (["--configfile", "{ci}", "--config", "profile=quick"], "results/quick"),  # --config wins
-    (["-Cprofile=ci", 'results="/tmp/a b"'], "/tmp/a b/ci"),
+    (["-Cprofile=ci"], "results/ci"), (["-C=profile=ci"], "results/ci"), (["-pC", "profile=ci"], "results/ci"),
+    (["-C", "profile=ci", 'results="/tmp/a b"'], "/tmp/a b/ci"), (["-C", "profile=ci", "results=null"], "null/ci"),
+    (["--config", "profile=ci", "--config", "results=/tmp/x"], "/tmp/x/paper"),  # (Snakemake keeps the last)
 ])
 def test_scripts_reproduce_finds_the_results_of_its_options(tmp_path, args, where):
     ci = tmp_path / "use-ci.yaml"

@@ -193,6 +193,13 @@ def test_an_output_path_that_is_no_regular_file_is_left_alone(bin_dir, tmp_path,
         assert r.returncode == 2 and len(lines) == 1 and "--out" in lines[0] and kind in lines[0], r.stderr
     assert fifo.is_fifo() and link.is_symlink() and not (tmp_path / "target.h5").exists()
     assert Path("/dev/null").is_char_device()
+    # a link where the writer's temporary (name.tmp-<its pid>) goes: refused, neither followed nor opened
+    r = subprocess.run(["bash", "-c", 'ln -s "$1/elsewhere" "$1/t.h5.tmp-$$"; exec "$0" --out "$1/t.h5" --t-end 0.1 '
+                        '--dt-out 0.1', bin_dir / engine, tmp_path], capture_output=True, text=True)
+    assert r.returncode == 2 and "the writer's temporary file, exists and is not a regular file" in r.stderr, r.stderr
+    assert not (tmp_path / "elsewhere").exists()
+    for p in tmp_path.glob("t.h5.tmp-*"):
+        p.unlink()
     # a name whose temporary file (name.tmp-<pid>) would be too long: refused before the run
     r = run([bin_dir / engine, "--out", tmp_path / ("a" * 250 + ".h5")], cwd=tmp_path)
     assert r.returncode == 2 and "--out: file name too long" in r.stderr, r.stderr
