@@ -20,8 +20,8 @@ import numpy as np
 import xarray as xr
 
 from . import manifest, relaxation
-from .io import write_text
 from .diagnostics import case_diagnostics, tau_summary
+from .io import write_text
 from .products import flag as _check  # (True, False or None: an undefined flag read back as NaN is None)
 
 TIME_TOLERANCE = 0.5

@@ -48,6 +48,23 @@ std::string nearest_flag(const CLI::App& app, const std::string& unknown) {
   return best;
 }
 
+// "" if text is a number within range, else why not (what follows "<flag>: " in the message).
+std::string check_real(const std::string& text, const Range& range, const std::string& name) {
+  const std::string expected = " (expected " + range.describe(name) + ")";
+  double v = 0;
+  try {
+    std::size_t used = 0;
+    v = std::stod(text, &used);
+    if (used != text.size()) return "'" + text + "' is not a number" + expected;
+  } catch (const std::invalid_argument&) {
+    return "'" + text + "' is not a number" + expected;
+  } catch (const std::out_of_range&) {  // beyond a double's range, or below its normal numbers (1e-310)
+    return "value " + text + " is out of range" + expected;
+  }
+  if (!range.contains(v)) return "value " + text + " is out of range" + expected;
+  return "";
+}
+
 std::string format_number(double v) {
   std::ostringstream s;
   s << v;
@@ -114,25 +131,6 @@ void Cli::fail(const std::string& message) const {
   std::cerr << program_ << ": error: " << line << '\n';
   std::exit(2);
 }
-
-namespace {
-// "" if text is a number within range, else why not (what follows "<flag>: " in the message).
-std::string check_real(const std::string& text, const Range& range, const std::string& name) {
-  const std::string expected = " (expected " + range.describe(name) + ")";
-  double v = 0;
-  try {
-    std::size_t used = 0;
-    v = std::stod(text, &used);
-    if (used != text.size()) return "'" + text + "' is not a number" + expected;
-  } catch (const std::invalid_argument&) {
-    return "'" + text + "' is not a number" + expected;
-  } catch (const std::out_of_range&) {  // beyond a double's range, or below its normal numbers (1e-310)
-    return "value " + text + " is out of range" + expected;
-  }
-  if (!range.contains(v)) return "value " + text + " is out of range" + expected;
-  return "";
-}
-}  // namespace
 
 Cli& Cli::real(const std::string& flag, double& value, const std::string& help, Range range) {
   const std::string name = attr_name(flag);

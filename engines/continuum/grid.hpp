@@ -11,9 +11,10 @@ enum Var { RHO = 0, MX = 1, MY = 2, EN = 3 };     // conserved: ρ, ρu, ρv, E
 enum Prim { PRHO = 0, PU = 1, PV = 2, PP = 3 };   // primitive: ρ, u, v, p
 
 struct Grid {
+  static constexpr int kGhosts = 2;  // ghost layers per side (two for MUSCL)
   int dim = 1;
   int nx = 1, ny = 1;       // interior cells
-  int gx = 2, gy = 0;       // ghost layers (two for MUSCL; none along y in 1D)
+  int gx = kGhosts, gy = 0;  // ghost layers (none along y in 1D)
   double dx = 1, dy = 1;
   double x_lo = 0, y_lo = 0;
 
@@ -22,7 +23,7 @@ struct Grid {
     g.dim = dim;
     g.nx = nx;
     g.ny = dim == 2 ? ny : 1;
-    g.gy = dim == 2 ? 2 : 0;
+    g.gy = dim == 2 ? kGhosts : 0;
     g.dx = dx;
     g.dy = dim == 2 ? dy : 1.0;
     g.x_lo = x_lo;
@@ -44,6 +45,8 @@ struct Fields {
   std::array<std::vector<double>, 4> Wh;       // MUSCL-Hancock half-step cell-centre states
   std::array<std::vector<double>, 4> Sx, Sy;   // limited slopes (differences per cell)
   std::vector<std::uint8_t> shock_x, shock_y;  // cell in a strong shock along x, y (hybrid solver)
+  // Memory per cell (ghosts included) of what allocate() makes: U, W, Wh, Sx, Sy and the two flags.
+  static constexpr double kBytesPerCell = 5 * 4 * sizeof(double) + 2 * sizeof(std::uint8_t);
   void allocate(const Grid& g) {
     for (auto* set : {&U, &W, &Wh, &Sx, &Sy})
       for (auto& v : *set) v.assign(g.size(), 0.0);

@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
     const double ny = f.dim == 2 ? std::max(1.0, std::round(f.height / (f.length / nx))) : 1.0;
     return std::pair{nx, ny};
   };
+  auto cell_side = [&] { return f.length / grid_cells().first; };  // Δx (and about Δy)
   auto state_rule = [&](const char* flag, const std::vector<double>& w) -> std::string {
     if (w.size() == 3 && !(w[0] > 0.0 && w[2] > 0.0 && std::isfinite(w[1])))
       return std::string(flag) + ": density and pressure must be > 0 (rho,u,p)";
@@ -165,7 +166,7 @@ int main(int argc, char** argv) {
       })
       .rule([&]() -> std::string {
         // Square cells in 2D: at least one row of them across the height.
-        const double side = f.length / grid_cells().first;
+        const double side = cell_side();
         if (f.dim == 2 && std::round(f.height / side) < 1.0) {
           char msg[200];
           std::snprintf(msg, sizeof msg, "--height: %g is below half a cell side (%g of %g): no row of square cells",
@@ -175,10 +176,11 @@ int main(int argc, char** argv) {
         return "";
       })
       .rule([&]() -> std::string {
-        // Cell indices are 32-bit (at most 2^31 - 1 cells, ghosts included), and the fields (20
-        // doubles and 2 flags a cell, Grid/Fields) must fit in memory.
+        // Cell indices are 32-bit (at most 2^31 - 1 cells, ghosts included), and the fields
+        // (Fields::kBytesPerCell) must fit in memory.
         const auto [nx, ny] = grid_cells();
-        const double cells = (nx + 4) * (f.dim == 2 ? ny + 4 : 1.0), gib = cells * 162.0 / (1u << 30);
+        const double ghosts = 2 * Grid::kGhosts;
+        const double cells = (nx + ghosts) * (f.dim == 2 ? ny + ghosts : 1.0), gib = cells * Fields::kBytesPerCell / (1u << 30);
         const std::string flag = std::string(f.cells > 0 ? "--cells" : "--dx") + (f.dim == 2 ? "/--height" : "");
         char msg[200] = "";
         if (cells > 2147483647.0)
@@ -190,7 +192,7 @@ int main(int argc, char** argv) {
       .rule([&]() -> std::string {
         // Each grid cell (and each inflow ghost cell, every step) averages the (Δx / cell)² perturbation
         // cells it covers: at most 100.
-        if (f.dim == 2 && f.perturb > 0 && f.perturb_cell < 0.1 * f.length / grid_cells().first)
+        if (f.dim == 2 && f.perturb > 0 && f.perturb_cell < 0.1 * cell_side())
           return "--perturb-cell: below a tenth of a grid cell (each cell would average over more than 100 of them, every step at the inflow)";
         return "";
       })

@@ -157,17 +157,24 @@ MD_CASES, CONT1D_CASES, CONT2D_CASES, INELASTIC_CASES = (
     cases_by_name(s) for s in ("md", "continuum_1d", "continuum_2d", "inelastic_1d"))
 
 
+# The cases the figures draw (figures.smk): the paper's main case, the MD cases at ε = 0.95 by u_p
+# (figures 5, 6) and at u_p = 20 by ε (figure 7).
+MAIN = case_name({"up": 20, "eps": 0.95})
+UP_SERIES = [name for name, c in sorted(MD_CASES.items(), key=lambda nc: nc[1]["up"]) if c["eps"] == 0.95]
+EPS_SERIES = [name for name, c in sorted(MD_CASES.items(), key=lambda nc: -nc[1]["eps"]) if c["up"] == 20]
+
+
 def check_case_lists():
-    """What the figures read off the case lists (figures.smk): the paper's main case in every section,
-    and a 1D twin for each MD case of the u_p series (ε = 0.95) and the ε series (u_p = 20)."""
-    main = case_name({"up": 20, "eps": 0.95})
+    """What the figures read off the case lists: the main case in every section, and a 1D twin for each
+    MD case of the u_p and ε series (figures 6 and 7 pair them)."""
     for section, cases in (("md", MD_CASES), ("continuum_1d", CONT1D_CASES), ("continuum_2d", CONT2D_CASES),
                            ("inelastic_1d", INELASTIC_CASES)):
-        if main not in cases:
+        if MAIN not in cases:
             raise WorkflowError(f"invalid configuration, {section}.cases: no {{up: 20, eps: 0.95}}, the paper's main "
                                 "case, which figures 1-4 and S1 draw")
-    for name, c in MD_CASES.items():
-        if (c["eps"] == 0.95 or c["up"] == 20) and name not in CONT1D_CASES:
+    for name in dict.fromkeys(UP_SERIES + EPS_SERIES):
+        if name not in CONT1D_CASES:
+            c = MD_CASES[name]
             raise WorkflowError(f"invalid configuration, continuum_1d.cases: no {{up: {c['up']}, eps: {c['eps']}}}, the "
                                 "1D twin of that md case (figures 6 and 7 pair every MD case at eps = 0.95 or u_p = 20 with it)")
 

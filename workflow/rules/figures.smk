@@ -1,9 +1,7 @@
 # Figures of SPEC section 6 (PNG + PDF + the data behind each, .nc), at screen size in figures/ and at the
 # paper's layout in manuscript/figures/. Cases are read off the config: the paper's main case
 # (u_p = 20, ε = 0.95), the ε = 0.95 cases by u_p (figures 5, 6), the u_p = 20 cases by ε (figure 7).
-MAIN = case_name({"up": 20, "eps": 0.95})
-UP_SERIES = [case_name(c) for c in sorted(config["md"]["cases"], key=lambda c: c["up"]) if c["eps"] == 0.95]
-EPS_SERIES = [case_name(c) for c in sorted(config["md"]["cases"], key=lambda c: -c["eps"]) if c["up"] == 20]
+# (MAIN, UP_SERIES, EPS_SERIES: common.smk, whose checks need them)
 FIGURE_CODE = analysis_code("figures", "products", "ensemble", "characteristics")
 
 
