@@ -1,34 +1,91 @@
-"""The claims of SPEC section 6 evaluated from the data into ``{id, statement, holds, evidence}`` records.
+"""The paper's claims as stated tests (SPEC sections 6 and 8), evaluated from the cases' diagnostics.
 
-Input: the reduced Datasets of the cases (analysis.ensemble; attrs model, up, eps, ustar), any
-subset. Every verdict is computed from diagnostics of the data (analysis.diagnostics), never from
-constants; ``holds`` is None when a case the claim needs is missing or its diagnostic is undefined
-(unless another of its checks fails, which alone refutes it: a three-valued "and", _all_checks),
-or when the data do not decide (a comparison of τ_R, or a re-pressurisation rebound with its threshold,
-within RESOLUTION of its uncertainty).
-The tolerances on the paper's times are stated in each record's evidence (``criterion``):
-times quoted as "t ≈ a" are taken to hold within ±0.5 λ1/u_rms1 (10 output intervals).
+Each claim is declared once in CLAIMS: its id, the statement, the paper's sentence it tests
+(``paper_text``), the criterion with its numbers, the function that evaluates it, and the other
+reasonable criteria it is also evaluated under (``robustness``: the criterion used before SPEC
+section 8 among them). A verdict is True, False or None ("not decided": the data cannot decide at
+their precision, or a case the claim needs is missing). A claim of agreement is an equivalence test
+(``equivalent``): it holds when the difference and twice its standard error lie inside the tolerance,
+fails when the difference lies outside it by more than that, and is undecided otherwise, so noisier
+data never make agreement easier. A claim of order is a comparison beyond twice the standard error
+(``beyond``). Times quoted as "t ≈ a" hold within ±TIME_TOLERANCE.
+
+The readings of SPEC section 8 were written after the earlier verdicts had been seen: the records
+say so (``post_hoc``), and a confirmation ensemble with a fresh seed base gives verdicts beside them.
 """
 from __future__ import annotations
 
 import json
 import math
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Mapping
+from typing import Callable, Iterable, Mapping
 
 import numpy as np
 import xarray as xr
 
-from . import manifest, relaxation
+from . import manifest, structure
 from .diagnostics import case_diagnostics, tau_summary
 from .io import write_text
-from .products import flag as _check  # (True, False or None: an undefined flag read back as NaN is None)
+from .products import flag as _check, plain
 
 TIME_TOLERANCE = 0.5
-SPEED_TOLERANCE = 0.10  # relative spread allowed for "the same developed speed"
-PLATEAU_TOLERANCE = 0.25  # relative change of τ_R over the late half of ξ allowed for "constant"
-RESOLUTION = 2.0  # two τ_R differ when they are this many combined standard errors apart (a rebound and its threshold too)
+ERRORS = 2.0  # differences are read at twice their standard error
+SPEED_TOLERANCE = 0.10  # "the same developed speed", "a constant speed": within 10 % of the developed speed
+PLATEAU_TOLERANCE = 0.25  # "tends to a constant": τ_R changes by at most 25 % of its mean over the developed paths
+ONSET_TOLERANCE = 0.3  # "coincides": |onset - t_C-| within 0.3 time units
+WINDOW = (1.5, 2.7)  # "between t = 1.5 and t = 2.7"
+GROWTH_TIMES = (2.7, 3.9)  # "grow from there": the snapshots at 2.7 and 3.9
+NEAR_PISTON = 3.0  # bands within 3 λ1 of the piston
+STABILITY_UNTIL = 6.0
+RESOLUTION = 2.0  # the earlier criteria's resolution: two values differ beyond this many combined errors
 
+
+# ---- three-valued logic ------------------------------------------------------------------------------
+
+def _finite(*values) -> bool:
+    return all(v is not None and np.isfinite(v) for v in values)
+
+
+def equivalent(difference, se, tolerance, errors: float = ERRORS):
+    """True when |difference| + errors·se ≤ tolerance, False when |difference| - errors·se > tolerance,
+    else None (a difference or error that is undefined is None too)."""
+    if not _finite(difference, se, tolerance):
+        return None
+    if abs(difference) + errors * se <= tolerance:
+        return True
+    return False if abs(difference) - errors * se > tolerance else None
+
+
+def beyond(difference, se, errors: float = ERRORS):
+    """True when difference > errors·se, False when difference < -errors·se, else None."""
+    if not _finite(difference, se):
+        return None
+    return True if difference > errors * se else (False if difference < -errors * se else None)
+
+
+def all_of(values):
+    """Three-valued "and": False if one is False, else None if one is None, else True."""
+    values = [_check(v) for v in (values.values() if isinstance(values, Mapping) else values)]
+    return False if False in values else (None if None in values else True)
+
+
+def any_of(values):
+    """Three-valued "or": True if one is True, else None if one is None (or there are none), else False."""
+    values = [_check(v) for v in values]
+    return True if True in values else (None if None in values or not values else False)
+
+
+def _not(v):
+    v = _check(v)
+    return None if v is None else not v
+
+
+def _near(t, target, tol=TIME_TOLERANCE):
+    return bool(abs(t - target) <= tol) if _finite(t) else None
+
+
+# ---- the cases ---------------------------------------------------------------------------------------
 
 class _Diagnosed:
     """A case known by its diagnostics alone (analysis.products.load_diagnostics), with the attrs of a Dataset."""
@@ -46,167 +103,182 @@ class Cases:
         self.datasets = [_Diagnosed(v) if isinstance(v, dict) else v for v in values]
         self._diag = {i: v for i, v in enumerate(values) if isinstance(v, dict)}
 
-    def get(self, model: str, up: float, eps: float) -> dict | None:
+    def _find(self, match) -> dict | None:
         for i, ds in enumerate(self.datasets):
-            a = ds.attrs
-            if str(a.get("model")) == model and math.isclose(float(a["up"]), up) and \
-                    math.isclose(float(a["eps"]), eps):
+            if match(ds.attrs):
                 if i not in self._diag:
                     self._diag[i] = case_diagnostics(ds)
                 return self._diag[i]
         return None
 
-    def md_continuum_pairs(self):
-        """(u_p, ε, MD diagnostics, continuum-1D diagnostics) of every MD case that has its 1D twin."""
-        for ds in self.datasets:
-            a = ds.attrs
-            if a.get("model") != "md":
-                continue
-            up, eps = float(a["up"]), float(a["eps"])
-            cont = self.get("cont1d", up, eps)
-            if cont is not None:
-                yield up, eps, self.get("md", up, eps), cont
+    def get(self, model: str, up: float, eps: float) -> dict | None:
+        return self._find(lambda a: str(a.get("model")) == model and math.isclose(float(a["up"]), up)
+                          and math.isclose(float(a["eps"]), eps))
 
     def ratio(self, model: str, up_over_ustar: float, eps: float) -> dict | None:
-        for ds in self.datasets:
-            a = ds.attrs
-            if str(a.get("model")) == model and math.isclose(float(a["up"]) / float(a["ustar"]), up_over_ustar) \
-                    and math.isclose(float(a["eps"]), eps):
-                return self.get(model, float(a["up"]), eps)
-        return None
+        return self._find(lambda a: str(a.get("model")) == model and math.isclose(float(a["eps"]), eps)
+                          and math.isclose(float(a["up"]) / float(a["ustar"]), up_over_ustar))
+
+    def of_model(self, model: str) -> list[dict]:
+        return [self.get(model, float(ds.attrs["up"]), float(ds.attrs["eps"]))
+                for ds in self.datasets if str(ds.attrs.get("model")) == model]
+
+    def md_continuum_pairs(self):
+        """(u_p, ε, MD diagnostics, continuum-1D diagnostics) of every MD case that has its 1D twin."""
+        for md in self.of_model("md"):
+            cont = self.get("cont1d", md["up"], md["eps"])
+            if cont is not None:
+                yield md["up"], md["eps"], md, cont
 
 
-def _record(cid, statement, holds, **evidence):
-    return {"id": cid, "statement": statement, "holds": None if holds is None else bool(holds),
-            "evidence": _plain(evidence)}
+def _name(d) -> str:
+    return f"{d['model']}_up{float(d['up']):g}_eps{float(d['eps']):g}"
 
 
-def _plain(v):
-    if isinstance(v, dict):
-        return {str(k): _plain(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple, np.ndarray)):
-        return [_plain(x) for x in v]
-    if isinstance(v, (np.bool_, bool)):
-        return bool(v)
-    if isinstance(v, (np.integer,)):
-        return int(v)
-    if isinstance(v, (float, np.floating)):
-        return None if not np.isfinite(v) else round(float(v), 4)
-    return v
+def _missing(what):
+    return None, dict(reason=f"no {what}")
 
 
-def _near(t, target, tol=TIME_TOLERANCE):
-    """t within tol of target; None when t is undefined (NaN: the event was not seen)."""
-    return bool(abs(t - target) <= tol) if _finite(t) else None
-
-
-def _all_checks(checks):
-    """Three-valued "and" of the checks (a dict's values, or any iterable): False if one fails (that
-    alone refutes the claim), else None if one is undefined (not decided), else True."""
-    values = [_check(v) for v in (checks.values() if isinstance(checks, Mapping) else checks)]
-    return False if False in values else (None if None in values else True)
-
-
-def _negated(check):
-    check = _check(check)
-    return None if check is None else not check
-
-
-def _finite(*values) -> bool:
-    return all(v is not None and np.isfinite(v) for v in values)
-
+# ---- the front: pullback, stall, speeds ----------------------------------------------------------------
 
 def _front_summary(d):
     return dict(pullback=d["pullback"], stall=d["stall"], developed_speed=d["developed_speed"],
-                x_s_max=d["x_s_max"], t_x_s_max=d["t_x_s_max"])
+                late_speed=d.get("late_speed"), x_s_max=d["x_s_max"], t_x_s_max=d["t_x_s_max"])
 
 
-def claim_strong_pullback(cases: Cases) -> dict:
-    st = ("u_p/u* = 2, ε = 0.95: the front decelerates, stops (t ≈ 1.5) and pulls back toward the piston, "
-          "then re-accelerates to a constant speed; the equilibrium zone begins at the piston near t ≈ 2.")
+def _constant_speed(d, tolerance=SPEED_TOLERANCE, earlier=False):
+    """The slopes of x_s over the two halves of the late window agree within ``tolerance`` of the
+    developed speed (equivalent); ``earlier``: one line over the late window with r² > 0.95."""
+    dev = d["developed_speed"]
+    if earlier:
+        r2 = dev.get("r_squared")
+        return bool(r2 > 0.95) if _finite(dev["speed"], r2) else None
+    halves = d.get("late_speed") or {}
+    return equivalent(halves.get("difference"), halves.get("difference_se"), tolerance * abs(dev["speed"]))
+
+
+def eval_strong_pullback(cases: Cases, tolerance=SPEED_TOLERANCE, earlier=False):
     d = cases.ratio("md", 2.0, 0.95)
     if d is None:
-        return _record("strong_pullback", st, None, reason="no MD case u_p/u* = 2, eps = 0.95")
-    pb, dev, eq = d["pullback"], d["developed_speed"], d["equilibrium"]
-    speed_known, r2 = _finite(dev["speed"], dev["speed_se"]), dev.get("r_squared")
-    checks = dict(pullback=pb["occurred"], stops_near_1_5=_near(pb["t_start"], 1.5),
-                  reaccelerates=bool(dev["speed"] > 3 * dev["speed_se"] and dev["speed"] > 0) if speed_known else None,
-                  constant_late_speed=bool(r2 > 0.95) if speed_known and _finite(r2) else None,
-                  equilibrium_near_2=_near(eq["t_start"], 2.0))
-    holds = _all_checks(checks)
-    return _record("strong_pullback", st, holds, checks=checks, **_front_summary(d),
-                   equilibrium=eq, criterion=f"times within ±{TIME_TOLERANCE}; late speed > 3 se, r² > 0.95")
+        return _missing("MD case u_p/u* = 2, eps = 0.95")
+    dev = d["developed_speed"]
+    checks = dict(pullback=d["pullback"]["occurred"], stops_near_1_5=_near(d["pullback"]["t_start"], 1.5),
+                  reaccelerates=bool(dev["speed"] > 3 * dev["speed_se"] and dev["speed"] > 0)
+                  if _finite(dev["speed"], dev["speed_se"]) else None,
+                  constant_late_speed=_constant_speed(d, tolerance, earlier),
+                  equilibrium_near_2=_near(d["equilibrium"]["t_start"], 2.0))
+    return all_of(checks), dict(checks=checks, **_front_summary(d), equilibrium=d["equilibrium"])
 
 
-def _repress_paths(r):
-    """Per early path: re-pressurised (True), not (False), or undecided (None) when its rebound is
-    within RESOLUTION standard errors of the threshold (the jackknife over members; 0 for the
-    deterministic continuum) or either is unknown (NaN: no path data, or an MD case without replicates)."""
-    se = r["rebound_fraction_se"].values if "rebound_fraction_se" in r else np.full(r.sizes["xi"], np.nan)
-    margin = r.rebound_fraction.values - float(r.attrs["rise_fraction"])
-    return [True if m >= RESOLUTION * e else (False if -m > RESOLUTION * e else None) for m, e in zip(margin, se)]
+def _event(d, errors=structure.EVENT_ERRORS, earlier=False):
+    """Per early path: a re-pressurisation event (SPEC section 8), or ``earlier``: the rebound-fraction
+    test used before it (a rise of 0.1 of the peak, decided beyond RESOLUTION errors)."""
+    if earlier:
+        r = d.get("repressurisation")
+        if r is None:
+            return []
+        se = r["rebound_fraction_se"].values if "rebound_fraction_se" in r else np.full(r.sizes["xi"], np.nan)
+        margin = r.rebound_fraction.values - float(r.attrs["rise_fraction"])
+        return [True if m >= RESOLUTION * e else (False if -m > RESOLUTION * e else None) for m, e in zip(margin, se)]
+    ev = d.get("repressurisation_event")
+    return [] if ev is None else structure.event_verdicts(ev, errors)
 
 
-def _repress_any(d):
-    """Some early path is re-pressurised: True if one is, False if none is, else (or without paths) undecided."""
-    r = d.get("repressurisation")
-    if r is None:
+def _event_evidence(d):
+    ev = d.get("repressurisation_event")
+    if ev is None:
         return None
-    paths = _repress_paths(r)
-    return True if True in paths else (False if paths and all(v is False for v in paths) else None)
+    return dict(xi=ev.xi.values, excess=ev.excess.values, excess_se=ev.excess_se.values, overshoot=ev.overshoot.values,
+                rise=ev.rise.values, relative_overshoot=ev.relative_overshoot.values, t_min=ev.t_min.values,
+                t_max=ev.t_max.values, event=_event(d))
 
 
-def _repress_evidence(d):
-    r = d.get("repressurisation")
-    if r is None:
-        return None
-    out = dict(xi=r.xi.values, rebound_fraction=r.rebound_fraction.values, repressurised=_repress_paths(r),
-               rise_fraction=r.attrs.get("rise_fraction"))
-    if "rebound_fraction_se" in r:
-        out.update(rebound_fraction_se=r.rebound_fraction_se.values,
-                   criterion=f"re-pressurised: rebound above rise_fraction by {RESOLUTION} se (jackknife over "
-                             "members; 0 for the deterministic continuum); not: below by as much; else undecided")
-    return out
-
-
-def claim_weak_no_pullback(cases: Cases) -> dict:
-    st = "u_p/u* = 1: no pullback, a gradual decay of the front speed, no re-pressurisation at the piston."
+def eval_weak_no_pullback(cases: Cases, errors=structure.EVENT_ERRORS, earlier=False):
     d = cases.ratio("md", 1.0, 0.95)
     if d is None:
-        return _record("weak_no_pullback", st, None, reason="no MD case u_p/u* = 1, eps = 0.95")
+        return _missing("MD case u_p/u* = 1, eps = 0.95")
     v = d["front_velocity"].dropna("time")
-    n = v.sizes["time"]
-    early, late = float(v.isel(time=slice(0, max(n // 4, 1))).mean()), float(v.isel(time=slice(-max(n // 4, 1), None)).mean())
-    rep = _repress_any(d)
-    checks = dict(no_pullback=_negated(d["pullback"]["occurred"]), no_stall=_negated(d["stall"]["stalled"]),
-                  speed_decays=bool(late < early) if _finite(early, late) else None, no_repressurisation=_negated(rep))
-    holds = _all_checks(checks)
-    return _record("weak_no_pullback", st, holds, checks=checks, early_speed=early, late_speed=late,
-                   **_front_summary(d), repressurisation=_repress_evidence(d))
+    n = max(v.sizes["time"] // 4, 1)
+    early, late = float(v.isel(time=slice(0, n)).mean()), float(v.isel(time=slice(-n, None)).mean())
+    events = _event(d, errors, earlier)
+    checks = dict(no_pullback=_not(d["pullback"]["occurred"]), no_stall=_not(d["stall"]["stalled"]),
+                  speed_decays=bool(late < early) if _finite(early, late) else None,
+                  no_repressurisation=_not(any_of(events)))
+    return all_of(checks), dict(checks=checks, early_speed=early, late_speed_mean=late, **_front_summary(d),
+                                repressurisation=_event_evidence(d))
 
 
-def claim_intermediate_stall(cases: Cases) -> dict:
-    st = "u_p/u* = 1.5: a stall of the front, with re-pressurisation."
+def eval_intermediate_stall(cases: Cases, errors=structure.EVENT_ERRORS, earlier=False):
     d = cases.ratio("md", 1.5, 0.95)
     if d is None:
-        return _record("intermediate_stall", st, None, reason="no MD case u_p/u* = 1.5, eps = 0.95")
-    rep = _repress_any(d)
-    checks = dict(stall=d["stall"]["stalled"], repressurisation=rep)
-    holds = _all_checks(checks)
-    return _record("intermediate_stall", st, holds, checks=checks, **_front_summary(d),
-                   repressurisation=_repress_evidence(d))
+        return _missing("MD case u_p/u* = 1.5, eps = 0.95")
+    checks = dict(stall=d["stall"]["stalled"], repressurisation=any_of(_event(d, errors, earlier)))
+    return all_of(checks), dict(checks=checks, **_front_summary(d), repressurisation=_event_evidence(d))
 
 
-def claim_continuum_front_closer(cases: Cases) -> dict:
-    st = "The continuum front does not get as far from the piston as the MD front."
-    pairs = [dict(up=up, eps=eps, md_x_s_max=md["x_s_max"], cont_x_s_max=cont["x_s_max"],
-                  holds=bool(cont["x_s_max"] < md["x_s_max"]) if _finite(cont["x_s_max"], md["x_s_max"]) else None)
-             for up, eps, md, cont in cases.md_continuum_pairs()]
-    holds = _all_checks(p["holds"] for p in pairs) if pairs else None
-    return _record("continuum_front_closer", st, holds, cases=pairs, criterion="max over t of x_s, per case")
+def eval_continuum_front_closer(cases: Cases, every_time=False):
+    rows = []
+    for up, eps, md, cont in cases.md_continuum_pairs():
+        if every_time:  # closer at every output time from t = 1 to 6
+            a, b = md["shock_front"], cont["shock_front"].interp(time=md["shock_front"].time)
+            window = (a.time >= 1.0) & (a.time <= STABILITY_UNTIL)
+            gap = (a - b).where(window, drop=True).dropna("time")
+            holds = bool((gap > 0).all()) if gap.sizes["time"] else None
+            rows.append(dict(up=up, eps=eps, min_gap=float(gap.min()) if gap.sizes["time"] else np.nan, holds=holds))
+        else:
+            holds = bool(cont["x_s_max"] < md["x_s_max"]) if _finite(cont["x_s_max"], md["x_s_max"]) else None
+            rows.append(dict(up=up, eps=eps, md_x_s_max=md["x_s_max"], cont_x_s_max=cont["x_s_max"], holds=holds))
+    return (all_of(r["holds"] for r in rows) if rows else None), dict(cases=rows)
 
 
-def _tau_by(cases: Cases, model: str, key: str, values, fixed: dict, part="all"):
+def eval_lower_eps_earlier_pullback(cases: Cases, cells=structure.PULLBACK_CELLS, earlier=False):
+    """Pullback start and the front's position then both decrease with ε, in MD (its own criterion) and
+    in the continuum 1D (a retreat of ``cells`` grid cells, or ``earlier``: MD's smoothed criterion)."""
+    verdicts, rows = {}, {}
+    for m in ("md", "cont1d"):
+        r = []
+        for eps in (0.95, 0.90, 0.80):
+            d = cases.get(m, 20.0, eps)
+            if d is None:
+                continue
+            pb = d["pullback"] if m == "md" or earlier else d.get("pullback_cells", {}).get(f"cells{cells:g}")
+            if pb is not None:
+                r.append(dict(eps=eps, **pb))
+        rows[m] = r
+        if len(r) < 2:
+            continue
+        occurred = all_of(x["occurred"] for x in r)
+        verdicts[m] = occurred if occurred is not True else bool(
+            np.all(np.diff([x["t_start"] for x in r]) < 0) and np.all(np.diff([x["x_peak"] for x in r]) < 0))
+    return (all_of(verdicts) if verdicts else None), dict(verdicts=verdicts, pullbacks=rows)
+
+
+def eval_same_developed_speed(cases: Cases, tolerance=SPEED_TOLERANCE, earlier=False):
+    """The spread of the developed speeds over ε equivalent to zero within ``tolerance`` of their mean;
+    ``earlier``: spread ≤ max(10 % of the mean, 3 √2 max se), which widens with the noise."""
+    verdicts, rows = {}, {}
+    for m in ("md", "cont1d"):
+        r = [dict(eps=eps, **cases.get(m, 20.0, eps)["developed_speed"])
+             for eps in (0.95, 0.90, 0.80) if cases.get(m, 20.0, eps) is not None]
+        rows[m] = r
+        if len(r) < 2:
+            continue
+        s, se = np.array([x["speed"] for x in r]), np.array([x["speed_se"] for x in r])
+        if not _finite(*s, *se):
+            verdicts[m] = None
+            continue
+        spread, spread_se = s.max() - s.min(), float(np.hypot(se[s.argmax()], se[s.argmin()]))
+        if earlier:
+            verdicts[m] = bool(spread <= max(SPEED_TOLERANCE * abs(s.mean()), 3 * math.sqrt(2) * se.max()))
+        else:
+            verdicts[m] = equivalent(spread, spread_se, tolerance * abs(s.mean()))
+        rows[m] = dict(speeds=r, spread=spread, spread_se=spread_se)
+    return (all_of(verdicts) if verdicts else None), dict(verdicts=verdicts, speeds=rows)
+
+
+# ---- relaxation times ----------------------------------------------------------------------------------
+
+def _tau_by(cases, model, key, values, fixed, part):
     rows = []
     for v in values:
         d = cases.ratio(model, v, fixed["eps"]) if key == "up_over_ustar" else cases.get(model, fixed["up"], v)
@@ -215,215 +287,478 @@ def _tau_by(cases: Cases, model: str, key: str, values, fixed: dict, part="all")
     return rows
 
 
-def _monotone(rows):
-    tau = [r["tau_R"] for r in rows]
+def _decreasing(rows, earlier):
+    tau = np.array([r["tau_R"] for r in rows])
+    se = np.array([r["tau_R_se"] for r in rows])
     if len(rows) < 2 or not np.all(np.isfinite(tau)):
         return None
-    return bool(np.all(np.diff(tau) < 0))
+    if earlier:
+        return bool(np.all(np.diff(tau) < 0))
+    return all_of(beyond(a - b, math.hypot(sa, sb)) for a, b, sa, sb in zip(tau, tau[1:], se, se[1:]))
 
 
-def _tau_trend(cases: Cases, cid: str, statement: str, key: str, values, fixed: dict) -> dict:
-    """τ_R (median of the well-posed paths) strictly decreasing along ``values`` of ``key``, MD and continuum."""
-    per_model = {m: _tau_by(cases, m, key, values, fixed) for m in ("md", "cont1d")}
-    # a model with fewer than two cases says nothing; one whose τ_R is undefined leaves it undecided
-    verdicts = {m: _monotone(rows) for m, rows in per_model.items() if len(rows) >= 2}
-    return _record(cid, statement, _all_checks(verdicts) if verdicts else None, verdicts=verdicts,
-                   median_tau=per_model, criterion="median τ_R of well-posed paths strictly decreasing")
+def _tau_trend(cases, key, values, fixed, part="all", earlier=False):
+    per_model = {m: _tau_by(cases, m, key, values, fixed, part) for m in ("md", "cont1d")}
+    verdicts = {m: _decreasing(rows, earlier) for m, rows in per_model.items() if len(rows) >= 2}
+    return (all_of(verdicts) if verdicts else None), dict(verdicts=verdicts, median_tau=per_model)
 
 
-def claim_tau_vs_up(cases: Cases) -> dict:
-    return _tau_trend(cases, "tau_decreases_with_up", "τ_R decreases with increasing u_p/u* (ε = 0.95).",
-                      "up_over_ustar", [1.0, 1.5, 2.0], {"eps": 0.95})
+def eval_tau_vs_up(cases: Cases, part="all", earlier=False):
+    return _tau_trend(cases, "up_over_ustar", [1.0, 1.5, 2.0], {"eps": 0.95}, part, earlier)
 
 
-def claim_tau_vs_eps(cases: Cases) -> dict:
-    return _tau_trend(cases, "tau_decreases_with_lower_eps", "τ_R decreases with decreasing ε (u_p = 20).",
-                      "eps", [0.95, 0.90, 0.80], {"up": 20.0})
+def eval_tau_vs_eps(cases: Cases, part="all", earlier=False):
+    return _tau_trend(cases, "eps", [0.95, 0.90, 0.80], {"up": 20.0}, part, earlier)
 
 
-def claim_tau_plateau(cases: Cases) -> dict:
-    st = "τ_R tends to a constant at large ξ."
-    rows = []
-    for ds in cases.datasets:
-        a = ds.attrs
-        d = cases.get(str(a["model"]), float(a["up"]), float(a["eps"]))
-        r = d.get("relaxation")
-        if r is None:
-            continue
-        good = ~r.ill_posed.astype(bool)
-        change = _late_trend(r.where(good, drop=True))
-        if change is None:
-            continue
-        # the same with the paths whose window alone was too short (analysis.relaxation): the cut's effect
-        reasons = r["reason"].values if "reason" in r else np.full(r.sizes["xi"], "")
-        short = np.array([str(x) == relaxation.SHORT_WINDOW for x in reasons])
-        with_short = _late_trend(r.where(good | xr.DataArray(short, dims="xi"), drop=True))
-        rows.append(dict(case=f"{a['model']}_up{float(a['up']):g}_eps{float(a['eps']):g}",
-                         relative_change=change, holds=bool(change <= PLATEAU_TOLERANCE),
-                         relative_change_with_short_windows=with_short))
-    holds = all(r["holds"] for r in rows) if rows else None
-    return _record("tau_plateau", st, holds, cases=rows,
-                   criterion=f"|linear trend| over the late half of the well-posed ξ ≤ {PLATEAU_TOLERANCE} of the "
-                             "mean τ_R (relative_change_with_short_windows: with the paths whose window is "
-                             "shorter than 2 early τ_R, for comparison)")
+def _developed_paths(d, floored=True):
+    """The well-posed fits of the paths that cross the front once the developed stage has begun."""
+    r = d.get("relaxation_floored" if floored else "relaxation")
+    t_dev = d.get("developed_stage", {}).get("t_start", np.nan)
+    if r is None or not _finite(t_dev) or "t_cross" not in r:
+        return None, t_dev
+    keep = (~r.ill_posed.astype(bool)) & (r.t_cross >= t_dev)
+    return r.where(keep, drop=True), t_dev
 
 
-def _late_trend(good):
-    """|slope| × ξ range / mean τ_R over the late half of the given paths; None below 3 paths."""
+def _plateau(r, tolerance):
+    """τ_R(ξ) constant over the paths ``r``: the change of a weighted line across their ξ range
+    equivalent to zero within ``tolerance`` of their mean τ_R; None below three paths."""
+    if r is None or r.sizes.get("xi", 0) < 3:
+        return None, dict(n=0 if r is None else int(r.sizes.get("xi", 0)))
+    xi, tau, se = r.xi.values, r.tau_R.values, r.tau_R_se.values
+    w = 1.0 / np.maximum(se, 1e-12) ** 2
+    (slope, _), cov = np.polyfit(xi, tau, 1, w=np.sqrt(w), cov="unscaled")
+    span = float(xi.max() - xi.min())
+    change, change_se = slope * span, math.sqrt(cov[0, 0]) * span
+    return equivalent(change, change_se, tolerance * float(np.mean(tau))), dict(
+        n=int(xi.size), xi=[float(xi.min()), float(xi.max())], change=change, change_se=change_se,
+        mean_tau=float(np.mean(tau)), at_floor=int(r["B_at_floor"].sum()) if "B_at_floor" in r else None)
+
+
+def _late_trend_earlier(d):
+    """The criterion before SPEC section 8: |linear trend| over the late half of the well-posed ξ ≤ 0.25."""
+    r = d.get("relaxation")
+    good = r.where(~r.ill_posed.astype(bool), drop=True)
     late = good.isel(xi=slice(good.sizes["xi"] // 2, None))
     if late.sizes["xi"] < 3:
-        return None
+        return None, {}
     slope, _ = np.polyfit(late.xi.values, late.tau_R.values, 1)
-    return abs(slope) * float(late.xi.max() - late.xi.min()) / float(late.tau_R.mean())
+    change = abs(slope) * float(late.xi.max() - late.xi.min()) / float(late.tau_R.mean())
+    return bool(change <= PLATEAU_TOLERANCE), dict(relative_change=change)
 
 
-def claim_continuum_tau_lower_early(cases: Cases) -> dict:
-    st = "Continuum τ_R is lower than MD τ_R at early ξ."
+def eval_tau_plateau(cases: Cases, tolerance=PLATEAU_TOLERANCE, floored=True, earlier=False):
+    rows = []
+    for m in ("md", "cont1d"):
+        for d in cases.of_model(m):
+            if d.get("relaxation") is None:
+                continue
+            if earlier:
+                holds, ev = _late_trend_earlier(d)
+                rows.append(dict(case=_name(d), holds=holds, **ev))
+                continue
+            r, t_dev = _developed_paths(d, floored)
+            holds, ev = _plateau(r, tolerance)
+            rows.append(dict(case=_name(d), holds=holds, developed_from=t_dev, **ev))
+    return (all_of(r["holds"] for r in rows) if rows else None), dict(cases=rows)
+
+
+def _early_paths(md, n=None):
+    """MD's well-posed paths shocked before its front has lost half its initial speed, at least three
+    (or exactly the first ``n``), smallest ξ first."""
+    r = md["relaxation"]
+    good = r.where(~r.ill_posed.astype(bool), drop=True)
+    if n is None:
+        t_half = md.get("front_half_speed_time", np.nan)
+        inside = int((good.t_cross <= t_half).sum()) if _finite(t_half) and "t_cross" in good else 0
+        n = max(inside, 3)
+    return good.isel(xi=slice(0, n))
+
+
+def _lower_early(md, cont, n=None):
+    """MD minus continuum τ_R over MD's early paths (the continuum interpolated in ξ between its
+    well-posed paths, inside their range), beyond twice its standard error."""
+    paths = _early_paths(md, n)
+    c = cont["relaxation"].where(~cont["relaxation"].ill_posed.astype(bool), drop=True)
+    if paths.sizes["xi"] == 0 or c.sizes["xi"] < 2:
+        return None, {}
+    inside = (paths.xi >= float(c.xi.min())) & (paths.xi <= float(c.xi.max()))
+    paths = paths.where(inside, drop=True)
+    if paths.sizes["xi"] == 0:
+        return None, dict(reason="no early MD path inside the continuum's fitted range")
+    tau_c = np.interp(paths.xi.values, c.xi.values, c.tau_R.values)
+    se_c = np.interp(paths.xi.values, c.xi.values, c.tau_R_se.values)
+    diff = float(np.mean(paths.tau_R.values - tau_c))
+    se = float(np.sqrt(np.sum(paths.tau_R_se.values ** 2) + np.sum(se_c ** 2)) / paths.sizes["xi"])
+    return beyond(diff, se), dict(xi=paths.xi.values, md=paths.tau_R.values, cont=tau_c, difference=diff,
+                                  error=se)
+
+
+def eval_continuum_tau_lower_early(cases: Cases, n=None, earlier=False):
     rows = []
     for up, eps, md, cont in cases.md_continuum_pairs():
         if "relaxation" not in md or "relaxation" not in cont:
             continue
-        tm, tc = tau_summary(md["relaxation"], "early"), tau_summary(cont["relaxation"], "early")
-        if np.isfinite(tm["tau_R"]) and np.isfinite(tc["tau_R"]):
-            # (two MD realisations of the paper ensemble differ by about the fit error, so a difference
-            # below a few of those is not a verdict: it flipped with the round-off of the cell size)
-            error = math.hypot(tm["tau_R_se"], tc["tau_R_se"])
-            difference = tm["tau_R"] - tc["tau_R"]
-            resolved = abs(difference) > RESOLUTION * error
-            rows.append(dict(up=up, eps=eps, md=tm, cont=tc, difference=difference,
-                             error=error, holds=bool(difference > 0) if resolved else None))
-    holds = _all_checks(r["holds"] for r in rows) if rows else None
-    return _record("continuum_tau_lower_early", st, holds, cases=rows,
-                   criterion=f"median τ_R of the earliest third of well-posed paths, MD - continuum beyond "
-                             f"{RESOLUTION:g} combined standard errors (median fit errors of those paths); "
-                             "within them a case does not decide")
-
-
-def claim_lower_eps_earlier_pullback(cases: Cases) -> dict:
-    st = "Lower ε: earlier pullback, closer to the piston."
-    verdicts, rows = {}, {}
-    for m in ("md", "cont1d"):
-        r = []
-        for eps in (0.95, 0.90, 0.80):
-            d = cases.get(m, 20.0, eps)
-            if d is not None:
-                r.append(dict(eps=eps, **d["pullback"]))
-        rows[m] = r
-        if len(r) < 2:
+        if earlier:  # median of the earliest third of each model's well-posed paths
+            tm, tc = tau_summary(md["relaxation"], "early"), tau_summary(cont["relaxation"], "early")
+            error, diff = math.hypot(tm["tau_R_se"], tc["tau_R_se"]), tm["tau_R"] - tc["tau_R"]
+            rows.append(dict(up=up, eps=eps, difference=diff, error=error, holds=beyond(diff, error, RESOLUTION)))
             continue
-        # a pullback missing at some ε refutes it; one too short to tell (None) leaves it undecided
-        occurred = _all_checks(x["occurred"] for x in r)
-        verdicts[m] = occurred if occurred is not True else bool(
-            np.all(np.diff([x["t_start"] for x in r]) < 0) and np.all(np.diff([x["x_peak"] for x in r]) < 0))
-    holds = _all_checks(verdicts) if verdicts else None
-    return _record("lower_eps_earlier_pullback", st, holds, verdicts=verdicts, pullbacks=rows,
-                   criterion="pullback start time and front position at the start both decrease with ε")
+        holds, ev = _lower_early(md, cont, n)
+        rows.append(dict(up=up, eps=eps, holds=holds, **ev))
+    return (all_of(r["holds"] for r in rows) if rows else None), dict(cases=rows)
 
 
-def claim_same_developed_speed(cases: Cases) -> dict:
-    st = "All ε reach the same developed front speed (u_p = 20)."
-    verdicts, rows = {}, {}
-    for m in ("md", "cont1d"):
-        r = [dict(eps=eps, **cases.get(m, 20.0, eps)["developed_speed"])
-             for eps in (0.95, 0.90, 0.80) if cases.get(m, 20.0, eps) is not None]
-        rows[m] = r
-        if len(r) >= 2:
-            s = np.array([x["speed"] for x in r])
-            se = np.array([x["speed_se"] for x in r])
-            if not _finite(*s, *se):  # a speed undefined: not decided
-                verdicts[m] = None
-                continue
-            allowed = max(SPEED_TOLERANCE * abs(s.mean()), 3 * float(np.sqrt(2 * np.max(se) ** 2)))
-            verdicts[m] = bool(s.max() - s.min() <= allowed)
-    holds = _all_checks(verdicts) if verdicts else None
-    return _record("same_developed_speed", st, holds, verdicts=verdicts, speeds=rows,
-                   criterion=f"spread ≤ max({SPEED_TOLERANCE:.0%} of the mean, 3 √2 max se)")
+# ---- the instability ---------------------------------------------------------------------------------
 
-
-def _onset(d, band=0):
+def _onset_near_piston(d, level="main"):
+    """The earliest onset among the bands within NEAR_PISTON of the piston: (onset, its error, band)."""
     ins = d.get("instability")
-    return None if ins is None else ins["onset"].get(band, np.nan)
+    if ins is None:
+        return np.nan, np.nan, None
+    onsets = ins["onset"] if level == "main" else ins.get("onset_at_level", {}).get(level, {})
+    near = [b for b, (lo, hi) in enumerate(ins["bands"]) if hi <= NEAR_PISTON + 1e-9 and b in onsets]
+    found = [(onsets[b], b) for b in near if _finite(onsets[b])]
+    if not found:
+        return np.nan, np.nan, None
+    t, b = min(found)
+    se = ins.get("onset_se", {}).get(b, np.nan)
+    return t, (se if level == "main" else np.nan), b
 
 
-def claim_instability_window(cases: Cases) -> dict:
-    st = ("u_p = 20, ε = 0.95: the shock is planar up to t ≈ 1.5; density non-uniformities appear at the piston "
-          "face between t = 1.5 and t = 2.7 and grow from there.")
-    rows, verdicts = {}, {}
+def _band_index(ins, lo, hi):
+    for b, (a, c) in enumerate(ins["bands"]):
+        if math.isclose(a, lo) and math.isclose(c, hi):
+            return b
+    return None
+
+
+def _grows(d, dt_out):
+    """Growth from 2.7 to 3.9: of the measure over [0, 5) λ1 beyond twice its error (0 for the
+    deterministic continuum), or the onset spreading to the band [3, 5) λ1 by 3.9."""
+    ins = d["instability"]
+    t0, t1 = GROWTH_TIMES
+    checks = {}
+    whole = _band_index(ins, 0.0, 5.0)
+    if whole is not None:
+        s = ins["series"].sel(band=whole)
+        a, b = float(s.sel(time=t0, method="nearest")), float(s.sel(time=t1, method="nearest"))
+        se = 0.0
+        if "series_se" in ins:
+            sse = ins["series_se"].sel(band=whole)
+            se = math.hypot(float(sse.sel(time=t0, method="nearest")), float(sse.sel(time=t1, method="nearest")))
+        checks["measure_0_5"] = dict(at_2_7=a, at_3_9=b, se=se, grows=bool(b - a > ERRORS * se) if _finite(a, b, se) else None)
+    outer = _band_index(ins, 3.0, 5.0)
+    if outer is not None:
+        t = ins["onset"].get(outer, np.nan)
+        checks["spread_3_5"] = dict(onset=t, grows=bool(t <= t1 + 1e-9) if _finite(t) else False)
+    return any_of(c["grows"] for c in checks.values()), checks
+
+
+def eval_instability_window(cases: Cases, level="main", earlier=False):
+    verdicts, rows = {}, {}
     for m in ("md", "cont2d"):
         d = cases.get(m, 20.0, 0.95)
         if d is None or d.get("instability") is None:
             continue
-        series = d["instability"]["series"].sel(band=0)
-        onset = _onset(d)
-        late = series.where(series.time >= onset, drop=True) if np.isfinite(onset) else None
-        grows = None if late is None or late.sizes["time"] < 2 else bool(float(late.isel(time=-1)) > float(late.isel(time=0)))
-        ok = grows if np.isfinite(onset) and 1.5 - TIME_TOLERANCE <= onset <= 2.7 else False
-        rows[m] = dict(onset=onset, grows=grows, measure=d["instability"]["measure"],
-                       threshold=d["instability"]["threshold"], persist=d["instability"]["persist"])
-        verdicts[m] = ok
-    return _record("instability_window", st, _all_checks(verdicts) if verdicts else None, verdicts=verdicts, cases=rows,
-                   criterion=f"onset (band [0, 1.5) λ1) in [1.5 - {TIME_TOLERANCE}, 2.7] and the measure larger at the end")
+        dt = float(d["instability"]["series"].time.diff("time").median())
+        if earlier:  # band [0, 1.5) onset in [1.0, 2.7] and the measure higher at the end than at onset
+            t = d["instability"]["onset"].get(0, np.nan)
+            s = d["instability"]["series"].sel(band=0)
+            late = s.where(s.time >= t, drop=True) if _finite(t) else None
+            grows = None if late is None or late.sizes["time"] < 2 else bool(float(late[-1]) > float(late[0]))
+            verdicts[m] = grows if _finite(t) and WINDOW[0] - TIME_TOLERANCE <= t <= WINDOW[1] else False
+            rows[m] = dict(onset=t, grows=grows)
+            continue
+        t, se, band = _onset_near_piston(d, level)
+        delta = dt + (se if _finite(se) else 0.0)
+        in_window = bool(WINDOW[0] - delta <= t <= WINDOW[1]) if _finite(t) else False
+        grows, growth = _grows(d, dt)
+        verdicts[m] = all_of([in_window, grows])
+        rows[m] = dict(onset=t, onset_se=se, band=band, delta=delta, in_window=in_window, grows=grows, growth=growth,
+                       threshold=d["instability"]["threshold"])
+    return (all_of(verdicts) if verdicts else None), dict(verdicts=verdicts, cases=rows)
 
 
-def claim_weak_stable(cases: Cases) -> dict:
-    st = "u_p/u* ≤ 1 stays stable (no onset of transverse non-uniformity at the piston)."
+def eval_weak_stable(cases: Cases, level="main"):
     rows = {}
     for m in ("md", "cont2d"):
         d = cases.ratio(m, 1.0, 0.95)
         if d is not None and d.get("instability") is not None:
-            rows[m] = dict(onset=d["instability"]["onset"], threshold=d["instability"]["threshold"])
-    holds = all(all(not np.isfinite(t) for t in r["onset"].values()) for r in rows.values()) if rows else None
-    return _record("weak_stable", st, holds, cases=rows, criterion="no onset in any band")
+            ins = d["instability"]
+            onsets = ins["onset"] if level == "main" else ins["onset_at_level"][level]
+            rows[m] = dict(onset=onsets, until=ins.get("until"))
+    holds = all(all(not _finite(t) for t in r["onset"].values()) for r in rows.values()) if rows else None
+    return holds, dict(cases=rows)
 
 
-CLAIMS = (claim_strong_pullback, claim_weak_no_pullback, claim_intermediate_stall, claim_continuum_front_closer,
-          claim_tau_vs_up, claim_tau_vs_eps, claim_tau_plateau, claim_continuum_tau_lower_early,
-          claim_lower_eps_earlier_pullback, claim_same_developed_speed, claim_instability_window,
-          claim_weak_stable)
+def eval_onset_follows_c_minus(cases: Cases, tolerance=ONSET_TOLERANCE, sound_speed="eos"):
+    """For every MD case whose front stops (pullback or stall): |onset - t_C-| equivalent to zero within
+    ``tolerance`` in every case, and t_C- closer to the onsets (RMS) than t_stop and t_eq."""
+    rows = []
+    for d in cases.of_model("md"):
+        cm = d.get("c_minus_from_stop", {})
+        if cm.get("stopped_by", "none") == "none":
+            continue
+        onset, se, band = _onset_near_piston(d)
+        t_c = cm.get(f"t_c_minus_{sound_speed}", np.nan)
+        events = _event_evidence(d) or {}
+        first_event = [t for t, e in zip(events.get("t_min", []), events.get("event", [])) if e]
+        row = dict(case=_name(d), t_stop=cm["t_stop"], stopped_by=cm["stopped_by"], t_c_minus=t_c,
+                   t_repressurisation=first_event[0] if first_event else np.nan, t_eq=d["equilibrium"]["t_start"],
+                   onset=onset, onset_se=se, onset_band=band)
+        if _finite(onset):
+            row["holds"] = equivalent(onset - t_c, se, tolerance) if _finite(t_c) else None
+        else:  # no onset: the predicted instability did not come, if it was due inside the judged window
+            row["holds"] = False if _finite(t_c) and t_c + tolerance <= STABILITY_UNTIL else None
+        rows.append(row)
+    if not rows:
+        return None, dict(reason="no MD case whose front stops", cases=rows)
+    timed = [r for r in rows if _finite(r["onset"])]
+
+    def rms(key):
+        v = [r["onset"] - r[key] for r in timed if _finite(r[key])]
+        return float(np.sqrt(np.mean(np.square(v)))) if len(v) == len(timed) and v else np.nan
+
+    rival = dict(t_c_minus=rms("t_c_minus"), t_stop=rms("t_stop"), t_eq=rms("t_eq"))
+    best = (bool(rival["t_c_minus"] < min(rival["t_stop"], rival["t_eq"]))
+            if _finite(*rival.values()) else None)
+    return all_of([all_of(r["holds"] for r in rows), best]), dict(cases=rows, rms=rival, c_minus_best=best)
 
 
-def evaluate_claims(datasets: Iterable[xr.Dataset | dict] | Mapping[str, xr.Dataset | dict],
-                    density_front: Iterable[xr.Dataset | dict] | None = None) -> list[dict]:
-    """Every claim of SPEC section 6 as {id, statement, holds, evidence}.
+# ---- the registry -------------------------------------------------------------------------------------
 
-    With ``density_front`` (the same cases diagnosed from the density criterion's front,
-    analysis.diagnostics) each claim also gets ``holds_density_front`` and ``evidence_density_front``:
-    its verdict there and the numbers behind it, the sensitivity check of SPEC section 5."""
-    cases = datasets if isinstance(datasets, Cases) else Cases(datasets)
-    out = [claim(cases) for claim in CLAIMS]
-    if density_front is not None:
-        other = density_front if isinstance(density_front, Cases) else Cases(density_front)
-        for record, claim in zip(out, CLAIMS):
-            again = claim(other)
-            record["holds_density_front"] = again["holds"]
-            record["evidence_density_front"] = again["evidence"]
+@dataclass(frozen=True)
+class Claim:
+    """One claim: what it says, what the paper says, the test, and the other tests it is put to."""
+    id: str
+    statement: str
+    paper_text: str
+    criterion: str
+    evaluate: Callable
+    robustness: tuple = field(default_factory=tuple)  # (criterion, options of evaluate)
+
+
+EARLIER = "the criterion used before SPEC section 8"
+CLAIMS = (
+    Claim("strong_pullback",
+          "u_p/u* = 2, ε = 0.95: the front decelerates, stops (t ≈ 1.5) and pulls back toward the piston, then "
+          "re-accelerates to a constant speed; the equilibrium zone begins at the piston near t ≈ 2.",
+          "When the shock stops and begins pulling towards the piston, a C- wave extends to the piston. At the "
+          "point where this characteristic meets the piston, the equilibrium zone begins. [...] beginning at "
+          "t≈2. [...] a constant front velocity is attained.",
+          f"MD: pullback detected; it starts within ±{TIME_TOLERANCE} of 1.5; late speed > 3 se; the slopes of x_s "
+          f"over the two halves of the late window equivalent within {SPEED_TOLERANCE:.0%} of the developed speed "
+          f"(at {ERRORS:g} jackknife errors); the equilibrium zone starts within ±{TIME_TOLERANCE} of 2.",
+          eval_strong_pullback,
+          (("constant speed within 5 % of the developed speed", dict(tolerance=0.05)),
+           ("constant speed within 20 % of the developed speed", dict(tolerance=0.20)),
+           (EARLIER + ": one line over the late window with r² > 0.95", dict(earlier=True)))),
+    Claim("weak_no_pullback",
+          "u_p/u* = 1: no pullback, a gradual decay of the front speed, no re-pressurisation at the piston.",
+          "u_p/u*=1.0, which shows no pullback. Instead, the strong initial shock wave is followed by a gradual "
+          "decay of the shock velocity. In this case, the early particle paths do not experience a "
+          "re-pressurization along the piston face.",
+          "MD: no pullback, no stall, the mean front speed over the last quarter below that over the first; along "
+          f"none of the first three shocked paths a maximum after the post-shock minimum of p (the top of the "
+          f"largest rise after p first falls 10 % below its peak) that exceeds both the path's late pressure "
+          f"(mean over its last {structure.LATE_WINDOW:g} time unit) and its trough by "
+          f"{structure.EVENT_ERRORS:g} jackknife errors (so the shock's own peak and a creep are no event).",
+          eval_weak_no_pullback,
+          (("the event at 1 jackknife error", dict(errors=1.0)), ("the event at 4 jackknife errors", dict(errors=4.0)),
+           (EARLIER + ": a rebound of 0.1 of the post-shock peak, decided beyond 2 errors", dict(earlier=True)))),
+    Claim("intermediate_stall",
+          "u_p/u* = 1.5: a stall of the front, with re-pressurisation.",
+          "for u_p/u*=1.5, there is a stall in the shock front from the increasing rate of decay. For this case "
+          "there is also a re-pressurization event, similar to that seen for u_p/u*=2.0",
+          "MD: the front speed stays ≤ 0.1 u_rms1 for ≥ 0.2 after its maximum; and a re-pressurisation event "
+          f"(as in weak_no_pullback, {structure.EVENT_ERRORS:g} jackknife errors) along one of the first three "
+          "shocked paths.",
+          eval_intermediate_stall,
+          (("the event at 1 jackknife error", dict(errors=1.0)), ("the event at 4 jackknife errors", dict(errors=4.0)),
+           (EARLIER + ": a rebound of 0.1 of the post-shock peak, decided beyond 2 errors", dict(earlier=True)))),
+    Claim("continuum_front_closer",
+          "The continuum front does not get as far from the piston as the MD front.",
+          "the shocks from the continuum model do not extend as far ahead of the piston as the MD solution, "
+          "which is now seen for all values of ε.",
+          "Per MD case with its 1D twin: the largest x_s of the continuum below MD's.",
+          eval_continuum_front_closer,
+          (("the continuum front behind MD's at every output time in [1, 6]", dict(every_time=True)),)),
+    Claim("tau_decreases_with_up",
+          "τ_R decreases with increasing u_p/u* (ε = 0.95).",
+          "Results show that τ_R decreases with increasing u_p/u*",
+          f"MD and continuum 1D: the median τ_R of the well-posed paths falls from each u_p/u* to the next by more "
+          f"than {ERRORS:g} combined standard errors (median fit errors).",
+          eval_tau_vs_up,
+          (("medians over the earliest third of the paths", dict(part="early")),
+           ("medians over the latest half of the paths", dict(part="late")),
+           (EARLIER + ": medians strictly decreasing", dict(earlier=True)))),
+    Claim("tau_decreases_with_lower_eps",
+          "τ_R decreases with decreasing ε (u_p = 20).",
+          "As expected, τ_R decreases with decreasing ε, representing a more rapid decay.",
+          f"MD and continuum 1D: the median τ_R of the well-posed paths falls from each ε to the next lower by more "
+          f"than {ERRORS:g} combined standard errors (median fit errors).",
+          eval_tau_vs_eps,
+          (("medians over the earliest third of the paths", dict(part="early")),
+           ("medians over the latest half of the paths", dict(part="late")),
+           (EARLIER + ": medians strictly decreasing", dict(earlier=True)))),
+    Claim("tau_plateau",
+          "τ_R tends to a constant at large ξ, for the paths crossing the front during the developed stage.",
+          "Eventually, τ_R tends to a constant for each u_p/u*, corresponding to the particle paths crossing the "
+          "shock front during the developed stage.",
+          "MD and continuum 1D, every case: the well-posed paths that cross the front after the developed stage "
+          f"has begun (the front speed over 1-unit windows within {structure.DEVELOPED_TOLERANCE:.0%} of the "
+          "developed speed from then on), fitted with the asymptote B bounded below by the piston zone's "
+          "equilibrium temperature; the change of a weighted line through τ_R(ξ) across them equivalent to zero "
+          f"within {PLATEAU_TOLERANCE:.0%} of their mean τ_R; fewer than three such paths: not decided.",
+          eval_tau_plateau,
+          (("B bounded by 0 only", dict(floored=False)), ("within 12.5 %", dict(tolerance=0.125)),
+           ("within 50 %", dict(tolerance=0.5)),
+           (EARLIER + ": |trend| over the late half of all well-posed ξ ≤ 25 % of τ_R", dict(earlier=True)))),
+    Claim("continuum_tau_lower_early",
+          "Continuum τ_R is lower than MD τ_R at early ξ.",
+          "The initial values of τ_R are lower for the continuum model",
+          "Per MD case with its 1D twin: over MD's well-posed paths shocked before its front has lost half its "
+          "initial speed (at least the first three), the mean of MD τ_R minus the continuum's (interpolated in ξ) "
+          f"beyond {ERRORS:g} standard errors.",
+          eval_continuum_tau_lower_early,
+          (("the first path only", dict(n=1)), ("the first five paths", dict(n=5)),
+           (EARLIER + ": medians over the earliest third, beyond 2 combined errors", dict(earlier=True)))),
+    Claim("lower_eps_earlier_pullback",
+          "Lower ε: earlier pullback, closer to the piston.",
+          "decreasing ε generates a more rapid decay of the shock front. This is shown by the shock pulling "
+          "towards the piston after a shorter time. These shocks are also closer to the piston",
+          "u_p = 20, ε = 0.95, 0.90, 0.80: a pullback in each, its start time and the front position then both "
+          "decreasing with ε; MD by its smoothed drawdown criterion (analysis.structure), the deterministic "
+          f"continuum by a retreat of ≥ {structure.PULLBACK_CELLS} cells sustained over "
+          f"≥ {structure.PULLBACK_SAMPLES} output samples, without smoothing.",
+          eval_lower_eps_earlier_pullback,
+          (("continuum retreat of 1 cell", dict(cells=1)), ("continuum retreat of 4 cells", dict(cells=4)),
+           (EARLIER + ": the smoothed drawdown criterion for the continuum too", dict(earlier=True)))),
+    Claim("same_developed_speed",
+          "All ε reach the same developed front speed (u_p = 20).",
+          "Although shocks develop faster with decreasing ε, all shocks tend to the same developed velocity.",
+          "MD and continuum 1D: the spread (max - min) of the developed speeds over ε equivalent to zero within "
+          f"{SPEED_TOLERANCE:.0%} of their mean, at {ERRORS:g} standard errors of the spread.",
+          eval_same_developed_speed,
+          (("within 5 %", dict(tolerance=0.05)), ("within 20 %", dict(tolerance=0.20)),
+           (EARLIER + ": spread ≤ max(10 % of the mean, 3√2 max se)", dict(earlier=True)))),
+    Claim("instability_window",
+          "u_p = 20, ε = 0.95: the shock is planar up to t ≈ 1.5; density non-uniformities appear at the piston "
+          "face between t = 1.5 and t = 2.7 and grow from there.",
+          "For later times, high density non-homogeneities appear at the piston face. This is seen at t=2.7, "
+          "confirming that these instabilities occur between t=1.5 and t=2.7. [...] Once the shock evolution "
+          "enters to the developed stage, the clusters begin growing from the piston",
+          "MD and continuum 2D: the earliest onset among the bands within 3 λ1 of the piston lies in "
+          "[1.5 - δ, 2.7] (δ: one output interval plus the onset's jackknife error); and from 2.7 to 3.9 the "
+          f"measure over [0, 5) λ1 grows by more than {ERRORS:g} errors, or the onset spreads to [3, 5) λ1.",
+          eval_instability_window,
+          (("the onset level halved", dict(level="half")), ("the onset level doubled", dict(level="double")),
+           (EARLIER + ": band [0, 1.5) onset in [1.0, 2.7], the measure higher at the end", dict(earlier=True)))),
+    Claim("weak_stable",
+          "u_p/u* ≤ 1 stays stable (no onset of transverse non-uniformity at the piston).",
+          "Previous results have shown that for decreasing u_p the shocks become stable in the MD simulations "
+          "for u_p/u* ≲ 1.",
+          f"MD and continuum 2D at u_p/u* = 1: no onset in any band over t ≤ {STABILITY_UNTIL:g}.",
+          eval_weak_stable,
+          (("the onset level halved", dict(level="half")), ("the onset level doubled", dict(level="double")))),
+    Claim("onset_follows_c_minus",
+          "The instability sets in when the rear-running waves from the stopping front reach the piston.",
+          "Interestingly, this re-pressurization coincides with the time that rear running pressure waves from "
+          "the pulling back shock front meet the piston, suggesting a possible relationship between these gas "
+          "dynamic events and the ensuing instability.",
+          "Every MD case whose front stops (pullback or stall): t_stop, t_C- (the C- launched from the front at "
+          "t_stop reaches the piston), the onset (earliest among the bands within 3 λ1); |onset - t_C-| "
+          f"equivalent to zero within {ONSET_TOLERANCE} (at {ERRORS:g} jackknife errors of the onset) in every case, "
+          "and t_C- closer to the onsets (RMS over the cases) than t_stop and the equilibrium-zone start t_eq.",
+          eval_onset_follows_c_minus,
+          (("within 0.15", dict(tolerance=0.15)), ("within 0.5", dict(tolerance=0.5)),
+           ("C- with the printed sound speed", dict(sound_speed="paper")))),
+)
+CLAIM_IDS = tuple(c.id for c in CLAIMS)
+
+
+def _as_cases(x):
+    return x if hasattr(x, "ratio") else Cases(x)
+
+
+def evaluate_one(claim_id: str, cases, **options) -> dict:
+    """One claim's {id, holds, evidence} under its criterion, or under ``options`` (a robustness entry's)."""
+    claim = next(c for c in CLAIMS if c.id == claim_id)
+    holds, evidence = claim.evaluate(_as_cases(cases), **options)
+    return dict(id=claim_id, holds=_check(holds), evidence=_rounded(evidence))
+
+
+def evaluate_claims(datasets, density_front=None, confirmation=None) -> list[dict]:
+    """Every claim as {id, statement, paper_text, criterion, holds, evidence, robustness, robust, post_hoc}.
+
+    ``density_front``: the same cases diagnosed from the density criterion's front (a robustness entry
+    of every claim). ``confirmation``: the cases with the MD ensembles of a fresh seed base; each record
+    gains ``confirmation`` {holds, evidence}."""
+    cases = _as_cases(datasets)
+    other = _as_cases(density_front) if density_front is not None else None
+    fresh = _as_cases(confirmation) if confirmation is not None else None
+    out = []
+    for claim in CLAIMS:
+        holds, evidence = claim.evaluate(cases)
+        robustness = [dict(criterion=text, holds=claim.evaluate(cases, **opts)[0]) for text, opts in claim.robustness]
+        if other is not None:
+            robustness.append(dict(criterion="the density front (ρ/ρ1 ≥ 2) in place of the temperature front",
+                                   holds=claim.evaluate(other)[0]))
+        record = dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text, criterion=claim.criterion,
+                      holds=_check(holds), evidence=_rounded(evidence), robustness=robustness,
+                      robust=all(r["holds"] == _check(holds) for r in robustness), post_hoc=True)
+        if fresh is not None:
+            f_holds, f_evidence = claim.evaluate(fresh)
+            record["confirmation"] = dict(holds=_check(f_holds), evidence=_rounded(f_evidence))
+        out.append(record)
     return out
 
 
-def claims_markdown(claims: list[dict]) -> str:
-    """A readable table of the verdicts with their evidence."""
-    mark = {True: "holds", False: "does not hold", None: "not decided"}
-    sensitivity = all("holds_density_front" in c for c in claims)
-    head = "| id | statement | verdict |" + (" with the density front |" if sensitivity else "")
-    lines = ["# Claims of the paper, evaluated from the data", "",
-             head, "| --- | --- | --- |" + (" --- |" if sensitivity else "")]
-    def verdict(holds, evidence):  # with the models' own verdicts where the claim has them
-        by_model = evidence.get("verdicts") if isinstance(evidence, dict) else None
-        if not by_model:
-            return mark[holds]
-        return mark[holds] + " (" + ", ".join(f"{m}: {mark[v]}" for m, v in by_model.items()) + ")"
+def _rounded(v):
+    v = plain(v)
+    if isinstance(v, dict):
+        return {k: _rounded(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_rounded(x) for x in v]
+    return round(v, 4) if isinstance(v, float) else v
 
-    lines += [f"| {c['id']} | {c['statement']} | {verdict(c['holds'], c['evidence'])} |"
-              + (f" {verdict(c['holds_density_front'], c['evidence_density_front'])} |" if sensitivity else "")
-              for c in claims]
-    if sensitivity:
-        lines += ["", "The last column re-evaluates every claim with the shock front of the density "
-                      "criterion (ρ/ρ1 ≥ 2, analysis.shock) in place of the temperature one: the sensitivity "
-                      "check of SPEC section 5."]
+
+MARK = {True: "holds", False: "does not hold", None: "not decided"}
+
+
+def _verdict(holds, evidence):
+    by_model = evidence.get("verdicts") if isinstance(evidence, dict) else None
+    if not by_model:
+        return MARK[holds]
+    return MARK[holds] + " (" + ", ".join(f"{m}: {MARK[v]}" for m, v in by_model.items()) + ")"
+
+
+def claims_markdown(claims: list[dict]) -> str:
+    """A table of the verdicts (main, confirmation, robustness), then each claim's test and evidence."""
+    confirmed = all("confirmation" in c for c in claims)
+    lines = ["# Claims of the paper, evaluated from the data", "",
+             "Every criterion below was written after the verdicts of earlier criteria had been seen (post hoc, "
+             "SPEC section 8)" + ("; the confirmation column is the same test on MD ensembles with a fresh "
+                                  "seed base." if confirmed else "."), "",
+             "| id | verdict | " + ("confirmation | " if confirmed else "") + "robust? |",
+             "| --- | --- | " + ("--- | " if confirmed else "") + "--- |"]
+    for c in claims:
+        differing = [r["criterion"] for r in c["robustness"] if r["holds"] != c["holds"]]
+        robust = "yes" if not differing else "hangs on: " + "; ".join(
+            f"{r['criterion']} → {MARK[r['holds']]}" for r in c["robustness"] if r["holds"] != c["holds"])
+        lines.append(f"| {c['id']} | {_verdict(c['holds'], c['evidence'])} | "
+                     + (f"{_verdict(c['confirmation']['holds'], c['confirmation']['evidence'])} | " if confirmed else "")
+                     + f"{robust} |")
     lines.append("")
     for c in claims:
-        lines += [f"## {c['id']}: {mark[c['holds']]}", "", c["statement"], "", "```json",
-                  json.dumps(c["evidence"], indent=1, ensure_ascii=False), "```", ""]
+        lines += [f"## {c['id']}: {MARK[c['holds']]} (post hoc criterion)", "", c["statement"], "",
+                  f"> {c['paper_text']}", "", f"**Criterion.** {c['criterion']}", "", "**Robustness.**", ""]
+        lines += [f"- {r['criterion']}: {MARK[r['holds']]}" for r in c["robustness"]]
+        if "confirmation" in c:
+            lines += ["", f"**Confirmation ensemble:** {MARK[c['confirmation']['holds']]}"]
+        lines += ["", "```json", json.dumps(c["evidence"], indent=1, ensure_ascii=False), "```", ""]
     return "\n".join(lines)
 
 
@@ -437,4 +772,3 @@ def write_claims(claims: list[dict], json_path: str | Path, md_path: str | Path 
 
 def read_claims(json_path: str | Path) -> list[dict]:
     return json.loads(Path(json_path).read_text())["claims"]
-

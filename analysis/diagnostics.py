@@ -7,16 +7,26 @@ with T/T1 and p along them (analysis.characteristics), τ_R(ξ) (analysis.relaxa
 re-pressurisation along the earliest paths (with its jackknife error where the case has the
 leave-one-out pressure), the start of the equilibrium zone at the piston, and the
 instability onset per band (analysis.instability) where the case has the 2D measure.
+
+It also computes what SPEC section 8's stated tests read: the re-pressurisation event along the
+early paths (structure.repressurisation_event), the retreat of a deterministic front in grid cells,
+the start of the developed stage and the slopes of the two halves of the late window, relaxation fits
+whose floor is the piston zone's equilibrium temperature, the time the C- launched from the front
+when it stops reaches the piston (both sound speeds), the onsets' jackknife errors and their values
+at half and twice the onset level, all over t ≤ ``stability_until`` for the instability.
 """
 from __future__ import annotations
 
 import numpy as np
 import xarray as xr
 
-from . import characteristics, instability, relaxation, shock, structure
+from . import characteristics, instability, products, relaxation, shock, structure
+from .statistics import jackknife_error
 
 N_PATHS = 16
 N_EARLY_PATHS = 3
+STABILITY_UNTIL = 6.0  # instability judged over t <= 6 in every case (SPEC section 8), whatever the run length
+LEVEL_FACTORS = {"half": 0.5, "double": 2.0}  # the onset level halved and doubled: robustness of the instability claims
 
 
 def case_parameters(ds: xr.Dataset) -> dict:
@@ -42,7 +52,7 @@ def default_xi(x_s: xr.DataArray, up: float, fit_time: float = 1.0, n: int = N_P
 
 
 def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths: int = N_PATHS,
-                     front_criterion: str = "temperature") -> dict:
+                     front_criterion: str = "temperature", stability_until: float = STABILITY_UNTIL) -> dict:
     """All diagnostics of one case as a dict of plain numbers, dicts and xarray objects.
 
     Particle paths (for τ_R) start at ``xi``, or by default at ``n_paths`` values from default_xi.
@@ -67,7 +77,19 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
     out["developed_speed"] = structure.developed_front_speed(x_s, replicates=replicates)
     out["equilibrium"] = structure.equilibrium_zone_start(ds)
 
+    out["developed_stage"] = dict(t_start=structure.developed_stage_start(x_s, out["developed_speed"]["speed"]),
+                                  tolerance=structure.DEVELOPED_TOLERANCE, window=structure.SPEED_WINDOW)
+    dev = out["developed_speed"]
+    out["late_speed"] = (structure.late_speed_halves(x_s, dev["t_from"], dev["t_to"], replicates)
+                         if np.isfinite(dev["t_from"]) else {})
+    out["front_half_speed_time"] = _half_speed_time(out["front_velocity"])
+    if out["model"] != "md":  # deterministic fronts: a retreat counted in grid cells (SPEC section 8)
+        cell = float(ds.attrs.get("dx", np.nan))
+        out["pullback_cells"] = {f"cells{c:g}": structure.pullback_deterministic(x_s, cell, cells=c)
+                                 for c in (1, structure.PULLBACK_CELLS, 4)}
+
     field = characteristics.FlowField(ds, sound_speed=sound_speed)
+    out["c_minus_from_stop"] = _c_minus_from_stop(ds, out, x_s, sound_speed)
     xi = default_xi(x_s, out["up"], n=n_paths) if xi is None else np.asarray(xi, float)
     if xi.size:
         paths = characteristics.particle_paths(field, xi)
@@ -75,28 +97,94 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
         t_cross = characteristics.front_crossing(paths, x_s)
         T_along = field.sample("T", paths)
         # (MD paths carry the members' noise; a continuum profile only the fit's misfit)
-        out["relaxation"] = relaxation.relaxation_times(T_along, t_cross, noisy=out["model"] == "md")
+        noisy = out["model"] == "md"
+        out["relaxation"] = relaxation.relaxation_times(T_along, t_cross, noisy=noisy).assign(t_cross=t_cross)
+        floor = out["equilibrium"]["T_eq"]
+        if np.isfinite(floor):  # the asymptote bounded by the piston zone's equilibrium temperature
+            out["relaxation_floored"] = relaxation.relaxation_times(T_along, t_cross, noisy=noisy,
+                                                                    floor=floor).assign(t_cross=t_cross)
         if "p" in ds:
             early = paths.isel(xi=slice(0, N_EARLY_PATHS))
             replicates = field.sample("p_jackknife", early) if "p_jackknife" in ds else None
-            rep = structure.repressurisation(field.sample("p", early), t_cross=t_cross.isel(xi=slice(0, N_EARLY_PATHS)),
-                                             replicates=replicates)
+            early_cross = t_cross.isel(xi=slice(0, N_EARLY_PATHS))
+            p_early = field.sample("p", early)
+            rep = structure.repressurisation(p_early, t_cross=early_cross, replicates=replicates)
             if out["model"] != "md":  # (deterministic: its rebound has no error; an MD case without replicates keeps NaN)
                 rep["rebound_fraction_se"] = xr.zeros_like(rep["rebound_fraction"]).where(rep["rebound_fraction"].notnull())
             out["repressurisation"] = rep
+            event = structure.repressurisation_event(p_early, early_cross, replicates)
+            if out["model"] != "md":
+                event["excess_se"] = xr.zeros_like(event["excess"]).where(event["excess"].notnull())
+            out["repressurisation_event"] = event
     for name in ("instability_ratio", "instability_growth"):
         if name in ds:
-            series = ds[name]
-            level = float(series.attrs.get("threshold", instability.THRESHOLD))
-            after = float(np.asarray(series.attrs.get("planar_window", [0.0]))[0])
-            out["instability"] = dict(
-                measure=name, threshold=level, persist=instability.PERSIST,
-                # (after the planar window's start: the first compression is no instability)
-                onset={int(b): instability.onset_time(series.sel(band=b), threshold=level, after=after)
-                       for b in series.band.values},
-                bands=[(float(lo), float(hi)) for lo, hi in zip(series.band_lo.values, series.band_hi.values)],
-                series=series)
+            out["instability"] = _instability(ds, name, stability_until)
     return out
+
+
+def _half_speed_time(v: xr.DataArray) -> float:
+    """First time after its maximum that the front speed is at most half that maximum (NaN if never)."""
+    v = v.dropna("time")
+    if v.sizes["time"] < 3:
+        return np.nan
+    after = v.isel(time=slice(int(v.argmax("time")), None))
+    slow = after.where(after <= 0.5 * float(v.max()), drop=True)
+    return float(slow.time[0]) if slow.sizes["time"] else np.nan
+
+
+def _c_minus_from_stop(ds: xr.Dataset, out: dict, x_s: xr.DataArray, sound_speed: str) -> dict:
+    """t_stop (the front stops: the pullback's start, else the stall's), and t_C-, the time the C-
+    launched from the front at t_stop reaches the piston, with either sound speed (SPEC section 8)."""
+    pb, st = out["pullback"], out["stall"]
+    t_stop = pb["t_start"] if products.flag(pb["occurred"]) else (st["t_start"] if products.flag(st["stalled"]) else np.nan)
+    res = dict(t_stop=t_stop, stopped_by="pullback" if products.flag(pb["occurred"]) else
+               ("stall" if products.flag(st["stalled"]) else "none"))
+    for kind in ("eos", "paper"):
+        t_c = np.nan
+        if np.isfinite(t_stop):
+            curve = characteristics.c_minus(characteristics.FlowField(ds, sound_speed=kind), x_s, [t_stop])
+            if str(curve["stop_reason"].values[0]) == "piston":
+                t_c = float(curve["t_stop"].values[0])
+        res[f"t_c_minus_{kind}"] = t_c
+    res["t_c_minus"] = res[f"t_c_minus_{sound_speed}"]
+    return res
+
+
+def _instability(ds: xr.Dataset, name: str, until: float) -> dict:
+    """Onsets per band over t ≤ ``until`` (after the planar window's start: the first compression is no
+    instability), their jackknife errors (MD: the onsets of the leave-one-out ensembles) and the onsets
+    at the level halved and doubled."""
+    series = ds[name].where(ds.time <= until + 1e-9, drop=True)
+    level = float(series.attrs.get("threshold", instability.THRESHOLD))
+    after = float(np.asarray(series.attrs.get("planar_window", [0.0]))[0])
+    bands = [int(b) for b in series.band.values]
+
+    def onsets(s, lvl):
+        return {b: instability.onset_time(s.sel(band=b), threshold=lvl, after=after) for b in bands}
+
+    res = dict(measure=name, threshold=level, persist=instability.PERSIST, until=until, onset=onsets(series, level),
+               bands=[(float(lo), float(hi)) for lo, hi in zip(series.band_lo.values, series.band_hi.values)],
+               series=series)
+    floor = 0.0
+    if "dof_long" in series.attrs:  # MD: the no-structure quantile bounds any level from below
+        floor = instability.null_quantile(int(series.attrs["dof_long"]), int(series.attrs["dof_short"]),
+                                          int(series.attrs.get("members", 1)))
+    res["onset_at_level"] = {k: onsets(series, max(f * level, floor)) for k, f in LEVEL_FACTORS.items()}
+    res["onset_se"] = {b: np.nan for b in bands}
+    if f"{name}_se" in ds:
+        res["series_se"] = ds[f"{name}_se"].where(ds.time <= until + 1e-9, drop=True)
+    if "power_long" in ds and ds.sizes.get("member", 0) >= 3:
+        pl = ds["power_long"].where(ds.time <= until + 1e-9, drop=True)
+        ps = ds["power_short"].where(ds.time <= until + 1e-9, drop=True)
+        loo = (pl.sum("member") - pl) / (ps.sum("member") - ps)
+        for b in bands:
+            t = xr.DataArray([instability.onset_time(loo.isel(member=m).sel(band=b), threshold=level, after=after)
+                              for m in range(loo.sizes["member"])], dims="member")
+            # an onset missing in some leave-one-out ensemble: its error is unknown, not small
+            res["onset_se"][b] = float(jackknife_error(t)) if bool(np.isfinite(t).all()) else np.nan
+    else:  # a deterministic run: no sampling error
+        res["onset_se"] = {b: (0.0 if np.isfinite(res["onset"][b]) else np.nan) for b in bands}
+    return res
 
 
 def tau_summary(relax: xr.Dataset, part: str = "all") -> dict:

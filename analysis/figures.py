@@ -51,6 +51,18 @@ def style(name: str):
         yield s
 
 
+PAPER_WINDOW = 6.0  # the paper's figures end at t = 6; longer runs (SPEC section 8) are cut there
+
+
+def paper_window(obj, t_max: float = PAPER_WINDOW):
+    """``obj`` (a Dataset, DataArray, or a diagnostics dict of them) cut to time ≤ t_max."""
+    if isinstance(obj, dict):
+        return {k: paper_window(v, t_max) for k, v in obj.items()}
+    if isinstance(obj, (xr.Dataset, xr.DataArray)) and "time" in obj.dims:
+        return obj.sel(time=slice(None, t_max + 1e-9))
+    return obj
+
+
 def panels(nrows: int, ncols: int, style_name: str, **kw):
     """A grid of panels; at the manuscript's layout a row never exceeds the line width."""
     w, h = STYLES[style_name]["panel"]

@@ -4,7 +4,8 @@ figures and the manuscript use one computation.
 
     <stem>.json : model, up, eps, ustar, x_s_max, pullback, stall, developed_speed, equilibrium, instability
     <stem>.nc   : groups front (shock_front, shock_front_density, front_velocity), particle_paths,
-                  relaxation, repressurisation, instability (the series the onset was read from)
+                  relaxation, relaxation_floored, repressurisation, repressurisation_event, instability
+                  (the series the onset was read from, and its standard error)
 """
 from __future__ import annotations
 
@@ -17,7 +18,8 @@ import xarray as xr
 from .io import open_netcdf, replacing, write_netcdf
 
 GROUPS = {"front": ("shock_front", "shock_front_density", "front_velocity"),
-          "particle_paths": ("particle_paths",), "relaxation": (), "repressurisation": ()}
+          "particle_paths": ("particle_paths",), "relaxation": (), "relaxation_floored": (), "repressurisation": (),
+          "repressurisation_event": ()}
 
 
 def plain(v):
@@ -76,8 +78,9 @@ def _write_groups(diag: dict, path: Path, provenance: dict | None) -> None:
         ds.to_netcdf(path, engine="h5netcdf", group=group, mode=mode, invalid_netcdf=True)
         mode = "a"
     if "instability" in diag:
-        diag["instability"]["series"].to_dataset(name="series").to_netcdf(
-            path, engine="h5netcdf", group="instability", mode=mode, invalid_netcdf=True)
+        inst = diag["instability"]
+        series = xr.Dataset({n: inst[n] for n in ("series", "series_se") if n in inst})
+        series.to_netcdf(path, engine="h5netcdf", group="instability", mode=mode, invalid_netcdf=True)
         mode = "a"
     if mode == "w":
         xr.Dataset().to_netcdf(path, engine="h5netcdf")
@@ -90,7 +93,7 @@ def save_diagnostics(diag: dict, stem: str | Path, provenance: dict | None = Non
     stem.parent.mkdir(parents=True, exist_ok=True)
     numbers = {k: v for k, v in diag.items() if not isinstance(v, (xr.DataArray, xr.Dataset))}
     if "instability" in numbers:
-        numbers["instability"] = {k: v for k, v in numbers["instability"].items() if k != "series"}
+        numbers["instability"] = {k: v for k, v in numbers["instability"].items() if k not in ("series", "series_se")}
     if provenance is not None:
         numbers["provenance"] = provenance
     js, nc = _with(stem, ".json"), _with(stem, ".nc")
@@ -117,7 +120,7 @@ def load_diagnostics(stem: str | Path) -> dict:
         if group in ("front", "particle_paths"):
             diag.update({n: ds[n] for n in ds.data_vars})
         elif group == "instability":
-            diag["instability"]["series"] = ds["series"]
+            diag["instability"].update({n: ds[n] for n in ds.data_vars})
         else:
             diag[group] = ds
     return diag

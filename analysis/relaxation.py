@@ -51,22 +51,24 @@ def correlation_inflation(resid, rho_max: float = 0.95) -> float:
     return float(np.sqrt((1.0 + rho) / (1.0 - rho)))
 
 
-def fit_relaxation(t, T, min_points: int = MIN_POINTS, noisy: bool = True) -> dict:
-    """Fit one decaying series (t ascending, t measured from its first sample) by A exp(-t/τ) + B.
+def fit_relaxation(t, T, min_points: int = MIN_POINTS, noisy: bool = True, floor: float = 0.0) -> dict:
+    """Fit one decaying series (t ascending, t measured from its first sample) by A exp(-t/τ) + B, B ≥ ``floor``.
 
+    ``floor`` bounds the asymptote from below: 0 (a temperature) by default, or the equilibrium
+    temperature of the piston zone, below which no path relaxes (SPEC section 8).
     ``noisy=False`` (a deterministic continuum profile) leaves the errors uninflated: its residuals
     are the smooth misfit of the exponential, correlated because smooth, not an AR(1) noise (the
     inflation would read the misfit's lag-1 correlation, at the 0.95 cap, as a factor 6)."""
     t, T = np.asarray(t, float), np.asarray(T, float)
     ok = np.isfinite(t) & np.isfinite(T)
     t, T = t[ok], T[ok]
-    nan = dict(A=np.nan, A_se=np.nan, tau_R=np.nan, tau_R_se=np.nan, B=np.nan, B_se=np.nan,
+    nan = dict(A=np.nan, A_se=np.nan, tau_R=np.nan, tau_R_se=np.nan, B=np.nan, B_se=np.nan, B_at_floor=False,
                rms_residual=np.nan, r_squared=np.nan, n_points=t.size, span=np.nan, ill_posed=True, reason="")
     if t.size < min_points:
         return {**nan, "reason": "too few points"}
     span = t[-1] - t[0]
     t = t - t[0]
-    B0 = max(float(np.mean(T[-max(2, t.size // 5):])), 0.0)
+    B0 = max(float(np.mean(T[-max(2, t.size // 5):])), floor)
     A0 = float(T[0] - B0)
     # Initial τ: time to fall to 1/e of the initial excess (or a third of the span).
     below = np.flatnonzero(T - B0 <= A0 / np.e) if A0 > 0 else []
@@ -76,7 +78,7 @@ def fit_relaxation(t, T, min_points: int = MIN_POINTS, noisy: bool = True) -> di
         with warnings.catch_warnings():  # an infinite covariance is reported through ill_posed
             warnings.simplefilter("ignore", OptimizeWarning)
             popt, pcov = curve_fit(decay, t, T, p0=[A0, max(tau0, 1e-3 * span), B0],
-                                   bounds=([-np.inf, tau_min, 0.0], [np.inf, np.inf, np.inf]), max_nfev=20000)
+                                   bounds=([-np.inf, tau_min, floor], [np.inf, np.inf, np.inf]), max_nfev=20000)
     except (RuntimeError, ValueError) as err:
         return {**nan, "reason": f"fit failed: {err}"[:80]}
     resid = T - decay(t, *popt)
@@ -100,13 +102,14 @@ def fit_relaxation(t, T, min_points: int = MIN_POINTS, noisy: bool = True) -> di
         reasons.append("tau below the sampling interval")
     elif tau > 10.0 * span:
         reasons.append("no decay within the data")
-    return dict(A=A, A_se=perr[0], tau_R=tau, tau_R_se=perr[1], B=B, B_se=perr[2],
+    at_floor = bool(B <= floor + 1e-6 * max(abs(floor), 1.0))
+    return dict(A=A, A_se=perr[0], tau_R=tau, tau_R_se=perr[1], B=B, B_se=perr[2], B_at_floor=at_floor,
                 rms_residual=float(np.sqrt(np.mean(resid**2))), r_squared=r2, n_points=t.size, span=span,
                 ill_posed=bool(reasons), reason="; ".join(reasons))
 
 
 def relaxation_times(T_along: xr.DataArray, t_cross: xr.DataArray | None = None,
-                     min_points: int = MIN_POINTS, noisy: bool = True) -> xr.Dataset:
+                     min_points: int = MIN_POINTS, noisy: bool = True, floor: float = 0.0) -> xr.Dataset:
     """τ_R(ξ) from T/T1 sampled along particle paths (dims xi, time), fitted from the post-front maximum.
 
     ``t_cross`` (on xi, from characteristics.front_crossing) restricts the maximum to after the
@@ -122,7 +125,7 @@ def relaxation_times(T_along: xr.DataArray, t_cross: xr.DataArray | None = None,
             continue
         t_max = float(series.idxmax("time"))
         tail = series.where(series.time >= t_max, drop=True)
-        fit = fit_relaxation(tail.time.values, tail.values, min_points, noisy)
+        fit = fit_relaxation(tail.time.values, tail.values, min_points, noisy, floor)
         rows.append({**fit, "t_max": t_max, "T_max": float(series.max())})
     # Windows too short for the case's relaxation time (module docstring): by the window alone.
     good = [r["tau_R"] for r in rows if not r["ill_posed"]]
@@ -137,4 +140,5 @@ def relaxation_times(T_along: xr.DataArray, t_cross: xr.DataArray | None = None,
                      coords={"xi": T_along.xi.values})
     out["reason"] = ("xi", np.array([r["reason"] for r in rows], dtype=str))
     out["tau_R"].attrs = {"units": "lambda1/u_rms1", "model": "T/T1 = A exp(-(t - t_max)/tau_R) + B"}
+    out.attrs["floor"] = floor
     return out

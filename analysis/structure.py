@@ -215,3 +215,193 @@ def equilibrium_zone_start(ds: xr.Dataset, band=(0.0, 1.0), fraction: float = EQ
     peaked = T_peak - T_eq > 0.01 * abs(T_eq)
     t_start = float(reached.time[0]) if peaked and reached.sizes["time"] else np.nan
     return dict(t_start=t_start, T_peak=T_peak, T_eq=T_eq, t_peak=t_peak, band=list(band), fraction=fraction)
+
+
+# ---- Stated tests of SPEC section 8 -------------------------------------------------------------------
+
+LATE_WINDOW = 1.0  # a path's late pressure: its mean over the last time unit of the path
+EVENT_ERRORS = 2.0  # a re-pressurisation maximum must exceed the late pressure by this many jackknife errors
+PULLBACK_CELLS = 2  # deterministic runs: a retreat of at least this many cells ...
+PULLBACK_SAMPLES = 3  # ... sustained over at least this many output samples
+DEVELOPED_TOLERANCE = 0.10  # the developed stage: the front speed within this fraction of the developed speed
+SPEED_WINDOW = 1.0  # the window of the front-speed fits that find the developed stage
+
+
+def _event_statistics(p: xr.DataArray, t_cross: float, late_window: float) -> tuple:
+    """(excess, overshoot, rise, t_min, t_max, p_late) of one path's pressure (3-sample running mean).
+
+    The record starts at the front crossing (and at the first sample ≥ ½ max p, as in _rebound); the
+    shock's own peak is the running maximum up to the first 10 % decay; the post-shock minimum is the
+    trough of the largest rise between that decay and the late window (the last ``late_window`` of the
+    path), and the candidate re-pressurisation is the top of that rise; ``overshoot`` is its excess
+    over the late pressure (the mean over the late window). A monotone creep up to the late value has
+    its top below the late mean: a negative overshoot. ``rise`` is the top's height above its trough, and
+    ``excess`` = min(overshoot, rise), what the event test reads: a maximum above the late pressure that
+    is also a maximum, not a sample of a decay still under way (whose top, a noise wiggle, can sit above
+    a late mean taken while p still falls)."""
+    p = p.dropna("time").rolling(time=3, center=True, min_periods=1).mean()
+    if np.isfinite(t_cross):
+        p = p.where(p.time >= t_cross - 1e-9, drop=True)
+    nan = (np.nan,) * 6
+    if p.sizes["time"] < 5:
+        return nan
+    p = p.isel(time=slice(int(np.argmax((p >= 0.5 * float(p.max())).values)), None))
+    v, t = p.values, p.time.values
+    late = t > t[-1] - late_window
+    if late.all() or not late.any():
+        return nan
+    p_late = float(v[late].mean())
+    runmax = np.maximum.accumulate(v)
+    decayed = np.flatnonzero((v <= (1.0 - DECAY_FRACTION) * runmax) & ~late)
+    none = (-np.inf, -np.inf, 0.0)
+    if decayed.size == 0:  # no decay before the late window: no post-shock minimum to rise from
+        return (*none, np.nan, np.nan, p_late)
+    i0 = int(decayed[0])
+    before_late = int(np.flatnonzero(~late)[-1])
+    segment = v[i0:before_late + 1]
+    if segment.size < 2:
+        return (*none, np.nan, np.nan, p_late)
+    rise = segment - np.minimum.accumulate(segment)  # the largest rise after the first decay ...
+    j = int(np.argmax(rise))
+    k = int(np.argmin(segment[: j + 1]))  # ... from its trough, the post-shock minimum
+    if j == k:  # p only falls before the late window: no rise from a minimum
+        return (*none, float(t[i0 + k]), np.nan, p_late)
+    overshoot, rise = float(segment[j] - p_late), float(rise[j])
+    return (min(overshoot, rise), overshoot, rise, float(t[i0 + k]), float(t[i0 + j]), p_late)
+
+
+def repressurisation_event(p_along: xr.DataArray, t_cross: xr.DataArray | None = None,
+                           replicates: xr.DataArray | None = None, errors: float = EVENT_ERRORS,
+                           late_window: float = LATE_WINDOW) -> xr.Dataset:
+    """SPEC section 8's re-pressurisation event along each path (dims xi, time).
+
+    After the post-shock minimum of p, a local maximum that exceeds the path's late pressure (its mean
+    over the last ``late_window``) by at least ``errors`` jackknife errors (``replicates``: p along the
+    same paths of each leave-one-out ensemble, dims member, xi, time), read on ``excess`` (see
+    _event_statistics; p1) with its jackknife error ``excess_se`` (a deterministic run's is 0: the sign
+    alone decides). ``t_min`` is the start of the rise (the re-pressurisation time), ``t_max`` its top."""
+    def cross(xi):
+        return float(t_cross.sel(xi=xi)) if t_cross is not None else np.nan
+
+    xis = p_along.xi.values
+    rows = np.array([_event_statistics(p_along.sel(xi=xi), cross(xi), late_window) for xi in xis], float)
+    names = ("excess", "overshoot", "rise", "t_min", "t_max", "p_late")
+    out = xr.Dataset({n: ("xi", rows[:, i]) for i, n in enumerate(names)}, coords={"xi": xis})
+    se = np.full(xis.size, np.nan)
+    if replicates is not None and replicates.sizes.get("member", 0) >= 3:
+        reps = xr.DataArray([[_event_statistics(replicates.isel(member=m).sel(xi=xi), cross(xi), late_window)[0]
+                              for xi in xis] for m in range(replicates.sizes["member"])],
+                            dims=("member", "xi"), coords={"xi": xis})
+        finite = np.isfinite(reps).all("member")
+        se = jackknife_error(reps.where(finite, 0.0)).where(finite).values
+    out["excess_se"] = ("xi", se)
+    out["relative_overshoot"] = out["overshoot"] / out["p_late"]
+    out.attrs = {"errors": errors, "late_window": late_window,
+                 "criterion": f"after the post-shock minimum, a maximum above the late pressure (mean over the "
+                              f"last {late_window:g} of the path) and above its trough by >= {errors:g} jackknife "
+                              "errors"}
+    return out
+
+
+def event_verdicts(event: xr.Dataset, errors: float | None = None) -> list:
+    """Per path: True (an event), False (none) or None (undefined) at ``errors`` jackknife errors."""
+    k = float(event.attrs.get("errors", EVENT_ERRORS)) if errors is None else errors
+    out = []
+    for o, e in zip(event["excess"].values, event["excess_se"].values):
+        if np.isnan(o) or (np.isfinite(o) and np.isnan(e)):
+            out.append(None)
+        else:
+            out.append(bool(o >= k * e and o > 0))
+    return out
+
+
+def pullback_deterministic(x_s: xr.DataArray, cell: float, cells: float = PULLBACK_CELLS,
+                           samples: int = PULLBACK_SAMPLES) -> dict:
+    """A retreat of the front (no smoothing) by at least ``cells`` grid cells below its running maximum,
+    sustained over at least ``samples`` consecutive output samples: occurred, t_start (the running
+    maximum before it), t_end (the deepest point), drop (the deepest retreat, λ1), x_peak, x_min."""
+    s = x_s.dropna("time")
+    if s.sizes["time"] < samples:
+        return dict(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan,
+                    min_drop=cells * cell, samples=samples)
+    v, t = s.values, s.time.values
+    runmax = np.maximum.accumulate(v)
+    retreat = runmax - v >= cells * cell
+    run = np.convolve(retreat.astype(int), np.ones(samples, int), mode="valid")
+    hits = np.flatnonzero(run == samples)
+    drawdown = runmax - v
+    if hits.size == 0:
+        i_end = int(np.argmax(drawdown))
+        i_start = int(np.argmax(v[: i_end + 1]))
+        return dict(occurred=False, t_start=float(t[i_start]), t_end=float(t[i_end]), drop=float(drawdown[i_end]),
+                    x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=cells * cell, samples=samples)
+    first = int(hits[0])
+    i_start = int(np.argmax(v[: first + 1]))
+    # the retreat lasts while the front stays below that maximum; its depth is the deepest point then
+    below = np.flatnonzero(v[first:] >= runmax[i_start])
+    stop = first + (int(below[0]) if below.size else v.size - first)
+    i_end = first + int(np.argmax(drawdown[first:stop]))
+    return dict(occurred=True, t_start=float(t[i_start]), t_end=float(t[i_end]), drop=float(drawdown[i_end]),
+                x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=cells * cell, samples=samples)
+
+
+def windowed_speed(x_s: xr.DataArray, window: float = SPEED_WINDOW) -> xr.Dataset:
+    """Least-squares slope of x_s over [t - window/2, t + window/2] at every sample, with its fit error."""
+    s = x_s.dropna("time")
+    t, v = s.time.values, s.values
+    speed, se = np.full(t.size, np.nan), np.full(t.size, np.nan)
+    for i, ti in enumerate(t):
+        inside = np.abs(t - ti) <= 0.5 * window + 1e-9
+        if inside.sum() >= 4 and t[inside][0] < ti < t[inside][-1]:
+            fit = stats.linregress(t[inside], v[inside])
+            speed[i], se[i] = fit.slope, fit.stderr
+    return xr.Dataset({"speed": ("time", speed), "speed_se": ("time", se)}, coords={"time": t})
+
+
+def developed_stage_start(x_s: xr.DataArray, developed_speed: float, tolerance: float = DEVELOPED_TOLERANCE,
+                          window: float = SPEED_WINDOW) -> float:
+    """First time from which the front speed (windowed_speed) stays within ``tolerance`` of the developed
+    speed (or within two of its own fit errors, where those are wider); NaN when it never does."""
+    w = windowed_speed(x_s, window).dropna("time")
+    if w.sizes["time"] == 0 or not np.isfinite(developed_speed):
+        return np.nan
+    allowed = np.maximum(tolerance * abs(developed_speed), 2.0 * w["speed_se"].values)
+    inside = np.abs(w["speed"].values - developed_speed) <= allowed
+    if not inside[-1]:
+        return np.nan
+    outside = np.flatnonzero(~inside)
+    first = outside[-1] + 1 if outside.size else 0
+    return float(w.time.values[first])
+
+
+def late_speed_halves(x_s: xr.DataArray, t_from: float, t_to: float,
+                      replicates: xr.DataArray | None = None) -> dict:
+    """Slopes of x_s over the two halves of [t_from, t_to] and their difference with its error (the
+    jackknife over members with ``replicates``, else the two fits' errors in quadrature)."""
+    s = x_s.dropna("time")
+    mid = 0.5 * (t_from + t_to)
+    halves = [(t_from, mid), (mid, t_to)]
+
+    def slopes(series):
+        out = []
+        for lo, hi in halves:
+            part = series.where((series.time >= lo - 1e-9) & (series.time <= hi + 1e-9), drop=True)
+            out.append(stats.linregress(part.time.values, part.values) if part.sizes["time"] >= 3 else None)
+        return out
+
+    first, second = slopes(s)
+    if first is None or second is None:
+        return dict(speed_first=np.nan, speed_second=np.nan, difference=np.nan, difference_se=np.nan,
+                    halves=halves)
+    diff = float(second.slope - first.slope)
+    se, kind = float(np.hypot(first.stderr, second.stderr)), "fits"
+    if replicates is not None and replicates.sizes.get("member", 0) >= 3:
+        reps = []
+        for r in replicates.transpose("member", "time"):
+            a, b = slopes(r.dropna("time"))
+            if a is not None and b is not None:
+                reps.append(b.slope - a.slope)
+        if len(reps) >= 3:
+            se, kind = float(jackknife_error(xr.DataArray(reps, dims="member"))), f"jackknife over {len(reps)} members"
+    return dict(speed_first=float(first.slope), speed_second=float(second.slope), difference=diff,
+                difference_se=se, difference_se_kind=kind, halves=halves)

@@ -33,8 +33,9 @@ def _case(kind, up, repress, tau=0.85, model="md", eps=0.95, unstable_at=None, s
     ds = xr.Dataset({"T": (("time", "x"), temp), "density": (("time", "x"), dens), "ux": (("time", "x"), ux),
                      "p": (("time", "x"), p)}, coords={"time": T, "x": X},
                     attrs={"model": model, "up": up, "eps": eps, "ustar": 10.0, "eta": 0.012})
-    if model == "md":  # leave-one-out pressures of 5 members, each with its own noise (the rebound's error)
+    if model == "md":  # leave-one-out pressures and fronts of 5 members, each with its own noise (their errors)
         ds["p_jackknife"] = (("member", "time", "x"), p[None] + rng.normal(0, 1.0, (5, *p.shape)))
+        ds["shock_front_jackknife"] = (("member", "time"), x_s[None] + rng.normal(0, 0.02, (5, T.size)))
     if unstable_at is not None:
         ratio = 1.0 + np.where(T[:, None] > unstable_at, 3.0 * (T[:, None] - unstable_at), 0.0) * np.ones(3)
         ds["instability_ratio"] = xr.DataArray(ratio, dims=("time", "band"),
@@ -113,7 +114,7 @@ def test_an_undefined_pullback_leaves_the_claim_undecided():
     class OneCase:
         def ratio(self, model, r, eps):
             return diag
-    assert claims.claim_strong_pullback(OneCase())["holds"] is None
+    assert claims.evaluate_one("strong_pullback", OneCase())["holds"] is None
 
 
 def test_a_case_without_a_front_is_diagnosed_and_decides_nothing():
@@ -144,49 +145,68 @@ def _relax(tau, se=0.02, ill_posed=None, reason=None):
                       coords={"xi": XI})
 
 
-def _verdict(claim, diags):
-    return claim(claims.Cases(diags))["holds"]
+def _verdict(claim_id, diags, **options):
+    return claims.evaluate_one(claim_id, claims.Cases(diags), **options)["holds"]
 
 
 def test_continuum_front_closer_compares_the_maximum_positions():
     # x_s max 6 (MD) vs 4.5 (continuum) holds, the continuum ahead (7.5) does not.
     pair = lambda cont: [_diag("md", x_s_max=6.0), _diag("cont1d", x_s_max=cont)]
-    assert _verdict(claims.claim_continuum_front_closer, pair(4.5)) is True
-    assert _verdict(claims.claim_continuum_front_closer, pair(7.5)) is False
+    assert _verdict("continuum_front_closer", pair(4.5)) is True
+    assert _verdict("continuum_front_closer", pair(7.5)) is False
 
 
 def test_tau_decreases_with_decreasing_eps():
     # τ_R 0.85 / 0.7 / 0.55 for ε = 0.95 / 0.90 / 0.80 (steps of 7.5 se) holds; the reverse order does not.
     cases = lambda taus: [_diag(eps=e, relaxation=_relax(t)) for e, t in zip(EPS, taus)]
-    assert _verdict(claims.claim_tau_vs_eps, cases([0.85, 0.70, 0.55])) is True
-    assert _verdict(claims.claim_tau_vs_eps, cases([0.55, 0.70, 0.85])) is False
+    assert _verdict("tau_decreases_with_lower_eps", cases([0.85, 0.70, 0.55])) is True
+    assert _verdict("tau_decreases_with_lower_eps", cases([0.55, 0.70, 0.85])) is False
 
 
-def test_tau_plateau_flat_late_holds_and_a_growing_tau_does_not():
-    # τ_R levelling off at 0.85 (late change 0.005) holds; τ_R ∝ ξ (late change 0.56 > 0.25) does not.
+def test_tau_plateau_earlier_criterion_flat_late_holds_and_a_growing_tau_does_not():
+    # The criterion before SPEC section 8 (a robustness entry): τ_R levelling off at 0.85 (late change
+    # 0.005) holds; τ_R ∝ ξ (late change 0.56 > 0.25) does not.
     flat = _relax(0.85 * (1 - 0.5 * np.exp(-XI / 2)))
-    assert _verdict(claims.claim_tau_plateau, [_diag(relaxation=flat)]) is True
-    assert _verdict(claims.claim_tau_plateau, [_diag(relaxation=flat), _diag(eps=0.9, relaxation=_relax(0.1 * XI))]) is False
-    # the last quarter of the paths rising but cut for their short windows: the verdict is the flat
-    # part's, and the evidence shows the trend with them
-    tau = 0.85 * np.where(XI > XI[3 * XI.size // 4], 1.0 + 0.3 * (XI - XI[3 * XI.size // 4]), 1.0)
-    cut = XI > XI[3 * XI.size // 4]
-    rising = _relax(tau, ill_posed=cut, reason=np.where(cut, relaxation.SHORT_WINDOW, ""))
-    row = claims.claim_tau_plateau(claims.Cases([_diag(relaxation=rising)]))["evidence"]["cases"][0]
-    assert row["holds"] and row["relative_change"] < 0.01 and row["relative_change_with_short_windows"] > 0.25, row
+    assert _verdict("tau_plateau", [_diag(relaxation=flat)], earlier=True) is True
+    assert _verdict("tau_plateau", [_diag(relaxation=flat), _diag(eps=0.9, relaxation=_relax(0.1 * XI))],
+                    earlier=True) is False
 
 
-def test_density_front_verdicts_come_from_the_second_set_of_diagnostics(monkeypatch):
-    # The same claim evaluated on the density front's diagnostics: here a growing τ_R, so the
-    # sensitivity verdict differs from the default one, and the markdown shows both.
-    monkeypatch.setattr(claims, "CLAIMS", (claims.claim_tau_plateau,))
-    flat = [_diag(relaxation=_relax(0.85 * (1 - 0.5 * np.exp(-XI / 2))))]
-    growing = [_diag(relaxation=_relax(0.1 * XI))]
-    record = {c["id"]: c for c in claims.evaluate_claims(flat, density_front=growing)}["tau_plateau"]
-    assert record["holds"] is True and record["holds_density_front"] is False
-    assert record["evidence_density_front"]["cases"][0]["relative_change"] > 0.25
-    assert "with the density front" in claims.claims_markdown([record])
-    assert "holds_density_front" not in claims.evaluate_claims(flat)[0]
+def _developed(tau, t_cross, t_dev=3.0, se=0.02):
+    r = _relax(tau, se=se).assign(t_cross=("xi", np.asarray(t_cross, float)), B_at_floor=("xi", np.zeros(XI.size, bool)))
+    return _diag(relaxation=r, relaxation_floored=r, developed_stage=dict(t_start=t_dev))
+
+
+def test_tau_plateau_reads_only_the_paths_of_the_developed_stage():
+    # Paths crossing the front from t = 0.5 to 5.75; the developed stage from t = 3: τ_R rising early and
+    # flat (0.65) for the paths crossing after 3 holds; rising over those paths too (by 0.6 of its
+    # mean) does not; only two such paths cannot decide (null), whatever their values.
+    t_cross = np.linspace(0.5, 5.75, XI.size)
+    late = t_cross >= 3.0
+    flat_late = np.where(late, 0.65, 0.3 + 0.05 * XI)
+    assert _verdict("tau_plateau", [_developed(flat_late, t_cross)]) is True
+    rising = np.where(late, 0.4 + 0.04 * (XI - XI[late][0]), 0.3)
+    assert _verdict("tau_plateau", [_developed(rising, t_cross)]) is False
+    two = np.where(t_cross >= 5.2, 0.65, 0.3 + 0.05 * XI)
+    assert int((t_cross >= 5.2).sum()) == 2
+    assert _verdict("tau_plateau", [_developed(two, t_cross, t_dev=5.2)]) is None
+    # a flat plateau within errors as large as the tolerance is not "constant": not decided
+    assert _verdict("tau_plateau", [_developed(flat_late, t_cross, se=0.5)]) is None
+
+
+def test_density_front_verdicts_are_a_robustness_entry(monkeypatch):
+    # The same claim evaluated on the density front's diagnostics: here a growing τ_R, so that entry
+    # differs from the verdict, the claim is not robust, and the markdown says what it hangs on.
+    plateau = next(c for c in claims.CLAIMS if c.id == "tau_plateau")
+    monkeypatch.setattr(claims, "CLAIMS", (plateau,))
+    t_cross = np.linspace(0.5, 5.75, XI.size)
+    flat = [_developed(np.where(t_cross >= 3.0, 0.65, 0.3), t_cross)]
+    growing = [_developed(0.1 * XI, t_cross)]
+    record = claims.evaluate_claims(flat, density_front=growing)[0]
+    entry = record["robustness"][-1]
+    assert record["holds"] is True and "density front" in entry["criterion"] and entry["holds"] is False
+    assert record["robust"] is False and "hangs on" in claims.claims_markdown([record])
+    assert all("density front" not in r["criterion"] for r in claims.evaluate_claims(flat)[0]["robustness"])
 
 
 def test_lower_eps_pulls_back_earlier_and_closer():
@@ -195,28 +215,28 @@ def test_lower_eps_pulls_back_earlier_and_closer():
     def cases(t, x, occurred=(True, True, True)):
         return [_diag(eps=e, pullback=dict(occurred=o, t_start=ti, x_peak=xi))
                 for e, ti, xi, o in zip(EPS, t, x, occurred)]
-    assert _verdict(claims.claim_lower_eps_earlier_pullback, cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0])) is True
-    assert _verdict(claims.claim_lower_eps_earlier_pullback, cases([1.1, 1.3, 1.5], [6.0, 5.5, 5.0])) is False
-    assert _verdict(claims.claim_lower_eps_earlier_pullback, cases([1.5, 1.3, 1.1], [5.0, 5.5, 6.0])) is False
-    assert _verdict(claims.claim_lower_eps_earlier_pullback,
-                    cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0], (True, True, False))) is False
+    assert _verdict("lower_eps_earlier_pullback", cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0])) is True
+    assert _verdict("lower_eps_earlier_pullback", cases([1.1, 1.3, 1.5], [6.0, 5.5, 5.0])) is False
+    assert _verdict("lower_eps_earlier_pullback", cases([1.5, 1.3, 1.1], [5.0, 5.5, 6.0])) is False
+    assert _verdict("lower_eps_earlier_pullback", cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0], (True, True, False))) is False
     # a front too short to tell at one ε (occurred None) leaves the claim undecided, not failed
-    assert _verdict(claims.claim_lower_eps_earlier_pullback,
-                    cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0], (True, None, True))) is None
+    assert _verdict("lower_eps_earlier_pullback", cases([1.5, 1.3, 1.1], [6.0, 5.5, 5.0], (True, None, True))) is None
 
 
-def test_same_developed_speed_within_the_allowance():
-    # Allowance max(10 % of the mean, 3√2 max se): speeds 0.70 / 0.71 / 0.69 (se 0.01, spread 0.02 ≤ 0.07)
-    # hold; 0.70 / 0.70 / 0.50 (spread 0.2 ≫ 0.07) do not; with se 0.15 (3√2 se = 0.64) the same
-    # spread is within the noise and holds.
+def test_same_developed_speed_is_an_equivalence_test():
+    # Speeds 0.70 / 0.71 / 0.69 (se 0.01: spread 0.02 + 2 × 0.014 ≤ 10 % of 0.70) hold; 0.70 / 0.70 / 0.50
+    # (spread 0.2 - 0.028 > 0.07) do not; a noisier copy of the agreeing set (se 0.05) is not decided,
+    # never "holds"; under the earlier criterion (max(10 %, 3√2 max se)) the noise made it hold.
     def cases(speeds, se=0.01):
         return [_diag(eps=e, developed_speed=dict(speed=s, speed_se=se)) for e, s in zip(EPS, speeds)]
-    assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.71, 0.69])) is True
-    assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.70, 0.50])) is False
-    assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.70, 0.50], se=0.15)) is True
+    assert _verdict("same_developed_speed", cases([0.70, 0.71, 0.69])) is True
+    assert _verdict("same_developed_speed", cases([0.70, 0.70, 0.50])) is False
+    assert _verdict("same_developed_speed", cases([0.70, 0.71, 0.69], se=0.05)) is None
+    assert _verdict("same_developed_speed", cases([0.70, 0.70, 0.50], se=0.15)) is None
+    assert _verdict("same_developed_speed", cases([0.70, 0.70, 0.50], se=0.15), earlier=True) is True
     # an undefined speed or error (a front too short to fit: NaN) leaves it undecided, not failed
-    assert _verdict(claims.claim_same_developed_speed, cases([0.70, np.nan, 0.69])) is None
-    assert _verdict(claims.claim_same_developed_speed, cases([0.70, 0.71, 0.69], se=np.nan)) is None
+    assert _verdict("same_developed_speed", cases([0.70, np.nan, 0.69])) is None
+    assert _verdict("same_developed_speed", cases([0.70, 0.71, 0.69], se=np.nan)) is None
 
 
 def test_instability_that_decays_after_its_onset_does_not_hold():
@@ -224,16 +244,17 @@ def test_instability_that_decays_after_its_onset_does_not_hold():
     # claim fails; the same onset with a measure still rising at the end holds.
     from analysis import instability
 
-    def case(ratio):
-        series = xr.DataArray(np.stack([ratio] * 3, axis=1), dims=("time", "band"),
-                              coords={"time": T, "band": [0, 1, 2]})
+    def case(ratio):  # the bands near the piston and [0, 5) carry the measure; [3, 5) stays planar
+        series = xr.DataArray(np.stack([ratio, ratio, np.ones_like(ratio), ratio], axis=1), dims=("time", "band"),
+                              coords={"time": T, "band": [0, 1, 2, 3]})
         ins = dict(measure="instability_ratio", threshold=instability.THRESHOLD, persist=instability.PERSIST,
-                   onset={b: instability.onset_time(series.sel(band=b)) for b in range(3)}, series=series)
+                   onset={b: instability.onset_time(series.sel(band=b)) for b in range(4)}, series=series,
+                   bands=[(0.0, 1.5), (1.5, 3.0), (3.0, 5.0), (0.0, 5.0)], onset_se={b: 0.05 for b in range(4)})
         return [_diag(instability=ins)]
     bump = 1.0 + 4.0 * np.exp(-((T - 2.5) / 0.4) ** 2)  # ≥ 2 from t ≈ 2.05 to 2.95, 1.0 at t = 6
     rising = 1.0 + np.clip(3.0 * (T - 1.7), 0, None)  # ≥ 2 from t ≈ 2.05, 13.9 at t = 6
-    assert _verdict(claims.claim_instability_window, case(rising)) is True
-    out = claims.claim_instability_window(claims.Cases(case(bump)))
+    assert _verdict("instability_window", case(rising)) is True
+    out = claims.evaluate_one("instability_window", claims.Cases(case(bump)))
     assert out["evidence"]["cases"]["md"]["onset"] == pytest.approx(2.05, abs=0.06)
     assert out["holds"] is False
 
@@ -248,11 +269,12 @@ def test_strong_pullback_needs_a_constant_late_speed():
 
     def case(x):
         x_s = xr.DataArray(x, dims="time", coords={"time": T})
-        return [_diag(up=20.0, pullback=structure.pullback(x_s), stall=structure.stall(x_s),
-                      developed_speed=structure.developed_front_speed(x_s), equilibrium=dict(t_start=2.0),
-                      x_s_max=float(x.max()), t_x_s_max=float(T[np.argmax(x)]))]
-    assert _verdict(claims.claim_strong_pullback, case(base)) is True
-    out = claims.claim_strong_pullback(claims.Cases(case(slowing)))
+        dev = structure.developed_front_speed(x_s)
+        return [_diag(up=20.0, pullback=structure.pullback(x_s), stall=structure.stall(x_s), developed_speed=dev,
+                      late_speed=structure.late_speed_halves(x_s, dev["t_from"], dev["t_to"]),
+                      equilibrium=dict(t_start=2.0), x_s_max=float(x.max()), t_x_s_max=float(T[np.argmax(x)]))]
+    assert _verdict("strong_pullback", case(base)) is True
+    out = claims.evaluate_one("strong_pullback", claims.Cases(case(slowing)))
     checks = out["evidence"]["checks"]
     assert checks["constant_late_speed"] is False and checks["reaccelerates"] is True
     assert all(v for k, v in checks.items() if k != "constant_late_speed") and out["holds"] is False
@@ -263,20 +285,21 @@ def test_undefined_diagnostics_leave_claims_undecided_unless_another_check_fails
     # that fails refutes it whatever the others are.
     nan = float("nan")
     pullback = dict(occurred=True, t_start=1.5, t_end=2.5, drop=1.0)
+    halves = dict(difference=0.01, difference_se=0.005)
     strong = lambda dev: [_diag(up=20.0, pullback=pullback, developed_speed=dev, equilibrium=dict(t_start=2.0),
-                                stall=dict(stalled=True), x_s_max=6.0, t_x_s_max=1.5)]
-    assert _verdict(claims.claim_strong_pullback, strong(dict(speed=0.6, speed_se=0.02, r_squared=0.99))) is True
-    assert _verdict(claims.claim_strong_pullback, strong(dict(speed=nan, speed_se=nan))) is None
+                                stall=dict(stalled=True), x_s_max=6.0, t_x_s_max=1.5, late_speed=halves)]
+    assert _verdict("strong_pullback", strong(dict(speed=0.6, speed_se=0.02, r_squared=0.99))) is True
+    assert _verdict("strong_pullback", strong(dict(speed=nan, speed_se=nan))) is None
     pair = lambda md, cont: [_diag("md", x_s_max=md), _diag("cont1d", x_s_max=cont)]
-    assert _verdict(claims.claim_continuum_front_closer, pair(6.0, nan)) is None
+    assert _verdict("continuum_front_closer", pair(6.0, nan)) is None
     cases = lambda occurred: [_diag(eps=e, pullback=dict(occurred=o, t_start=t, x_peak=x))
                               for e, o, t, x in zip(EPS, occurred, (1.5, 1.3, 1.1), (6.0, 5.5, 5.0))]
-    assert _verdict(claims.claim_lower_eps_earlier_pullback, cases((True, None, False))) is False
+    assert _verdict("lower_eps_earlier_pullback", cases((True, None, False))) is False
     taus = lambda md: ([_diag(eps=e, relaxation=_relax(t)) for e, t in zip(EPS, md)] +
                        [_diag("cont1d", eps=e, relaxation=_relax(t)) for e, t in zip(EPS, (0.8, 0.6, 0.4))])
-    assert _verdict(claims.claim_tau_vs_eps, taus((0.85, 0.7, 0.55))) is True
-    assert _verdict(claims.claim_tau_vs_eps, taus((nan, nan, nan))) is None
-    assert _verdict(claims.claim_tau_vs_eps, taus((0.55, 0.7, 0.85))) is False
+    assert _verdict("tau_decreases_with_lower_eps", taus((0.85, 0.7, 0.55))) is True
+    assert _verdict("tau_decreases_with_lower_eps", taus((nan, nan, nan))) is None
+    assert _verdict("tau_decreases_with_lower_eps", taus((0.55, 0.7, 0.85))) is False
 
 
 def _repress(rebounds, se=None, rise=0.1):
@@ -288,8 +311,8 @@ def _repress(rebounds, se=None, rise=0.1):
     return r
 
 
-def test_a_rebound_within_its_error_of_the_threshold_does_not_decide():
-    # The weak case: no pullback, no stall, a decaying front. Its re-pressurisation check decides only
+def test_earlier_rebound_criterion_within_its_error_of_the_threshold_does_not_decide():
+    # (The criterion before SPEC section 8, a robustness entry.) The weak case: no pullback, no stall, a decaying front. Its re-pressurisation check decides only
     # when every rebound is below the 0.1 threshold by 2 jackknife errors (holds), or one above by as
     # much (fails); a rebound of 0.092 ± 0.01 (session 7's MD ensemble) leaves the claim undecided,
     # and without an error (the deterministic continuum) the threshold alone decides.
@@ -297,39 +320,39 @@ def test_a_rebound_within_its_error_of_the_threshold_does_not_decide():
     weak = lambda r: [_diag(up=10.0, front_velocity=v, pullback=dict(occurred=False), stall=dict(stalled=False),
                             x_s_max=11.5, t_x_s_max=6.0, developed_speed=dict(speed=0.7, speed_se=0.02),
                             repressurisation=r)]
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.07], se=0.01))) is True
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092], se=0.01))) is None
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.101], se=0.01))) is None
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.13], se=0.01))) is False
+    assert _verdict("weak_no_pullback", weak(_repress([0.06, 0.06, 0.07], se=0.01)), earlier=True) is True
+    assert _verdict("weak_no_pullback", weak(_repress([0.06, 0.06, 0.092], se=0.01)), earlier=True) is None
+    assert _verdict("weak_no_pullback", weak(_repress([0.06, 0.06, 0.101], se=0.01)), earlier=True) is None
+    assert _verdict("weak_no_pullback", weak(_repress([0.06, 0.06, 0.13], se=0.01)), earlier=True) is False
     # a deterministic case (error 0) is decided by the threshold; an unknown error or rebound decides nothing
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092], se=0.0))) is True
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092], se=np.nan))) is None
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, 0.092]))) is None
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([0.06, 0.06, np.nan], se=0.01))) is None
-    assert _verdict(claims.claim_weak_no_pullback, weak(_repress([], se=0.01))) is None
+    assert _verdict("weak_no_pullback", weak(_repress([0.06, 0.06, 0.092], se=0.0)), earlier=True) is True
+    assert _verdict("weak_no_pullback", weak(_repress([0.06, 0.06, 0.092], se=np.nan)), earlier=True) is None
+    assert _verdict("weak_no_pullback", weak(_repress([0.06, 0.06, 0.092])), earlier=True) is None
+    assert _verdict("weak_no_pullback", weak(_repress([0.06, 0.06, np.nan], se=0.01)), earlier=True) is None
+    assert _verdict("weak_no_pullback", weak(_repress([], se=0.01)), earlier=True) is None
     # the intermediate case: one clear rebound decides "re-pressurised" whatever the others are
     stall = lambda r: [_diag(up=15.0, stall=dict(stalled=True), pullback=dict(occurred=False), x_s_max=8.0,
                              t_x_s_max=6.0, developed_speed=dict(speed=0.8, speed_se=0.02), repressurisation=r)]
-    assert _verdict(claims.claim_intermediate_stall, stall(_repress([0.3, 0.095, 0.0], se=0.01))) is True
-    assert _verdict(claims.claim_intermediate_stall, stall(_repress([0.11, 0.095, 0.0], se=0.01))) is None
-    assert _verdict(claims.claim_intermediate_stall, stall(_repress([0.05, 0.02, 0.0], se=0.01))) is False
-    evidence = claims.claim_weak_no_pullback(claims.Cases(weak(_repress([0.06, 0.06, 0.092], se=0.01))))["evidence"]
-    assert evidence["repressurisation"]["repressurised"] == [False, False, None]
+    assert _verdict("intermediate_stall", stall(_repress([0.3, 0.095, 0.0], se=0.01)), earlier=True) is True
+    assert _verdict("intermediate_stall", stall(_repress([0.11, 0.095, 0.0], se=0.01)), earlier=True) is None
+    assert _verdict("intermediate_stall", stall(_repress([0.05, 0.02, 0.0], se=0.01)), earlier=True) is False
+    assert claims._event(weak(_repress([0.06, 0.06, 0.092], se=0.01))[0], earlier=True) == [False, False, None]
 
 
 def test_undefined_flags_read_back_as_nan_stay_undecided():
     # Product files store an undefined flag (None) as JSON null, read back as NaN: it must count as
     # undefined, neither as a pass (NaN is truthy) nor as a failure of its negation.
     nan = float("nan")
-    assert claims._all_checks([True, nan]) is None and claims._all_checks([False, nan]) is False
-    assert claims._negated(nan) is None and claims._negated(np.float64(nan)) is None
-    assert claims._negated(True) is False and claims._negated(np.bool_(False)) is True
+    assert claims.all_of([True, nan]) is None and claims.all_of([False, nan]) is False
+    assert claims._not(nan) is None and claims._not(np.float64(nan)) is None
+    assert claims._not(True) is False and claims._not(np.bool_(False)) is True
     weak = dict(model="md", up=10.0, eps=0.95, ustar=10.0, pullback=dict(occurred=nan), stall=dict(stalled=nan),
                 front_velocity=xr.DataArray([4.0, 0.7], dims="time", coords={"time": [0.5, 5.0]}),
                 x_s_max=11.0, t_x_s_max=6.0, developed_speed=dict(speed=0.7, speed_se=0.02),
                 repressurisation=_repress([0.05], se=0.01))
-    assert _verdict(claims.claim_weak_no_pullback, [weak]) is None
-    assert _verdict(claims.claim_intermediate_stall, [{**weak, "up": 15.0, "repressurisation": _repress([0.3], se=0.01)}]) is None
+    assert _verdict("weak_no_pullback", [weak], earlier=True) is None
+    assert _verdict("intermediate_stall", [{**weak, "up": 15.0, "repressurisation": _repress([0.3], se=0.01)}],
+                    earlier=True) is None
 
 
 def test_summary_keeps_an_undefined_flag_undefined():

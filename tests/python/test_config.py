@@ -11,7 +11,7 @@ import pytest
 
 from conftest import ROOT
 
-PROFILES = ["ci", "paper", "quick"]
+PROFILES = ["ci", "extended", "paper", "quick"]
 SCHEMA = "workflow/schemas/config.schema.yaml"
 
 
@@ -59,7 +59,7 @@ def test_unknown_profile_names_the_valid_ones(tmp_path, value, shown):
     code, output = dry_run(tmp_path, f"profile={value}")
     assert_failed_before_planning(code, output)
     message = output.splitlines()[output.splitlines().index(error_line(output, "WorkflowError")) + 1]
-    assert message == f"--config profile={value}: {shown}; valid profiles: ci, paper, quick " \
+    assert message == f"--config profile={value}: {shown}; valid profiles: ci, extended, paper, quick " \
                       "(the files of workflow/config/profiles/)"
     assert "None.yaml" not in output and "not present or accessible" not in output
 
@@ -83,8 +83,8 @@ def test_nested_override_is_read_as_numbers(tmp_path):
     code, output = dry_run(tmp_path, "profile=ci", "md={members: 3, snapshots: [0.3, 1.2]}", args=["-p"])
     assert code == 0, output[-3000:]
     md_jobs = [line.split() for line in output.splitlines() if line.startswith("md_member ")]
-    assert md_jobs and md_jobs[0][1] == "15", output[-3000:]  # 5 cases x 3 members
-    assert output.count("--snapshots 0.3,1.2 ") == 15  # each member's engine command
+    assert md_jobs and md_jobs[0][1] == "30", output[-3000:]  # 5 cases x 3 members x 2 ensembles (main, confirmation)
+    assert output.count("--snapshots 0.3,1.2 ") == 30  # each member's engine command
 
 
 @pytest.mark.parametrize("override, key, problem", [

@@ -67,8 +67,11 @@ def test_claims_are_records_computed_from_data(ci_run):
     assert len(claims) == CLAIM_IDS
     assert len({c["id"] for c in claims}) == CLAIM_IDS
     for c in claims:
-        assert set(c) == {"id", "statement", "holds", "evidence", "holds_density_front", "evidence_density_front"}
-        assert c["holds"] in (True, False, None) and c["holds_density_front"] in (True, False, None)
+        assert {"id", "statement", "paper_text", "criterion", "holds", "evidence", "robustness", "robust",
+                "confirmation"} <= set(c)
+        assert c["holds"] in (True, False, None) and c["confirmation"]["holds"] in (True, False, None)
+        assert len(c["robustness"]) >= 2 and all(r["holds"] in (True, False, None) for r in c["robustness"])
+        assert c["robust"] == all(r["holds"] == c["holds"] for r in c["robustness"])
         assert c["evidence"], c["id"]  # every verdict quotes the numbers it was read from
 
 

@@ -97,14 +97,18 @@ validate_config()
 
 def check_output_grids():
     """What the schema cannot say and the engines would refuse only when their job runs: each run's
-    t_end must be a whole number of its output intervals (the inelastic 1D runs use continuum_1d's)."""
+    t_end (its section's, or its case's own) must be a whole number of its output intervals (the
+    inelastic 1D runs use continuum_1d's)."""
     for section in ("md", "continuum_1d", "continuum_2d", "inelastic_1d"):
         dt_section = "continuum_1d" if section == "inelastic_1d" else section
-        t_end, dt_out = config[section]["t_end"], config[dt_section]["dt_out"]
-        k = t_end / dt_out
-        if abs(k - round(k)) > 1e-9 * max(1.0, k):
-            raise WorkflowError(f"invalid configuration, {section}.t_end: {t_end:g} is not a whole number of "
-                                f"{dt_section}.dt_out = {dt_out:g} intervals (the engines would refuse the run)")
+        dt_out = config[dt_section]["dt_out"]
+        ends = [(f"{section}.t_end", config[section]["t_end"])] + [
+            (f"{section}.cases[{k}].t_end", c["t_end"]) for k, c in enumerate(config[section]["cases"]) if "t_end" in c]
+        for key, t_end in ends:
+            k = t_end / dt_out
+            if abs(k - round(k)) > 1e-9 * max(1.0, k):
+                raise WorkflowError(f"invalid configuration, {key}: {t_end:g} is not a whole number of "
+                                    f"{dt_section}.dt_out = {dt_out:g} intervals (the engines would refuse the run)")
 
 
 check_output_grids()
@@ -181,16 +185,24 @@ def check_case_lists():
 
 check_case_lists()
 MEMBERS = list(range(config["md"]["members"]))
+# The MD ensembles: the main one, and the confirmation ensemble of a fresh seed base where the profile
+# asks for one (SPEC section 8): the same cases and member count, its own runs and reduced files.
+SEED_BASES = {"md": "md"}
+if config["md"].get("confirmation_seed_base"):
+    SEED_BASES["md_confirmation"] = f"{config['md']['confirmation_seed_base']}/md"
+ENSEMBLES = list(SEED_BASES)
 
 wildcard_constraints:
     case=r"up[0-9.]+_eps[0-9.]+",
     member=r"[0-9]+",
+    ensemble="|".join(ENSEMBLES),
 
 
-def member_seed(case, member):
-    """Seed of one MD member: the first 8 hex digits of SHA-256("md/<case>/<member>"), so seeds are
-    deterministic, distinct across cases and members, and independent of the profile."""
-    return int(hashlib.sha256(f"md/{case}/{member}".encode()).hexdigest()[:8], 16)
+def member_seed(case, member, ensemble="md"):
+    """Seed of one MD member: the first 8 hex digits of SHA-256("<base>/<case>/<member>"), base "md" for
+    the main ensemble and "<confirmation_seed_base>/md" for the confirmation one, so seeds are
+    deterministic, distinct across cases, members and ensembles, and independent of the profile."""
+    return int(hashlib.sha256(f"{SEED_BASES[ensemble]}/{case}/{member}".encode()).hexdigest()[:8], 16)
 
 
 def flags(values):

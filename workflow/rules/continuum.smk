@@ -13,6 +13,7 @@ def continuum_flags(wc):
                                           "seed", "snapshots")}, dim=2)
     elif wc.model == "inelastic1d":
         values.update(ustar=0, eta_elastic=CI["eta_elastic"], t_end=CI["t_end"])
+    values["t_end"] = case.get("t_end", values["t_end"])
     return flags(values)
 
 

@@ -1,4 +1,5 @@
-# Discrete model: one job per ensemble member (SPEC section 3), seeds from member_seed().
+# Discrete model: one job per ensemble member (SPEC section 3), seeds from member_seed(); the
+# ensembles (main, and confirmation where configured) are ENSEMBLES of common.smk.
 MD = config["md"]
 
 
@@ -7,9 +8,9 @@ def md_flags(wc):
     return flags({
         "n": MD["n"], "eta": config["gas"]["eta"], "ly": MD["ly"], "eps": case["eps"],
         "ustar": config["gas"]["ustar"], "up": case["up"], "t_therm": MD["t_therm"],
-        "t_end": MD["t_end"], "dt_out": MD["dt_out"], "dx": MD["dx"],
+        "t_end": case.get("t_end", MD["t_end"]), "dt_out": MD["dt_out"], "dx": MD["dx"],
         "snapshots": MD["snapshots"], "walls": MD["walls"],
-        "seed": member_seed(wc.case, int(wc.member)),
+        "seed": member_seed(wc.case, int(wc.member), wc.ensemble),
     })
 
 
@@ -17,13 +18,13 @@ rule md_member:
     input:
         engine="build/bin/granular-md",
     output:
-        f"{R}/runs/md/{{case}}/member{{member}}.h5",
+        f"{R}/runs/{{ensemble}}/{{case}}/member{{member}}.h5",
     params:
         flags=md_flags,
     log:
-        f"{R}/logs/md/{{case}}/member{{member}}.log",
+        f"{R}/logs/{{ensemble}}/{{case}}/member{{member}}.log",
     benchmark:
-        f"{R}/benchmarks/md/{{case}}/member{{member}}.tsv"
+        f"{R}/benchmarks/{{ensemble}}/{{case}}/member{{member}}.tsv"
     threads: 1
     resources:
         mem_mb=MD["resources"]["mem_mb"],

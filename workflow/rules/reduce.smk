@@ -3,8 +3,8 @@ BANDS = config["analysis"]["instability_bands"]
 
 
 def reduce_inputs(wc):
-    if wc.model == "md":
-        return expand(f"{R}/runs/md/{wc.case}/member{{m}}.h5", m=MEMBERS)
+    if wc.model in ENSEMBLES:
+        return expand(f"{R}/runs/{wc.model}/{wc.case}/member{{m}}.h5", m=MEMBERS)
     return [f"{R}/runs/{wc.model}/{wc.case}.h5"]
 
 
@@ -15,7 +15,7 @@ rule reduce:
     output:
         f"{R}/reduced/{{model}}_{{case}}.nc",
     wildcard_constraints:
-        model="md|cont1d|cont2d|inelastic1d",
+        model="|".join([*ENSEMBLES, "cont1d", "cont2d", "inelastic1d"]),
     params:
         bands=BANDS,
         threshold=config["analysis"]["instability_threshold"],

@@ -17,12 +17,15 @@ def engine_benchmarks():
 
 
 CLAIMED = [n for n in DIAGNOSED if not n.startswith("inelastic1d")]
+# The confirmation ensemble's MD cases (SPEC section 8), claimed with the same continuum cases.
+CONFIRMATION = [f"md_confirmation_{c}" for c in MD_CASES] if "md_confirmation" in ENSEMBLES else []
 
 
 rule claims:
     input:
         diagnostics=diagnostics_files(CLAIMED),
         density_front=diagnostics_files(CLAIMED, front="density_front/"),
+        confirmation=diagnostics_files(CONFIRMATION),
         code=analysis_code("claims", "diagnostics", "products"),
     output:
         json=f"{R}/claims.json",
@@ -46,13 +49,14 @@ rule summary:
 rule manifest:
     input:
         artifacts=[*all_figures(), f"{R}/claims.json", f"{R}/claims.md", f"{R}/summary.json", f"{R}/summary.md",
-                   *expand(f"{R}/reduced/{{name}}.nc", name=DIAGNOSED), *diagnostics_files(),
+                   *expand(f"{R}/reduced/{{name}}.nc", name=DIAGNOSED + CONFIRMATION), *diagnostics_files(),
+                   *diagnostics_files(CONFIRMATION),
                    *diagnostics_files(CLAIMED, front="density_front/"),
                    *sorted({path for inputs in FIGURE_INPUTS.values() for path in inputs().get("families", [])}),
                    *(f"{R}/manuscript/{name}" for name in ("numbers.tex", "numbers_table.tex", "claims.tex",
                                                           "figures.tex", "reproduction.pdf")),
                    *(f"{R}/manuscript/figures/{figure}.pdf" for figure in FIGURE_INPUTS)],
-        runs=[*expand(f"{R}/runs/md/{{case}}/member{{m}}.h5", case=MD_CASES, m=MEMBERS),
+        runs=[*expand(f"{R}/runs/{{ensemble}}/{{case}}/member{{m}}.h5", ensemble=ENSEMBLES, case=MD_CASES, m=MEMBERS),
               *(f"{R}/runs/{model}/{c}.h5" for model, cases in CONTINUUM_CASES.items() for c in cases)],
         code=["analysis/manifest.py"],
     output:

@@ -43,6 +43,9 @@ definitions:
         minimum: 0
         exclusiveMinimum: true
         maximum: 1
+      t_end:
+        description: this case's end time, in place of its section's (SPEC section 8's run-length rule)
+        $ref: "#/definitions/positive"
   cases:
     type: array
     minItems: 1
@@ -98,6 +101,10 @@ properties:
         enum: [reflective, periodic]
       snapshots: {$ref: "#/definitions/times"}
       members: {description: ensemble members per case, $ref: "#/definitions/count"}
+      confirmation_seed_base:
+        description: "seed base of the confirmation ensemble (the same cases and member count, fresh seeds, SPEC section 8); null: none"
+        type: [string, "null"]
+        minLength: 1
       cases: {$ref: "#/definitions/cases"}
       resources:
         description: Snakemake resources of one member's job

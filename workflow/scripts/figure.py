@@ -9,9 +9,11 @@ from analysis import characteristics, ensemble, figures, io, manifest, products
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 sys.stderr = open(sm.log[0], "w")
 name, style = sm.wildcards.figure, sm.params.style
-reduced = [ensemble.open_reduced(p) for p in sm.input.get("reduced", [])]
-diags = [products.load_diagnostics(Path(p).with_suffix("")) for p in sm.input.get("diagnostics", [])[::2]]
-fams = [io.open_netcdf(p) for p in sm.input.get("families", [])]
+# (every figure keeps the paper's t <= 6 window, whatever the runs' length)
+reduced = [figures.paper_window(ensemble.open_reduced(p)) for p in sm.input.get("reduced", [])]
+diags = [figures.paper_window(products.load_diagnostics(Path(p).with_suffix("")))
+         for p in sm.input.get("diagnostics", [])[::2]]
+fams = [figures.paper_window(io.open_netcdf(p)) for p in sm.input.get("families", [])]
 
 
 def md_and_continuum(diags):

@@ -8,10 +8,12 @@ sys.stderr = open(sm.log[0], "w")
 bands = [tuple(b) for b in sm.params.bands]
 # (the MD onset level is at least the no-structure ratio's 99.9 % quantile for the member count)
 level = float(sm.params.threshold)
-if sm.wildcards.model == "md":
+if sm.wildcards.model.startswith("md"):  # (md, md_confirmation: MD ensembles)
     reduced = ensemble.reduce_md(sm.input.runs, bands=bands, threshold=level)
 else:
     reduced = ensemble.reduce_continuum(sm.input.runs[0], bands=bands, threshold=level)
-reduced.attrs["model"] = sm.wildcards.model
+# (a confirmation ensemble is MD like the main one; its files and claims keep them apart)
+reduced.attrs["model"] = "md" if sm.wildcards.model.startswith("md") else sm.wildcards.model
+reduced.attrs["ensemble"] = sm.wildcards.model
 reduced.attrs.update(manifest.stamp(sm.input.runs, sm.config, "workflow/scripts/reduce.py"))
 ensemble.write_reduced(reduced, sm.output[0])

@@ -11,8 +11,9 @@ md:
   walls: reflective
   snapshots: [0.3, 1.5]
   members: 2
+  confirmation_seed_base: confirmation-1
   cases: &cases
-    - {up: 20, eps: 0.95}
+    - {up: 20, eps: 0.95, t_end: 2.5}
     - {up: 15, eps: 0.95}
     - {up: 10, eps: 0.95}
     - {up: 20, eps: 0.90}
@@ -20,7 +21,7 @@ md:
   resources: {mem_mb: 500, runtime: 10}
 continuum_1d:
   # Long enough that every particle path fitted for τ_R starts inside the domain (ξ ≤ u_p t_end).
-  length: 45
+  length: 55
   dx: 0.2
   t_end: 2
   dt_out: 0.1
@@ -48,5 +49,5 @@ analysis:
   xi_paths: {start: 2, stop: 40, step: 4}
   relaxation_paths: 24          # particle paths fitted for τ_R, spread over the ξ that cross the front
   characteristic_interval: 0.25
-  instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0]]
+  instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0], [0.0, 5.0]]   # [0, 5): the growth test of SPEC section 8
   instability_threshold: 2.0  # onset level: the MD power ratio (at least its no-structure 99.9 % quantile for the member count: 7.1 for 4 members, 1.55 for 25) or the continuum RMS growth

@@ -49,5 +49,5 @@ analysis:
   xi_paths: {start: 4, stop: 100, step: 8}   # particle paths drawn on the x-t maps, ξ = x(t=0)
   relaxation_paths: 24          # particle paths fitted for τ_R, spread over the ξ that cross the front
   characteristic_interval: 0.25
-  instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0]]
+  instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0], [0.0, 5.0]]   # [0, 5): the growth test of SPEC section 8
   instability_threshold: 2.0  # onset level: the MD power ratio (at least its no-structure 99.9 % quantile for the member count: 7.1 for 4 members, 1.55 for 25) or the continuum RMS growth
