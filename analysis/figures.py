@@ -22,18 +22,23 @@ import xarray as xr  # noqa: E402
 from matplotlib.colors import ListedColormap, LogNorm  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
+from .instability import PLANAR_WINDOW  # noqa: E402
 from .io import replacing, write_netcdf  # noqa: E402
 
-COLOURS = {"particle_path": "white", "c_plus": "black", "c_minus": "tab:blue"}
+PLANAR_START = PLANAR_WINDOW[0]
+
+COLOURS = {"particle_path": "white", "c_plus": "black", "c_minus": "cyan"}  # C-: a light blue that shows on dark maps
+FRONT = dict(color="lime", ls="--", lw=1.2)  # the shock front x_s on x-t maps
 OVERLAY_NAMES = {"particle_path": "P", "c_plus": "C+", "c_minus": "C-"}
 OVERLAY_LABELS = {"particle_path": r"P: particle paths, $dx/dt = u$", "c_plus": r"C+: $dx/dt = u + c$",
                   "c_minus": r"C-: $dx/dt = u - c$"}
 KEY_FACE = "0.6"  # a mid grey behind keys of white, black and blue lines, so that all three show
 LINE_WIDTH_IN = 6.5  # the paper's text width; a panel is half of it
 STYLES = {
-    "screen": {"font.size": 10, "panel": (4.6, 3.6), "dpi": 150},
+    "screen": {"font.size": 10, "panel": (4.6, 3.6), "dpi": 200},
     "manuscript": {"font.size": 8, "panel": (0.5 * LINE_WIDTH_IN, 0.5 * LINE_WIDTH_IN * 0.8), "dpi": 300},
 }
 LABELS = {"T": r"$T/T_1$", "density": r"$\rho/\rho_1$", "p": r"$p/p_1$", "pxx": r"$p_{xx}/p_1$"}
@@ -103,6 +108,15 @@ def overlay(ax, curves: xr.DataArray | None, kind: str, lw: float = 0.8, **kw):
     for i in range(curves.sizes[dim]):
         c = curves.isel({dim: i})
         ax.plot(c.values, c.time.values, color=COLOURS[kind], lw=lw, **kw)
+
+
+def front_line(ax, d: dict):
+    """The shock front x_s(t) of a case's diagnostics on an x-t map."""
+    ax.plot(d["shock_front"], d["shock_front"].time, **FRONT)
+
+
+def front_handle():
+    return Line2D([], [], **FRONT, label=r"shock front $x_s$")
 
 
 def overlay_handles(kinds=("particle_path", "c_plus", "c_minus"), **kw) -> list:
@@ -223,9 +237,8 @@ def fig1_developed_structures(inelastic, viscoelastic, d_inel, d_visc, style_nam
         for j, (ds, d, title) in enumerate(((inelastic, d_inel, "continuum 1D, purely inelastic, " + ustar[0]),
                                             (viscoelastic, d_visc, "continuum 1D, viscoelastic, " + ustar[1]))):
             _xt_panel(ax[0, j], ds, "T", None, x_max, f"{title}: $T/T_1$", log=True)
-            ax[0, j].plot(d["shock_front"], d["shock_front"].time, color="white", lw=0.8, ls="--",
-                          label=r"shock front $x_s$")
-            ax[0, j].legend(loc="lower right", facecolor=KEY_FACE, framealpha=1)
+            front_line(ax[0, j], d)
+            ax[0, j].legend(handles=[front_handle()], loc="lower right", facecolor=KEY_FACE, framealpha=1)
         t_end = float(viscoelastic.time[-1])
         for ds, label, ls in ((inelastic, ustar[0], "-"), (viscoelastic, ustar[1], "--")):
             final = ds.sel(time=t_end, method="nearest").sel(x=slice(None, x_max))
@@ -254,9 +267,10 @@ def fig2_xt_temperature(md, cont, d_md, d_cont, fam_md, fam_cont, style_name="sc
             xt_map(a, ds["T"], "T", log=True, vmin=1.0, vmax=vmax, x_max=x_max)
             for kind in ("particle_path", "c_plus", "c_minus"):
                 overlay(a, fam[kind], kind)
+            front_line(a, d)
             a.set_xlim(0, x_max)
             a.set_title(f"{title}: {case_label(d)}")
-        figure_key(fig, overlay_handles(), ncol=3, facecolor=KEY_FACE)
+        figure_key(fig, overlay_handles() + [front_handle()], ncol=4, facecolor=KEY_FACE)
     data = xr.merge([_prefixed(md[["T", "T_se"]], "md"), _prefixed(cont[["T"]], "cont"),
                      _prefixed(fam_md, "md_char"), _prefixed(fam_cont, "cont_char")])
     return fig, data
@@ -267,53 +281,74 @@ def fig3_xt_density_pressure(md, d_md, fam_md, style_name="screen"):
     x_max = x_extent(d_md)
     with style(style_name):
         fig, ax = panels(1, 2, style_name)
-        for a, name, cmap in ((ax[0, 0], "density", "viridis"), (ax[0, 1], "p", "magma")):
+        for a, name, cmap in ((ax[0, 0], "density", "inferno"), (ax[0, 1], "p", "magma")):
             xt_map(a, md[name], name, log=True, x_max=x_max, cmap=cmap)
             for kind in ("particle_path", "c_plus", "c_minus"):
                 overlay(a, fam_md[kind], kind)
+            front_line(a, d_md)
             a.set_xlim(0, x_max)
             a.set_title(f"MD {LABELS[name]}: {case_label(d_md)}")
-        figure_key(fig, overlay_handles(), ncol=3, facecolor=KEY_FACE)
+        figure_key(fig, overlay_handles() + [front_handle()], ncol=4, facecolor=KEY_FACE)
     data = xr.merge([_subset(md[["density", "density_se", "p", "p_se"]], x_max), _prefixed(fam_md, "char")])
     return fig, data
 
 
-def fig4_morphology(md_snapshots, cont_snapshots, ly, x_max=25.0, style_name="screen"):
-    """Disk positions from one MD member (top) and continuum 2D ρ/ρ1 (bottom) at the snapshot times."""
+LOCAL_BIN = 0.25  # λ1: the side of the bins in which an MD snapshot's local density is counted (about 6 disks at η1)
+
+
+def local_density(x, y, ly: float, n1: float, x_max: float, side: float = LOCAL_BIN) -> xr.DataArray:
+    """ρ/ρ1 of a particle snapshot in side × side bins over [0, x_max) × [0, L_y): counts over n1 × area."""
+    ex = np.arange(0.0, x_max + 1e-9, side)
+    ey = np.linspace(0.0, ly, max(int(round(ly / side)), 1) + 1)
+    counts, _, _ = np.histogram2d(x, y, bins=(ex, ey))
+    rho = counts / (n1 * side * (ey[1] - ey[0]))
+    return xr.DataArray(rho, dims=("x", "y"), coords={"x": 0.5 * (ex[1:] + ex[:-1]), "y": 0.5 * (ey[1:] + ey[:-1])})
+
+
+def fig4_morphology(md_snapshots, cont_snapshots, ly, n1=None, x_max=10.0, style_name="screen"):
+    """Morphology near the piston at the snapshot times: the local density ρ/ρ1 of one MD member's disks
+    in 0.25 λ1 bins (top; log scale, so that clusters in the dense layer show), and continuum 2D
+    ρ/⟨ρ⟩_y, its transverse structure relative to the y-mean (bottom)."""
     n = max(len(md_snapshots), len(cont_snapshots), 1)
     cont_ly = float(cont_snapshots[0]["y"].max() + cont_snapshots[0]["y"].min()) if cont_snapshots else ly
+    n1 = n1 if n1 is not None else 1.0
     with style(style_name):
         w, _ = STYLES[style_name]["panel"]
         width = min(2 * w + 0.8, LINE_WIDTH_IN) if style_name == "manuscript" else 2 * w + 0.8
-        col = (width - 0.8) / n
-        fig, ax = plt.subplots(2, n, figsize=(width, col * (ly + cont_ly) / x_max + 1.1), squeeze=False,
+        col = (width - 1.2) / n
+        fig, ax = plt.subplots(2, n, figsize=(width, col * (ly + cont_ly) / x_max + 1.6), squeeze=False,
                                constrained_layout=True, gridspec_kw={"height_ratios": [ly, cont_ly]})
-        data = {}
-        for j, s in enumerate(md_snapshots):
-            keep = s["x"].values <= x_max
-            ax[0, j].scatter(s["x"].values[keep], s["y"].values[keep], s=0.08 if style_name == "screen" else 0.02,
-                             c="k", linewidths=0, rasterized=True)
-            ax[0, j].set_title(time_title(float(s.attrs["time"])))
+        data, image = {}, None
+        rho = [local_density(sn["x"].values, sn["y"].values, ly, n1, x_max) for sn in md_snapshots]
+        top = max([float(r.max()) for r in rho] or [10.0])
+        for j, (sn, r) in enumerate(zip(rho and md_snapshots, rho)):
+            f = r.transpose("y", "x")
+            image = ax[0, j].pcolormesh(f.x, f.y, np.ma.masked_less_equal(f.values, 0), shading="nearest",
+                                        cmap="inferno", norm=LogNorm(0.5, max(top, 1.0)), rasterized=True)
+            ax[0, j].set_facecolor("black")  # (empty bins)
+            ax[0, j].set_title(time_title(float(sn.attrs["time"])))
             ax[0, j].set_ylim(0, ly)
-            data[f"md_x_{j}"] = xr.DataArray(s["x"].values[keep], dims=f"disk_{j}")
-            data[f"md_y_{j}"] = xr.DataArray(s["y"].values[keep], dims=f"disk_{j}")
+            data[f"md_local_density_{j}"] = r.rename(x=f"x_md_{j}", y=f"y_md_{j}")
         mesh = None
-        vmax = float(max(c["density"].sel(x=slice(None, x_max)).max() for c in cont_snapshots)) if cont_snapshots else 1
-        for j, s in enumerate(cont_snapshots):
-            f = s["density"].sel(x=slice(None, x_max)).transpose("y", "x")
-            mesh = ax[1, j].pcolormesh(f.x, f.y, f.values, shading="nearest", cmap="viridis", vmin=0, vmax=vmax,
-                                       rasterized=True)
-            ax[1, j].set_title(time_title(float(s.attrs["time"])))
+        rel = [(c["density"] / c["density"].mean("y")).sel(x=slice(None, x_max)).transpose("y", "x")
+               for c in cont_snapshots]
+        span = max([float(np.nanpercentile(np.abs(f.values - 1), 99.5)) for f in rel] or [0.1]) or 0.1
+        for j, (sn, f) in enumerate(zip(cont_snapshots, rel)):
+            mesh = ax[1, j].pcolormesh(f.x, f.y, f.values, shading="nearest", cmap="RdBu_r", vmin=1 - span,
+                                       vmax=1 + span, rasterized=True)
+            ax[1, j].set_title(time_title(float(sn.attrs["time"])))
             ax[1, j].set_ylim(0, cont_ly)
-            data[f"cont_density_{j}"] = f.rename(x=f"x_{j}", y=f"y_{j}")
+            data[f"cont_relative_density_{j}"] = f.rename(x=f"x_{j}", y=f"y_{j}")
         for a in ax.flat:
             a.set_xlim(0, x_max)
             a.set_aspect("equal")
             a.set_xlabel(r"$x/\lambda_1$")
         ax[0, 0].set_ylabel("MD\n" + r"$y/\lambda_1$")
         ax[1, 0].set_ylabel("continuum 2D\n" + r"$y/\lambda_1$")
+        if image is not None:
+            fig.colorbar(image, ax=ax[0, :].tolist(), label=r"MD $\rho/\rho_1$", shrink=0.9)
         if mesh is not None:
-            fig.colorbar(mesh, ax=ax[1, :].tolist(), label=LABELS["density"], shrink=0.9)
+            fig.colorbar(mesh, ax=ax[1, :].tolist(), label=r"$\rho/\langle\rho\rangle_y$", shrink=0.9)
     return fig, xr.Dataset(data)
 
 
@@ -325,9 +360,17 @@ def fig5_xt_up_ratio(cases, style_name="screen"):
     with style(style_name):
         fig, ax = panels(2, len(cases), style_name)
         data = {}
+        # one range per row: T on a log scale, p linear (a 10-25 % re-pressurisation must show), both
+        # up to the 99th percentile of all panels (the first instants' shock spike saturates)
+        ranges = {name: (np.nanpercentile(np.concatenate([ds[name].sel(x=slice(None, x_max)).values.ravel()
+                                                          for ds, _, _ in cases]), 1 if name == "T" else 0),
+                         np.nanpercentile(np.concatenate([ds[name].sel(x=slice(None, x_max)).values.ravel()
+                                                          for ds, _, _ in cases]), 99)) for name in ("T", "p")}
         for j, (ds, d, fam) in enumerate(cases):
             for i, (name, cmap) in enumerate((("T", "inferno"), ("p", "magma"))):
-                xt_map(ax[i, j], ds[name], name, log=True, x_max=x_max, cmap=cmap)
+                lo, hi = ranges[name]
+                xt_map(ax[i, j], ds[name], name, log=name == "T", x_max=x_max, cmap=cmap,
+                       vmin=max(lo, 1e-3) if name == "T" else 0.0, vmax=hi)
                 for kind in ("particle_path", "c_plus"):
                     overlay(ax[i, j], fam[kind], kind)
                 ax[i, j].set_xlim(0, x_max)
@@ -337,13 +380,33 @@ def fig5_xt_up_ratio(cases, style_name="screen"):
     return fig, xr.Dataset(data)
 
 
+LEFT_OUT = dict(marker="x", ls="none", ms=4, mew=0.8)  # a path not fitted well enough to use (ill posed)
+AT_BOUND = dict(marker="s", ls="none", ms=5, mfc="none", mew=0.8)  # a fit whose asymptote B sits at its bound
+
+
 def _tau_points(ax, relax, label, marker, colour, line=False):
-    good = relax.where(~relax.ill_posed.astype(bool), drop=True)
+    """τ_R(ξ) of the well-posed paths (points with errors, or a line), the paths left out (crosses at
+    their fitted value, where it is finite and positive) and the fits at their bound B = 0 (squares)."""
+    bad = relax.ill_posed.astype(bool)
+    good = relax.where(~bad, drop=True)
     if line:
         ax.plot(good.xi, good.tau_R, color=colour, label=label)
     else:
         ax.errorbar(good.xi, good.tau_R, yerr=good.tau_R_se, fmt=marker, color=colour, ms=3, capsize=1.5,
                     lw=0.8, label=label)
+    left = relax.where(bad & (relax.tau_R > 0), drop=True)
+    if left.sizes["xi"]:  # (a wild fit of a left-out path is drawn at twice the largest good value)
+        top = 2 * float(good.tau_R.max()) if good.sizes["xi"] else float(left.tau_R.max())
+        ax.plot(left.xi, left.tau_R.clip(max=top), color=colour, **LEFT_OUT)
+    if "B_at_floor" in good:
+        bound = good.where(good.B_at_floor.astype(bool), drop=True)
+        if bound.sizes["xi"]:
+            ax.plot(bound.xi, bound.tau_R, color=colour, **AT_BOUND)
+
+
+def _tau_key():
+    return [Line2D([], [], color="grey", **LEFT_OUT, label="left out (ill posed, short window)"),
+            Line2D([], [], color="grey", **AT_BOUND, label="fit at its bound $B = 0$")]
 
 
 def _md_first(ax) -> list:
@@ -374,7 +437,7 @@ def fig6_relaxation_up_ratio(md_diags, cont_diags, style_name="screen"):
         a.set_xlabel(r"$\xi = x(t=0)$ [$\lambda_1$]")
         a.set_ylabel(r"$\tau_R$ [$\lambda_1/u_{rms,1}$]")
         a.set_ylim(bottom=0)
-        legend_below(a, ncol=2, handles=_md_first(a), fontsize="small")
+        legend_below(a, ncol=2, handles=_md_first(a) + _tau_key(), fontsize="small")
     return fig, xr.merge([v.rename({n: f"{n}_{k}" for n in v.data_vars}) for k, v in data.items()])
 
 
@@ -407,8 +470,8 @@ def fig7_front_relaxation_eps(md_diags, cont_diags, style_name="screen"):
         ax[0, 1].set_ylabel(r"$\tau_R$ [$\lambda_1/u_{rms,1}$]")
         ax[0, 1].set_title(r"(b) relaxation time")
         ax[0, 1].set_ylim(bottom=0)
-        for a in ax.flat:
-            legend_below(a, ncol=2, handles=_md_first(a), fontsize="small")
+        legend_below(ax[0, 0], ncol=2, handles=_md_first(ax[0, 0]), fontsize="small")
+        legend_below(ax[0, 1], ncol=2, handles=_md_first(ax[0, 1]) + _tau_key(), fontsize="small")
     return fig, xr.Dataset(data)
 
 
@@ -428,9 +491,9 @@ def fig8_instability(md_diags, cont_diags, style_name="screen"):
             cases.append(((d["up"], d["eps"]), case_label(d)))
     colour_of = dict(zip([c for c, _ in cases], plt.cm.viridis(np.linspace(0, 0.85, max(len(cases), 1)))))
     with style(style_name):
-        fig, ax = panels(max(len(bands), 1), 2, style_name)
+        fig, ax = panels(max(len(bands), 1) + 1, 2, style_name)
         data = {}
-        drawn = set()
+        drawn, levels = set(), {}
         for col, diags, title, ylabel in (
                 (0, md_diags, "MD", r"long/short-mode power ratio $R$"),
                 (1, cont_diags, "continuum 2D", r"RMS growth $G$")):
@@ -440,30 +503,41 @@ def fig8_instability(md_diags, cont_diags, style_name="screen"):
                 colour = colour_of[(d["up"], d["eps"])]
                 inst = d["instability"]
                 series = inst["series"]
+                # (the continuum measure is normalised over the planar window: before its start, the
+                # first compression of the seed at the piston, it is no instability and is not drawn)
+                start = float(np.asarray(series.attrs.get("planar_window", [PLANAR_START]))[0]) if col else -np.inf
                 for row, b in enumerate(series.band.values):
                     a = ax[row, col]
-                    s = series.sel(band=b)
+                    s = series.sel(band=b).where(series.time > start, drop=True)
                     a.plot(s.time, s, color=colour, label=case_label(d))
                     se = d.get("instability_se")
                     if se is not None:
-                        e = se.sel(band=b)
+                        e = se.sel(band=b).sel(time=s.time)
                         a.fill_between(s.time, (s - e).clip(min=0.5 * s), s + e, color=colour, alpha=0.25, lw=0)
                         drawn.add("se")
                     onset = inst["onset"].get(int(b), np.nan)
                     if np.isfinite(onset):
                         a.axvline(onset, color=colour, ls=":", lw=1)
                         drawn.add("onset")
-                    a.axhline(inst["threshold"], color="grey", ls="--", lw=0.8)
-                    drawn.add("threshold")
+                    levels.setdefault((row, col), set()).add(float(inst["threshold"]))
                     lo, hi = bands[row]
                     a.set_title(rf"{title}, $x/\lambda_1 \in [{lo:g}, {hi:g})$")
                     a.set_xlabel(r"$t\,u_{rms,1}/\lambda_1$")
                     a.set_ylabel(ylabel)
                     a.set_yscale("log")
+                    a.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+                    a.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+                    a.yaxis.set_minor_formatter(NullFormatter())
                 key = f"{d['model']}_up{d['up']:g}_eps{d['eps']:.2f}"
                 data[key] = series.rename(time=f"time_{d['model']}")
                 if d.get("instability_se") is not None:
                     data[key + "_se"] = d["instability_se"].rename(time=f"time_{d['model']}")
+        for (row, col), values in levels.items():  # one onset level per measure (per panel)
+            for v in sorted(values):
+                ax[row, col].axhline(v, color="grey", ls="--", lw=0.8)
+            drawn.add("threshold")
+        data.update(_onset_against_events(ax[-1, 0], md_diags, colour_of))
+        ax[-1, 1].axis("off")
         handles = [Line2D([], [], color=colour_of[c], label=label) for c, label in cases]
         extras = {"se": Patch(color="grey", alpha=0.25, lw=0, label=r"MD $\pm$ 1 standard error"),
                   "threshold": Line2D([], [], color="grey", ls="--", lw=0.8, label="onset level"),
@@ -472,6 +546,42 @@ def fig8_instability(md_diags, cont_diags, style_name="screen"):
         if handles:
             figure_key(fig, handles, ncol=4, fontsize="small")
     return fig, xr.Dataset(data)
+
+
+EVENT_MARKERS = {"t_c_minus": ("o", r"$t_{C-}$: the C- from the stopping front reaches the piston"),
+                 "t_stop": ("^", r"$t_{stop}$: the front stops"),
+                 "t_eq": ("s", r"$t_{eq}$: the equilibrium zone begins")}
+
+
+def _onset_against_events(a, md_diags, colour_of) -> dict:
+    """The MD onset (earliest band within 3 λ1 of the piston, with its jackknife error) against t_C-,
+    t_stop and t_eq of every case whose front stops (the claim onset_follows_c_minus), identity line."""
+    from .claims import _onset_near_piston  # (the claim's own reading of the onset)
+    rows = []
+    for d in md_diags:
+        cm = d.get("c_minus_from_stop") or {}
+        if cm.get("stopped_by", "none") == "none" or "instability" not in d:
+            continue
+        onset, se, _ = _onset_near_piston(d)
+        events = dict(t_c_minus=cm.get("t_c_minus", np.nan), t_stop=cm["t_stop"], t_eq=d["equilibrium"]["t_start"])
+        for key, (marker, _) in EVENT_MARKERS.items():
+            if np.isfinite(onset) and np.isfinite(events[key]):
+                a.errorbar(events[key], onset, yerr=se if np.isfinite(se) else None, fmt=marker,
+                           color=colour_of[(d["up"], d["eps"])], mfc="none" if key != "t_c_minus" else None, ms=5,
+                           capsize=2, lw=0.8)
+        rows.append([events["t_c_minus"], events["t_stop"], events["t_eq"], onset, se])
+    lim = [0.0, max([max(filter(np.isfinite, r), default=1.0) for r in rows] or [1.0]) + 0.5]
+    a.plot(lim, lim, color="grey", lw=0.8)
+    a.fill_between(lim, np.array(lim) - 0.3, np.array(lim) + 0.3, color="grey", alpha=0.15, lw=0)
+    a.set_xlim(lim)
+    a.set_ylim(lim)
+    a.set_xlabel(r"event time [$\lambda_1/u_{rms,1}$]")
+    a.set_ylabel(r"MD onset [$\lambda_1/u_{rms,1}$]")
+    a.set_title(r"MD onset against $t_{C-}$, $t_{stop}$, $t_{eq}$ (band: $\pm 0.3$)")
+    a.legend(handles=[Line2D([], [], color="grey", marker=m, ls="none", mfc="none" if k != "t_c_minus" else None,
+                             label=text) for k, (m, text) in EVENT_MARKERS.items()], fontsize="x-small", loc="upper left")
+    names = ["t_c_minus", "t_stop", "t_eq", "onset", "onset_se"]
+    return {f"stopping_{n}": xr.DataArray([r[i] for r in rows], dims="stopping_case") for i, n in enumerate(names)}
 
 
 def figS1_sound_speed_characteristics(md, d_md, fam_eos, fam_paper, shift, style_name="screen"):

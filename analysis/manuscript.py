@@ -164,40 +164,53 @@ CAPTIONS = {
     "fig1_developed_structures": (
         "Developed shock structures for media governed by purely inelastic ($u^*=0$, collisions elastic above "
         "$\\eta = {eta_elastic}$) and viscoelastic ($u^*={ustar}$) collisions, continuum 1D, $u_p={up}$, "
-        "$\\varepsilon={eps}$: temperature on the $x$--$t$ plane (top) and the profiles at the last time (bottom). "
+        "$\\varepsilon={eps}$: temperature on the $x$--$t$ plane with the shock front $x_s$ (green, dashed; top) "
+        "and the profiles at the last time (bottom). "
         "(The paper's figure 1 is a sketch; this one is drawn from runs.)"),
     "fig2_xt_temperature": (
         "Evolution of temperature on an $x$ vs.~$t$ plane, in the piston frame of reference, comparing MD (left, "
         "{members} members of $N={n}$) and continuum (right, $\\Delta x={dx1}\\,\\lambda_1$) models for $u_p={up}$, "
         "$u^*={ustar}$ and $\\varepsilon={eps}$. Also shown are select particle paths (white), forward (black) and "
-        "backward (blue) running characteristics ({sound_speed} sound speed)."),
+        "backward (light blue) running characteristics ({sound_speed} sound speed), and the shock front $x_s$ (green, "
+        "dashed: the largest $x$ where $T$ is half way from $T_1$ to its peak). The forward characteristics end where "
+        "they reach $x_s$, which in MD lies behind the foot of the temperature rise, a front several mean free "
+        "paths wide; with the paper's printed sound speed, $\\sqrt{{2}}$ faster in the dilute limit, they would reach "
+        "it sooner (figure S1)."),
     "fig3_xt_density_pressure": (
         "Evolution of density and measured pressure (kinetic plus collisional) on an $x$ vs.~$t$ plane, in the piston "
         "frame of reference, from the MD model, for $u_p={up}$, $u^*={ustar}$ and $\\varepsilon={eps}$. Also shown "
-        "are select particle paths (white), forward (black) and backward (blue) running characteristics."),
+        "are select particle paths (white), forward (black) and backward (light blue) running characteristics, and "
+        "the shock front $x_s$ (green, dashed)."),
     "fig4_morphology": (
         "Comparison of the evolution of shock morphology from MD (top, one member) and continuum 2D (bottom, "
         "$\\Delta x={dx2}\\,\\lambda_1$, density perturbations of standard deviation {perturb}) models for "
-        "$u_p={up}$, $u^*={ustar}$ and $\\varepsilon={eps}$. The MD solution shows the position of each particle, "
-        "the continuum solution the density ratio $\\rho/\\rho_1$."),
+        "$u_p={up}$, $u^*={ustar}$ and $\\varepsilon={eps}$, within $10\\,\\lambda_1$ of the piston. MD: the local "
+        "density $\\rho/\\rho_1$ of the disks in $0.25\\,\\lambda_1$ bins (log scale, so that clusters in the dense "
+        "layer show); continuum: $\\rho/\\langle\\rho\\rangle_y$, the density relative to its mean across the "
+        "strip, so that a transverse structure of a few per cent shows."),
     "fig5_xt_up_ratio": (
         "Comparison of the shock evolution for temperature (top) and pressure (bottom) obtained from MD for varying "
         "$u_p/u^*$, with $u^*={ustar}$, $\\varepsilon=0.95$ and $\\eta_1={eta}$. Selected particle paths (white) and "
-        "forward running characteristics (black) are shown, where $\\xi=x(t=0)$."),
+        "forward running characteristics (black) are shown, where $\\xi=x(t=0)$. Temperature on a log scale, "
+        "pressure on a linear one (so that a re-pressurisation of 10--25\\,\\% shows), each with one colour range "
+        "for the three panels."),
     "fig6_relaxation_up_ratio": (
         "Relaxation time scales $\\tau_R$ obtained for each shocked particle path, where $\\xi=x(t=0)$, for varying "
-        "$u_p/u^*$ and $\\varepsilon=0.95$: MD (points, standard errors of the fit) and continuum (lines). Paths "
-        "whose fit is ill-posed are left out of the plot and flagged in the data."),
+        "$u_p/u^*$ and $\\varepsilon=0.95$: MD (points, standard errors of the fit) and continuum (lines). Crosses: "
+        "paths left out (ill-posed fits, or windows shorter than twice the early $\\tau_R$), at their fitted value; "
+        "squares: fits whose asymptote sits at its bound $B=0$."),
     "fig7_front_relaxation_eps": (
         "Evolution of the shock front (left) for varying $\\varepsilon$, with $u^*={ustar}$ and $u_p={up}$, MD "
         "(solid) and continuum (dashed), along with relaxation time scales $\\tau_R$ obtained for each shocked "
-        "particle path (right), where $\\xi=x(t=0)$."),
+        "particle path (right), where $\\xi=x(t=0)$; crosses and squares as in figure 6."),
     "fig8_instability": (
         "Instability measure near the piston face versus time for every case (beyond the paper, which shows the "
         "instability in pictures only): MD ratio of the mean power of long (wavelength $\\geq 4\\,\\lambda_1$) to "
         "short transverse density modes, pooled over the members with its jackknife standard error (left), and "
         "the growth of the transverse density RMS of the continuum 2D runs (right), in bands of distance from the "
-        "piston. Dotted lines: onset times; dashed: the onset level."),
+        "piston (the last band, $[0, 5)\\,\\lambda_1$, is the growth test of the claims). The continuum measure is "
+        "drawn from the start of its normalisation window ($t > 0.25$; before it, the seed's first compression at "
+        "the piston). Dotted lines: onset times; dashed: the onset level of each measure."),
     "figS1_sound_speed_characteristics": (
         "Forward and backward characteristics of the MD case $u_p={up}$, $\\varepsilon={eps}$ with the sound "
         "speed consistent with the equation of state (solid) and with the paper's printed formula (dashed), which "

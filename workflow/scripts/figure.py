@@ -4,11 +4,12 @@ from pathlib import Path
 
 import xarray as xr
 
-from analysis import characteristics, ensemble, figures, io, manifest, products
+from analysis import characteristics, closures, ensemble, figures, io, manifest, products
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 sys.stderr = open(sm.log[0], "w")
 name, style = sm.wildcards.figure, sm.params.style
+config_gas = sm.config["gas"]
 # (every figure keeps the paper's t <= 6 window, whatever the runs' length)
 reduced = [figures.paper_window(ensemble.open_reduced(p)) for p in sm.input.get("reduced", [])]
 diags = [figures.paper_window(products.load_diagnostics(Path(p).with_suffix("")))
@@ -30,7 +31,8 @@ elif name == "fig3_xt_density_pressure":
     fig, data = figures.fig3_xt_density_pressure(reduced[0], diags[0], fams[0], style_name=style)
 elif name == "fig4_morphology":
     md_run, cont_run = sm.input.runs
-    fig, data = figures.fig4_morphology(io.open_snapshots(md_run), io.open_snapshots(cont_run), sm.params.ly,
+    n1 = closures.number_density(float(config_gas["eta"]))
+    fig, data = figures.fig4_morphology(io.open_snapshots(md_run), io.open_snapshots(cont_run), sm.params.ly, n1=n1,
                                         style_name=style)
 elif name == "fig5_xt_up_ratio":
     fig, data = figures.fig5_xt_up_ratio(list(zip(reduced, diags, fams)), style_name=style)
