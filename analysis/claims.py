@@ -735,13 +735,18 @@ def _verdict(holds, evidence):
     return MARK[holds] + " (" + ", ".join(f"{m}: {MARK[v]}" for m, v in by_model.items()) + ")"
 
 
-def claims_markdown(claims: list[dict]) -> str:
-    """A table of the verdicts (main, confirmation, robustness), then each claim's test and evidence."""
+def claims_markdown(claims: list[dict], superseded: dict | None = None) -> str:
+    """A table of the verdicts (main, confirmation, robustness), then each claim's test and evidence.
+    ``superseded`` (a profile's analysis.superseded_by): the claims another profile decides, and why."""
     confirmed = all("confirmation" in c for c in claims)
     lines = ["# Claims of the paper, evaluated from the data", "",
              "Every criterion below was written after the verdicts of earlier criteria had been seen (post hoc, "
              "SPEC section 8)" + ("; the confirmation column is the same test on MD ensembles with a fresh "
-                                  "seed base." if confirmed else "."), "",
+                                  "seed base." if confirmed else "."), ""]
+    if superseded:
+        lines += [f"The `{superseded['profile']}` profile decides {', '.join(superseded['claims'])}: "
+                  f"{superseded['reason']} (`results/{superseded['profile']}/claims.md`).", ""]
+    lines += [
              "| id | verdict | " + ("confirmation | " if confirmed else "") + "robust? |",
              "| --- | --- | " + ("--- | " if confirmed else "") + "--- |"]
     for c in claims:
@@ -763,11 +768,12 @@ def claims_markdown(claims: list[dict]) -> str:
 
 
 def write_claims(claims: list[dict], json_path: str | Path, md_path: str | Path | None = None,
-                 provenance: dict | None = None) -> None:
-    """claims.json as {"provenance": ..., "claims": [...]} and claims.md with the same provenance line."""
-    write_text(json_path, json.dumps({"provenance": provenance or {}, "claims": claims}, indent=1, ensure_ascii=False))
+                 provenance: dict | None = None, superseded: dict | None = None) -> None:
+    """claims.json as {"provenance", "claims", "superseded_by"} and claims.md with the same provenance line."""
+    write_text(json_path, json.dumps({"provenance": provenance or {}, "claims": claims, "superseded_by": superseded},
+                                     indent=1, ensure_ascii=False))
     if md_path is not None:
-        write_text(md_path, claims_markdown(claims) + manifest.markdown_footer(provenance))
+        write_text(md_path, claims_markdown(claims, superseded) + manifest.markdown_footer(provenance))
 
 
 def read_claims(json_path: str | Path) -> list[dict]:

@@ -361,3 +361,13 @@ def test_summary_keeps_an_undefined_flag_undefined():
     assert products.flag(float("nan")) is None and products.flag(np.float64("nan")) is None
     assert products.flag(np.bool_(True)) is True and products.flag(0.0) is False and products.flag(None) is None
     assert summary._flag is products.flag
+
+
+def test_claims_markdown_says_which_claims_another_profile_decides(tmp_path):
+    records = claims.evaluate_claims([_case("pullback", 20.0, True)])
+    note = dict(profile="extended", claims=["tau_plateau"], reason="the developed stage needs longer runs")
+    claims.write_claims(records, tmp_path / "c.json", tmp_path / "c.md", superseded=note)
+    text = (tmp_path / "c.md").read_text()
+    assert "The `extended` profile decides tau_plateau: the developed stage needs longer runs" in text
+    assert "post hoc" in text and all(r["post_hoc"] for r in claims.read_claims(tmp_path / "c.json"))
+    assert "decides" not in claims.claims_markdown(records)

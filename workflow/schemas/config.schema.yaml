@@ -193,4 +193,13 @@ properties:
           minItems: 2
           maxItems: 2
           items: {$ref: "#/definitions/non_negative"}
+      superseded_by:
+        description: "claims this profile cannot decide and the profile whose claims supersede them (SPEC section 12)"
+        type: object
+        additionalProperties: false
+        required: [profile, claims, reason]
+        properties:
+          profile: {type: string, minLength: 1}
+          claims: {type: array, minItems: 1, uniqueItems: true, items: {type: string}}
+          reason: {type: string, minLength: 1}
       instability_threshold: {description: "onset level of the power ratio (MD: at least the no-structure 99.9 % quantile for the member count) or of the RMS growth (continuum)", $ref: "#/definitions/positive"}

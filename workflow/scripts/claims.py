@@ -10,6 +10,6 @@ if fresh:
     confirmation = {**{k: v for k, v in main.items() if not k.startswith("md_")}, **fresh}
 verdicts = claims.evaluate_claims(main, density_front=products.load_case_diagnostics(sm.input.density_front),
                                   confirmation=confirmation)
-claims.write_claims(verdicts, sm.output.json, sm.output.md,
+claims.write_claims(verdicts, sm.output.json, sm.output.md, superseded=sm.config["analysis"].get("superseded_by"),
                     provenance=manifest.stamp([*sm.input.diagnostics, *sm.input.density_front, *sm.input.confirmation],
                                               sm.config, "workflow/scripts/claims.py"))

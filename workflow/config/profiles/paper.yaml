@@ -51,4 +51,8 @@ analysis:
   relaxation_paths: 24          # particle paths fitted for τ_R, spread over the ξ that cross the front
   characteristic_interval: 0.25                # C+ from the piston and C- from the front, every Δt
   instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0], [0.0, 5.0]]   # [0, 5): the growth test of SPEC section 8
+  superseded_by:
+    profile: extended
+    claims: [strong_pullback, tau_plateau]
+    reason: "they read the developed stage (the constant late speed; the paths crossing the front after it has begun), which runs to t = 6 barely reach; the extended profile runs each case until its shock nears the far wall and adds the confirmation ensemble"
   instability_threshold: 2.0  # onset level: the MD power ratio (at least its no-structure 99.9 % quantile for the member count: 7.1 for 4 members, 1.55 for 25) or the continuum RMS growth
