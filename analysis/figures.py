@@ -25,6 +25,7 @@ from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
+from . import closures  # noqa: E402
 from .instability import PLANAR_WINDOW  # noqa: E402
 from .io import replacing, write_netcdf  # noqa: E402
 
@@ -41,7 +42,8 @@ STYLES = {
     "screen": {"font.size": 10, "panel": (4.6, 3.6), "dpi": 200},
     "manuscript": {"font.size": 8, "panel": (0.5 * LINE_WIDTH_IN, 0.5 * LINE_WIDTH_IN * 0.8), "dpi": 300},
 }
-LABELS = {"T": r"$T/T_1$", "density": r"$\rho/\rho_1$", "p": r"$p/p_1$", "pxx": r"$p_{xx}/p_1$"}
+LABELS = {"T": r"$T/T_1$", "density": r"$\rho/\rho_1$", "p": r"$p/p_1$", "pxx": r"$p_{xx}/p_1$",
+          "p_over_ram": r"$p/(\rho_1 u_p^2)$"}
 TIME_UNIT = r"\lambda_1/u_{rms,1}"  # SPEC section 1
 SPEED_UNIT = r"u_{rms,1}"
 
@@ -307,7 +309,7 @@ def local_density(x, y, ly: float, n1: float, x_max: float, side: float = LOCAL_
 
 def fig4_morphology(md_snapshots, cont_snapshots, ly, n1=None, x_max=10.0, style_name="screen"):
     """Morphology near the piston at the snapshot times: the local density ρ/ρ1 of one MD member's disks
-    in 0.25 λ1 bins (top; log scale, so that clusters in the dense layer show), and continuum 2D
+    in 0.25 λ1 bins (top; a linear scale, on which the clusters of the dense layer show), and continuum 2D
     ρ/⟨ρ⟩_y, its transverse structure relative to the y-mean (bottom)."""
     n = max(len(md_snapshots), len(cont_snapshots), 1)
     cont_ly = float(cont_snapshots[0]["y"].max() + cont_snapshots[0]["y"].min()) if cont_snapshots else ly
@@ -320,12 +322,11 @@ def fig4_morphology(md_snapshots, cont_snapshots, ly, n1=None, x_max=10.0, style
                                constrained_layout=True, gridspec_kw={"height_ratios": [ly, cont_ly]})
         data, image = {}, None
         rho = [local_density(sn["x"].values, sn["y"].values, ly, n1, x_max) for sn in md_snapshots]
-        top = max([float(r.max()) for r in rho] or [10.0])
+        top = max([float(np.percentile(r, 99.5)) for r in rho] or [10.0])
         for j, (sn, r) in enumerate(zip(rho and md_snapshots, rho)):
             f = r.transpose("y", "x")
-            image = ax[0, j].pcolormesh(f.x, f.y, np.ma.masked_less_equal(f.values, 0), shading="nearest",
-                                        cmap="inferno", norm=LogNorm(0.5, max(top, 1.0)), rasterized=True)
-            ax[0, j].set_facecolor("black")  # (empty bins)
+            image = ax[0, j].pcolormesh(f.x, f.y, f.values, shading="nearest", cmap="inferno", vmin=0.0,
+                                        vmax=max(top, 1.0), rasterized=True)
             ax[0, j].set_title(time_title(float(sn.attrs["time"])))
             ax[0, j].set_ylim(0, ly)
             data[f"md_local_density_{j}"] = r.rename(x=f"x_md_{j}", y=f"y_md_{j}")
@@ -360,21 +361,24 @@ def fig5_xt_up_ratio(cases, style_name="screen"):
     with style(style_name):
         fig, ax = panels(2, len(cases), style_name)
         data = {}
-        # one range per row: T on a log scale, p linear (a 10-25 % re-pressurisation must show), both
-        # up to the 99th percentile of all panels (the first instants' shock spike saturates)
-        ranges = {name: (np.nanpercentile(np.concatenate([ds[name].sel(x=slice(None, x_max)).values.ravel()
-                                                          for ds, _, _ in cases]), 1 if name == "T" else 0),
-                         np.nanpercentile(np.concatenate([ds[name].sel(x=slice(None, x_max)).values.ravel()
-                                                          for ds, _, _ in cases]), 99)) for name in ("T", "p")}
+        # T on a log scale, one range for the three panels; p linear (a 10-25 % re-pressurisation must
+        # show) over the piston's ram pressure ρ1 u_p², which scales out u_p: one range for all, from 0 to
+        # the largest 99th percentile of the three
+        ram = {j: 2.0 * d["up"] ** 2 / float(closures.z_henderson(float(ds.attrs.get("eta", 0.012))))
+               for j, (ds, d, _) in enumerate(cases)}  # ρ1 u_p² in p1 (p1 = n1 T1 Z_H, T1 = ½ m u_rms1²)
+        t_lo = min(float(np.nanpercentile(ds["T"].sel(x=slice(None, x_max)), 1)) for ds, _, _ in cases)
+        t_hi = max(float(np.nanpercentile(ds["T"].sel(x=slice(None, x_max)), 99)) for ds, _, _ in cases)
+        p_hi = max(float(np.nanpercentile(ds["p"].sel(x=slice(None, x_max)) / ram[j], 99))
+                   for j, (ds, _, _) in enumerate(cases))
         for j, (ds, d, fam) in enumerate(cases):
             for i, (name, cmap) in enumerate((("T", "inferno"), ("p", "magma"))):
-                lo, hi = ranges[name]
-                xt_map(ax[i, j], ds[name], name, log=name == "T", x_max=x_max, cmap=cmap,
-                       vmin=max(lo, 1e-3) if name == "T" else 0.0, vmax=hi)
+                field = ds[name] if name == "T" else (ds["p"] / ram[j]).rename("p_over_ram")
+                xt_map(ax[i, j], field, name if name == "T" else "p_over_ram", log=name == "T", x_max=x_max,
+                       cmap=cmap, vmin=max(t_lo, 1e-3) if name == "T" else 0.0, vmax=t_hi if name == "T" else p_hi)
                 for kind in ("particle_path", "c_plus"):
                     overlay(ax[i, j], fam[kind], kind)
                 ax[i, j].set_xlim(0, x_max)
-                ax[i, j].set_title(f"MD {LABELS[name]}: " + case_label(d))
+                ax[i, j].set_title(f"MD {LABELS[name if name == 'T' else 'p_over_ram']}: " + case_label(d))
                 data[f"{name}_up{d['up']:g}"] = ds[name].sel(x=slice(None, x_max)).rename(x=f"x_up{d['up']:g}")
         figure_key(fig, overlay_handles(("particle_path", "c_plus")), ncol=2, facecolor=KEY_FACE)
     return fig, xr.Dataset(data)

@@ -185,15 +185,15 @@ CAPTIONS = {
         "Comparison of the evolution of shock morphology from MD (top, one member) and continuum 2D (bottom, "
         "$\\Delta x={dx2}\\,\\lambda_1$, density perturbations of standard deviation {perturb}) models for "
         "$u_p={up}$, $u^*={ustar}$ and $\\varepsilon={eps}$, within $10\\,\\lambda_1$ of the piston. MD: the local "
-        "density $\\rho/\\rho_1$ of the disks in $0.25\\,\\lambda_1$ bins (log scale, so that clusters in the dense "
-        "layer show); continuum: $\\rho/\\langle\\rho\\rangle_y$, the density relative to its mean across the "
+        "density $\\rho/\\rho_1$ of the disks in $0.25\\,\\lambda_1$ bins (a linear scale, on which the clusters of "
+        "the dense layer show); continuum: $\\rho/\\langle\\rho\\rangle_y$, the density relative to its mean across the "
         "strip, so that a transverse structure of a few per cent shows."),
     "fig5_xt_up_ratio": (
         "Comparison of the shock evolution for temperature (top) and pressure (bottom) obtained from MD for varying "
         "$u_p/u^*$, with $u^*={ustar}$, $\\varepsilon=0.95$ and $\\eta_1={eta}$. Selected particle paths (white) and "
-        "forward running characteristics (black) are shown, where $\\xi=x(t=0)$. Temperature on a log scale, "
-        "pressure on a linear one (so that a re-pressurisation of 10--25\\,\\% shows), each with one colour range "
-        "for the three panels."),
+        "forward running characteristics (black) are shown, where $\\xi=x(t=0)$. Temperature on a log scale with one "
+        "colour range for the three panels; pressure over the piston's ram pressure $\\rho_1 u_p^2$, which scales out "
+        "$u_p$, on one linear scale for the three panels (so that a re-pressurisation of 10--25\\,\\% shows)."),
     "fig6_relaxation_up_ratio": (
         "Relaxation time scales $\\tau_R$ obtained for each shocked particle path, where $\\xi=x(t=0)$, for varying "
         "$u_p/u^*$ and $\\varepsilon=0.95$: MD (points, standard errors of the fit) and continuum (lines). Crosses: "
