@@ -25,6 +25,7 @@ using namespace granular;
 using namespace granular::md;
 
 namespace {
+constexpr double kGiB = 1u << 30, kMaxOutputBytes = 4 * kGiB;  // the outputs held in memory until written
 // At equal times: the piston starts first (t = 0: diagnostics count from there), then snapshot, sample.
 enum class Action { StartPiston = 0, Snapshot = 1, Reset = 2, Record = 3 };
 struct Step {
@@ -69,6 +70,14 @@ int main(int argc, char** argv) {
   // (2) geometry in the units of SPEC section 1.
   // (evaluated after parsing: they depend on --eta, --n, --ly)
   auto lx = [&] { return gas_box(n, eta, ly, false).lx; };
+  auto snapshots_in_run = [&] {
+    return static_cast<std::size_t>(std::count_if(snapshots.begin(), snapshots.end(), [&](double ts) { return ts <= t_end + 1e-12; }));
+  };
+  auto sampler_config = [&] {
+    const double n1 = number_density(eta);
+    return SamplerConfig{dx, n1, n1 * kT1 * z_henderson(eta), up, static_cast<std::size_t>(output_intervals(t_end, dt_out)) + 1,
+                         snapshots_in_run()};
+  };
   cli.rule([&]() -> std::string {
         const double d = diameter(eta);
         if (ly < 3 * d) return "--ly: must be at least 3 disk diameters (" + std::to_string(3 * d) + ")";
@@ -89,14 +98,19 @@ int main(int argc, char** argv) {
         return "";
       })
       .rule([&]() -> std::string {
-        // Strips and 2D bins of side dx: at least one bin across the box, and a density field that
-        // fits in memory (strips x rows x samples, 4 bytes each).
+        // Strips and 2D bins of side dx: at least one bin across the box, and output arrays that fit
+        // in memory.
         if (dx > ly) return "--dx: must be at most ly (" + std::to_string(ly) + ")";
-        const double field_bytes = 4.0 * std::ceil(lx() / dx) * std::ceil(ly / dx) *
-                                   (std::floor(t_end / dt_out) + 2);  // (samples t_k >= 0 only)
-        if (field_bytes > 4.0 * (1u << 30))
-          return "--dx: the 2D density field would need " + std::to_string(field_bytes / (1u << 30)) +
-                 " GiB (more than 4): raise --dx or --dt-out";
+        if (!whole_output_intervals(t_end, dt_out).empty()) return "";  // (that rule's message)
+        const OutputBytes bytes = output_bytes(gas_box(n, eta, ly, false), sampler_config(), n);
+        if (bytes.total() > kMaxOutputBytes) {
+          char msg[300];
+          std::snprintf(msg, sizeof msg, "--dt-out: the outputs would need %.3g GiB (profiles %.3g, 2D field %.3g, "
+                        "snapshots %.3g, diagnostics %.3g; at most %.3g): raise --dt-out or --dx",
+                        bytes.total() / kGiB, bytes.profiles / kGiB, bytes.field2d / kGiB, bytes.snapshots / kGiB,
+                        bytes.diagnostics / kGiB, kMaxOutputBytes / kGiB);
+          return msg;
+        }
         return "";
       })
       .rule([&] { return whole_output_intervals(t_end, dt_out); })
@@ -134,7 +148,7 @@ int main(int argc, char** argv) {
     const double setup_seconds = wall();
     Simulation sim(box, rule, up, cell_initial, std::move(disks), -t_therm);
     sim.progress = progress == "on";
-    Sampler sampler(box, {dx, n1, p1, up});
+    Sampler sampler(box, sampler_config(), static_cast<std::size_t>(n));
     sim.tally = &sampler.tally();
 
     // (5), (6) the schedule of sampling actions.

@@ -14,12 +14,36 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 std::size_t bins(double length, double width) {
   return static_cast<std::size_t>(std::ceil(length / width - 1e-9));
 }
+// Per strip and output time: count, collisions, inelastic (int32); five moments, two virial sums,
+// dissipation and eight derived fields (double). The 2D field: a bin per disk and output time, and
+// the counts per bin made from them when written (int32). Per output time: 13 diagnostics. Per disk
+// of a snapshot: x, y, vx, vy and the disk coordinate written with them.
+constexpr double kStripBytes = 3 * 4 + 16 * 8, kInt = 4, kDiagnosticBytes = 13 * 8, kSnapshotDiskBytes = 5 * 8;
 }  // namespace
 
-Sampler::Sampler(const Box& box, const SamplerConfig& config)
-    : box_(box), c_(config), ns_(bins(box.lx, config.dx)), ny2_(bins(box.ly, config.dx)) {
+OutputBytes output_bytes(const Box& box, const SamplerConfig& c, std::size_t n) {
+  const double strips = static_cast<double>(bins(box.lx, c.dx)), rows = static_cast<double>(bins(box.ly, c.dx));
+  const double records = static_cast<double>(c.records);
+  return {kStripBytes * strips * records, kInt * (strips * rows + static_cast<double>(n)) * records,
+          kSnapshotDiskBytes * static_cast<double>(n) * static_cast<double>(c.snapshots), kDiagnosticBytes * records};
+}
+
+Sampler::Sampler(const Box& box, const SamplerConfig& config, std::size_t n)
+    : box_(box), c_(config), n_(n), ns_(bins(box.lx, config.dx)), ny2_(bins(box.ly, config.dx)) {
   tally_.dx = c_.dx;
   tally_.resize(ns_);
+  const std::size_t cells = ns_ * c_.records;
+  for (auto* v : {&count_, &collisions_, &inelastic_}) v->reserve(cells);
+  for (auto* v : {&sum_vx_, &sum_vy_, &sum_vxx_, &sum_vyy_, &sum_vxy_, &virial_xx_, &virial_yy_, &dissipation_, &density_,
+                  &ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_})
+    v->reserve(cells);
+  field_bins_.reserve(c_.records * n_);
+  times_.reserve(c_.records);
+  for (auto* v : {&diag_.time, &diag_.kinetic_energy, &diag_.piston_work, &diag_.dissipated, &diag_.collisions,
+                  &diag_.inelastic_collisions, &diag_.events, &diag_.cell_crossings, &diag_.wall_hits,
+                  &diag_.piston_hits, &diag_.stale_events, &diag_.wall_seconds, &diag_.cell_size})
+    v->reserve(c_.records);
+  snapshots_.reserve(c_.snapshots);
 }
 
 void Sampler::reset(double t) {
@@ -42,8 +66,6 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
   };
   std::vector<Moments> moments(ns_);
-  const std::size_t f0 = field_.size();
-  field_.resize(f0 + ns_ * ny2_, 0);
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double x = s[i].x_at(t) - xp;
     double y = s[i].y_at(t);
@@ -58,7 +80,7 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     a.sxx += vx * vx;
     a.syy += vy * vy;
     a.sxy += vx * vy;
-    field_[f0 + k * ny2_ + j] += 1;
+    field_bins_.push_back(static_cast<std::int32_t>(k * ny2_ + j));
   }
   const double dt = t - interval_start_;
   states_.assign(ns_, StripState{0, 0, 0, 0});
@@ -140,6 +162,16 @@ void Sampler::snapshot(const Simulation& sim, double t) {
   snapshots_.push_back(std::move(snap));
 }
 
+std::vector<std::int32_t> Sampler::field2d() const {
+  const std::size_t bins = ns_ * ny2_;
+  std::vector<std::int32_t> field(times_.size() * bins, 0);
+  for (std::size_t r = 0; r < times_.size(); ++r) {
+    std::int32_t* counts = field.data() + r * bins;
+    for (std::size_t i = r * n_; i < (r + 1) * n_; ++i) ++counts[field_bins_[i]];
+  }
+  return field;
+}
+
 void Sampler::write(H5Group& root) const {
   std::vector<double> x(ns_), y(ny2_);
   for (std::size_t k = 0; k < ns_; ++k) x[k] = (k + 0.5) * c_.dx;
@@ -177,7 +209,7 @@ void Sampler::write(H5Group& root) const {
     g.coordinate("time", times_, TU, "time since the piston started");
     g.coordinate("x", x, L, "bin centre, distance from the piston face");
     g.coordinate("y", y, L, "bin centre");
-    g.variable("count", {"time", "x", "y"}, field_, "1", "disks per bin");
+    g.variable("count", {"time", "x", "y"}, field2d(), "1", "disks per bin");
     g.attribute("bin", c_.dx);
   }
   {

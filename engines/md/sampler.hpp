@@ -18,11 +18,22 @@ struct SamplerConfig {
   double n1 = 1.0;   // initial number density (λ1^-2): density unit
   double p1 = 1.0;   // n1 T1 Z_H(η1): pressure unit
   double up = 0.0;   // piston speed: profile velocities are in the piston frame (v_x - u_p)
+  std::size_t records = 0;    // output times t_k >= 0 (the arrays are sized for them up front)
+  std::size_t snapshots = 0;  // disk snapshots
 };
+
+// The bytes of every output array a run keeps in memory until it writes the file (profiles, the 2D
+// field, snapshots, diagnostics), for a box with n disks: what the engine refuses above its limit.
+struct OutputBytes {
+  double profiles = 0, field2d = 0, snapshots = 0, diagnostics = 0;
+  double total() const { return profiles + field2d + snapshots + diagnostics; }
+};
+OutputBytes output_bytes(const Box& box, const SamplerConfig& config, std::size_t n);
 
 class Sampler {
  public:
-  Sampler(const Box& box, const SamplerConfig& config);
+  // For n disks; reserves the arrays of config.records output times and config.snapshots snapshots.
+  Sampler(const Box& box, const SamplerConfig& config, std::size_t n);
 
   StripTally& tally() { return tally_; }
   // Starts a new collisional-sum interval at time t (discarding the current one).
@@ -42,7 +53,7 @@ class Sampler {
  private:
   Box box_;
   SamplerConfig c_;
-  std::size_t ns_, ny2_;
+  std::size_t n_, ns_, ny2_;
   StripTally tally_;
   double interval_start_ = 0.0;
   Counters origin_{};
@@ -50,7 +61,11 @@ class Sampler {
 
   std::vector<StripState> states_;
   std::vector<double> times_;
-  std::vector<std::int32_t> count_, collisions_, inelastic_, field_;
+  std::vector<std::int32_t> count_, collisions_, inelastic_;
+  // The 2D field as the bin of every disk at every output time (n_ per record): the sampling costs
+  // O(n) whatever the number of bins, which in a dense gas on fine bins far exceeds n (mostly empty).
+  std::vector<std::int32_t> field_bins_;
+  std::vector<std::int32_t> field2d() const;  // counts per bin: time x strip x row
   std::vector<double> sum_vx_, sum_vy_, sum_vxx_, sum_vyy_, sum_vxy_, virial_xx_, virial_yy_, dissipation_;
   std::vector<double> density_, ux_, uy_, T_, Txx_, Tyy_, p_, pxx_;
   struct Diag {
