@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of the continuum engine granular-euler (issue 4): cell updates per second on a 2D
+# Benchmark of the continuum engine granular-euler: cell updates per second on a 2D
 # 256x256 piston problem with the granular EOS and the cooling source, and the wall times of the
 # paper-scale runs (SPEC section 4) to t = 6 at u_p = 20, eps = 0.95, u* = 10; writes RESULTS.md
 # and the figures next to this script. Usage: benchmarks/continuum/run.sh [--skip-fine]

@@ -1,4 +1,4 @@
-# The benchmark cases of issue 3, sourced by run.sh and compare.sh: case_args C sets the array
+# The benchmark cases of granular-md, sourced by run.sh and compare.sh: case_args C sets the array
 # args to the granular-md flags of case C (common: seed 1, reflective walls).
 #   (a) equilibrium dilute gas, N = 30,000, eta = 0.012
 #   (b) equilibrium dense gas,  N = 30,000, eta = 0.3

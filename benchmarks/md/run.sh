@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmarks of granular-md (issue 3, "Performance"): runs the cases of cases.sh one at a time,
+# Benchmarks of granular-md: runs the cases of cases.sh one at a time,
 # each REPS times (default 3; the other paper cases e* once), keeps the fastest run of each (by CPU
 # time of the event loop: the machine is shared and its speed varies by tens of per cent between
 # runs) and writes benchmarks/md/RESULTS.md from the run statistics stored in the output files.

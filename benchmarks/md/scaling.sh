@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cost per collision against N (issue 3 (d): "the event queue and cells scale"): the dilute
+# Cost per collision against N (do the event queue and cells scale?): the dilute
 # equilibrium gas of cases (a) and (d), eta = 0.012, in a square box, at each N, REPS rounds
 # (default 3) over all N in turn, so that every N sees the machine's same phases. Keeps every run's
 # statistics and writes benchmarks/md/SCALING.md (scaling_report.py): the best and median CPU ns per

@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
     const Perturbation perturbation(f.dim == 2 ? f.perturb : 0.0, f.perturb_cell, static_cast<std::uint64_t>(f.seed));
     // Unshocked gas: ρ1 (1 + δ), u = -u_p, at T1 when t = 0 (code units ρ1 = 1, T1 = 1/2). The gas
     // entering has cooled homogeneously since t = 0 (to cooled_to), as the gas upstream of the shock
-    // does in an unbounded box (at u* = 0 Haff's law; a fixed T1 was a heat bath at the far end).
+    // does in an unbounded box (at u* = 0 Haff's law), not a heat bath at fixed T1.
     auto gas = [&](double x, double y, double t, double cooled_to) {
       const double rho = perturbation.factor(x - 0.5 * dx + f.up * t, x + 0.5 * dx + f.up * t, y - 0.5 * dy,
                                              y + 0.5 * dy);

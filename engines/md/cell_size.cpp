@@ -12,7 +12,7 @@ namespace granular::md {
 
 namespace {
 // Costs in ns on the benchmark machine, fitted (7 % rms) to `md-cell-size-scan` medians over cell
-// sides 7.7-20 d at eta = 0.012 and 1.2-2.1 d at eta = 0.3, both scans at each (session 4): the
+// sides 7.7-20 d at eta = 0.012 and 1.2-2.1 d at eta = 0.3, both scans at each: the
 // fixed part of an event, one cell row copied for a scan, the cache misses of a large grid (per
 // event, in proportion to the cells per disk), one pair checked with the single-precision pre-test
 // and without it (the scan used depends on the side: kPrefilterCells), and a disk in a cell's

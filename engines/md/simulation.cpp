@@ -32,8 +32,8 @@ Simulation::Simulation(const Box& box, const CollisionRule& r, double up, double
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
   kind_.assign(n, EventKind::None);
-  // Prefetching ahead pays where the data are far beyond the L2 (session 2: 15 % faster at
-  // N = 10^6, 8 % at 3·10^5, even at 10^5; 5-20 % slower at 3·10^4 in sessions 2-5).
+  // Prefetching ahead pays where the data are far beyond the L2 (measured: 15 % faster at
+  // N = 10^6, 8 % at 3·10^5; 5-20 % slower at 3·10^4; benchmarks/md/LOG.md).
   look_ahead = n * sizeof(Disk) > (std::size_t{8} << 20);
   for (std::size_t i = 0; i < n; ++i) predict(static_cast<std::int32_t>(i));
   started_ = last_report_ = std::chrono::steady_clock::now();

@@ -1,4 +1,4 @@
-# Tests of the continuum engine granular-euler (SPEC section 4, issue 4).
+# Tests of the continuum engine granular-euler (SPEC section 4).
 add_executable(test_continuum test_riemann.cpp test_convergence.cpp test_cooling.cpp test_piston.cpp
                test_perturbation.cpp)
 target_link_libraries(test_continuum PRIVATE granular_euler_core GTest::gtest_main)

@@ -228,7 +228,7 @@ TEST(CellSize, CostModelFollowsDensityAndIsAtLeastD) {
   EXPECT_LT(dense, 0.5 * dilute);
   EXPECT_GE(dense, d);
   // dense equilibrium gas: cells of about one and a half diameters, scanned directly (measured
-  // optimum 1.4-1.6 d, 6 % faster than 2.1 d; session 4's `md-cell-size-scan`)
+  // optimum 1.4-1.6 d, 6 % faster than 2.1 d; measured with `md-cell-size-scan`)
   const double d3 = diameter(0.3);
   EXPECT_NEAR(default_cell_size(d3, number_density(0.3)), 1.55 * d3, 0.25 * d3);
 }
