@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "cpu_time.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "support/cpu_time.hpp"
+#include "setup/setup.hpp"
+#include "scheduler/simulation.hpp"
 
 using namespace granular;
 using namespace granular::md;

@@ -16,7 +16,7 @@
 #include <random>
 #include <vector>
 
-#include "huge_pages.hpp"
+#include "support/huge_pages.hpp"
 
 using granular::md::HugePageAllocator;
 

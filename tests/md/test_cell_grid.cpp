@@ -8,7 +8,7 @@
 #include <set>
 #include <vector>
 
-#include "cell_grid.hpp"
+#include "cells/cell_grid.hpp"
 
 using namespace granular::md;
 

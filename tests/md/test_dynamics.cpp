@@ -10,8 +10,8 @@
 #include <random>
 
 #include "closures.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "setup/setup.hpp"
+#include "scheduler/simulation.hpp"
 
 using namespace granular;
 using namespace granular::md;
@@ -316,6 +316,38 @@ TEST(Dynamics, PairPreTestChangesNothing) {
           ASSERT_EQ(filtered.disks()[i].vy, other.disks()[i].vy) << i;
         }
       }
+    }
+  }
+}
+
+TEST(Dynamics, HeapAndCalendarQueuesGiveTheSameRun) {
+  // Any EventQueue breaks ties by disk index: the scheduler on the binary heap and on the calendar
+  // queue processes the same events in the same order, so a piston run with inelastic collisions
+  // ends in the same state, bit for bit, reflective and periodic.
+  const std::size_t n = 2000;
+  for (bool periodic : {false, true}) {
+    const Box box = gas_box(n, 0.05, 10.0, periodic);
+    auto run = [&](auto sim) {
+      sim.advance_to(0.0);
+      sim.start_piston();
+      sim.advance_to(1.5);
+      return sim;
+    };
+    auto make = [&]<class Queue>() {
+      return BasicSimulation<Queue>(box, CollisionRule{0.9, 0.0, 0.0, false}, 5.0,
+                                    default_cell_size(box.d, number_density(0.05)), random_disks(box, n, 17), -1.0);
+    };
+    const auto calendar = run(make.template operator()<CalendarQueue>());
+    const auto heap = run(make.template operator()<HeapQueue>());
+    ASSERT_EQ(calendar.counters.events, heap.counters.events);
+    ASSERT_EQ(calendar.counters.collisions, heap.counters.collisions);
+    EXPECT_GT(calendar.counters.inelastic, 0u);
+    EXPECT_EQ(calendar.piston_work, heap.piston_work);
+    EXPECT_EQ(calendar.dissipated, heap.dissipated);
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_EQ(calendar.disks()[i].x_at(1.5), heap.disks()[i].x_at(1.5)) << i;
+      ASSERT_EQ(calendar.disks()[i].vx, heap.disks()[i].vx) << i;
+      ASSERT_EQ(calendar.disks()[i].vy, heap.disks()[i].vy) << i;
     }
   }
 }

@@ -9,8 +9,8 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "cell_size.hpp"
-#include "simulation.hpp"
+#include "cells/cell_size.hpp"
+#include "scheduler/simulation.hpp"
 
 using namespace granular::md;
 

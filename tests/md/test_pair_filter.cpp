@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "pair_filter.hpp"
+#include "scans/pair_filter.hpp"
 
 using namespace granular::md;
 

@@ -6,15 +6,15 @@
 #include <limits>
 #include <random>
 
-#include "calendar_queue.hpp"
-#include "event_queue.hpp"
+#include "queues/calendar.hpp"
+#include "queues/heap.hpp"
 
 using namespace granular::md;
 
 namespace {
 // The two queues, given the same keys.
 struct BothQueues {
-  EventQueue heap;
+  HeapQueue heap;
   CalendarQueue cal;
   BothQueues(std::size_t n, double width) {
     heap.reset(n);
@@ -32,7 +32,7 @@ TEST(EventQueues, AgreeWithBruteForce) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   BothQueues q(n, 1e-3);
-  EventQueue& heap = q.heap;
+  HeapQueue& heap = q.heap;
   CalendarQueue& cal = q.cal;
   std::vector<double> key(n, std::numeric_limits<double>::infinity());
   auto rekey = [&](std::size_t i, double t) {
@@ -82,7 +82,7 @@ TEST(EventQueues, CrowdedBucketsStillAgree) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   BothQueues q(n, 1e-2);
-  const EventQueue& heap = q.heap;
+  const HeapQueue& heap = q.heap;
   CalendarQueue& cal = q.cal;
   double now = 0.0;
   auto rekey = [&](std::size_t i, double t) { q.set(i, t); };

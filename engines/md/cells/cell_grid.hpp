@@ -15,8 +15,8 @@
 #include <immintrin.h>
 #endif
 
-#include "disks.hpp"
-#include "huge_pages.hpp"
+#include "dynamics/disks.hpp"
+#include "support/huge_pages.hpp"
 
 namespace granular::md {
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "select.hpp"
+#include "support/select.hpp"
 
 namespace granular::md {
 

@@ -3,8 +3,10 @@
 // simulations", J. Comput. Phys. 221, 615: one pending event per disk, events in time buckets of
 // width w, a bucket list covering the next B·w of time and an overflow list beyond it. Set and pop
 // cost O(1) on average when w is matched to the event rate, which the queue re-tunes itself once
-// per sweep of the calendar ("year"). Same interface as EventQueue (reset / set / top / top_time);
-// ties broken by disk index, so results are reproducible bit for bit and identical to the heap's.
+// per sweep of the calendar ("year"). An EventQueue (queues/concepts.hpp) that also offers prefetch
+// hints (PrefetchingQueue): its buckets hold the coming events in order, which the look-ahead
+// (queues/look_ahead.hpp) reads. Ties broken by disk index, so results are reproducible bit for bit
+// and identical to the heap's.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -12,8 +14,9 @@
 #include <limits>
 #include <vector>
 
-#include "huge_pages.hpp"
-#include "select.hpp"
+#include "support/huge_pages.hpp"
+#include "queues/concepts.hpp"
+#include "support/select.hpp"
 
 namespace granular::md {
 
@@ -226,5 +229,7 @@ class CalendarQueue {
   std::int32_t scratch_ = 0;
   std::uint64_t pops_ = 0;
 };
+
+static_assert(PrefetchingQueue<CalendarQueue>);
 
 }  // namespace granular::md

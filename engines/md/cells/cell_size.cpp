@@ -1,11 +1,11 @@
 // Cost model of the cell size (see cell_size.hpp).
-#include "cell_size.hpp"
+#include "cells/cell_size.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "cell_grid.hpp"
+#include "cells/cell_grid.hpp"
 #include "closures.hpp"
 
 namespace granular::md {

@@ -1,5 +1,5 @@
 // Sampling and output of the MD engine (SPEC sections 3 and 7); see sampler.hpp.
-#include "sampler.hpp"
+#include "sampling/sampler.hpp"
 
 #include <algorithm>
 #include <cmath>

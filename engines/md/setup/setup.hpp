@@ -7,7 +7,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "disks.hpp"
+#include "dynamics/disks.hpp"
 
 namespace granular::md {
 

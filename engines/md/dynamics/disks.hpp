@@ -9,7 +9,7 @@
 #include <limits>
 #include <vector>
 
-#include "huge_pages.hpp"
+#include "support/huge_pages.hpp"
 
 namespace granular::md {
 

@@ -1,15 +1,19 @@
-// The event queue of the MD engine: one pending event per disk, keyed by its time, in an indexed
-// 4-ary min-heap (cost O(log N) per update; the four children of a node share one cache line).
-// Interface kept tiny (reset / set / top / top_time) so that another queue (e.g. a calendar queue)
-// can replace it. Ties are broken by disk index so that runs are reproducible bit for bit.
+// An event queue of the MD engine (queues/concepts.hpp, EventQueue): one pending event per disk,
+// keyed by its time, in an indexed 4-ary min-heap (cost O(log N) per update; the four children of a
+// node share one cache line). Ties are broken by disk index, so runs are reproducible bit for bit and
+// identical to those of the calendar queue. It knows nothing of the events after the first, so it
+// offers no prefetch hints (no look-ahead).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
+#include "queues/concepts.hpp"
+
 namespace granular::md {
 
-class EventQueue {
+class HeapQueue {
  public:
   void reset(std::size_t n, double /*width*/ = 0, double /*t0*/ = 0) {
     n_ = n;
@@ -24,17 +28,6 @@ class EventQueue {
   std::int32_t top() const { return node(0).id; }
   double top_time() const { return node(0).t; }
   double time(std::int32_t id) const { return node(pos_[id]).t; }
-  // No look-ahead in a heap (see CalendarQueue): every bucket looks empty.
-  std::int32_t hint() const { return -1; }
-  std::int64_t current_bucket() const { return 0; }
-  std::int32_t first_in(std::int64_t) const { return -1; }
-  void prefetch_entry(std::int32_t) const {}
-  void prefetch_links(std::int32_t) const {}
-  void prefetch_slot(double) const {}
-  std::int32_t next_in_bucket(std::int32_t) const { return -1; }
-  std::size_t slot_for(double) const { return 0; }
-  std::int32_t head(std::size_t) const { return -1; }
-  void prefetch_head(std::size_t) const {}
 
   // Sets the event time of disk id (up or down).
   void set(std::int32_t id, double t) {
@@ -81,5 +74,7 @@ class EventQueue {
   std::vector<Node> store_;
   std::vector<std::int32_t> pos_;
 };
+
+static_assert(EventQueue<HeapQueue>);
 
 }  // namespace granular::md

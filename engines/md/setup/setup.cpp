@@ -1,7 +1,7 @@
 // Random non-overlapping initial disks with equal speeds (SPEC section 3); see setup.hpp.
-#include "setup.hpp"
+#include "setup/setup.hpp"
 
-#include "cell_size.hpp"
+#include "cells/cell_size.hpp"
 #include "closures.hpp"
 
 #include <algorithm>

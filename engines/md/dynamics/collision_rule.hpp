@@ -6,6 +6,8 @@
 #pragma once
 #include <cmath>
 
+#include "dynamics/disks.hpp"
+
 namespace granular::md {
 
 struct CollisionRule {
@@ -33,6 +35,18 @@ struct CollisionOutcome {
 
 inline CollisionOutcome collision_outcome(double g_n, double e) {
   return {0.5 * (1.0 + e) * g_n, 0.25 * (1.0 - e * e) * g_n * g_n, e < 1.0};
+}
+
+// The collision of SPEC section 1 for disks i and j in contact, n the unit vector from i to j and
+// g_n = (v_i - v_j)·n > 0 the normal impact speed, with restitution e:
+//   v_i' = v_i - ½(1+e) g_n n,   v_j' = v_j + ½(1+e) g_n n.
+inline CollisionOutcome collide(Disk& i, Disk& j, double nx, double ny, double g_n, double e) {
+  const CollisionOutcome out = collision_outcome(g_n, e);
+  i.vx -= out.impulse * nx;
+  i.vy -= out.impulse * ny;
+  j.vx += out.impulse * nx;
+  j.vy += out.impulse * ny;
+  return out;
 }
 
 // A disk hitting the piston (moving at u_p) reflects elastically in the piston frame:

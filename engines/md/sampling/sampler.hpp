@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "cell_size.hpp"
+#include "cells/cell_size.hpp"
 #include "h5file.hpp"
-#include "simulation.hpp"
+#include "scheduler/simulation.hpp"
 
 namespace granular::md {
 
