@@ -4,6 +4,6 @@ add_library(granular_euler_core STATIC simulation.cpp bvals/boundaries.cpp)
 target_include_directories(granular_euler_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granular_euler_core PUBLIC granular_common)
 
-add_executable(granular-euler main.cpp)
+add_executable(granular-euler main.cpp flags.cpp problems/piston.cpp problems/riemann.cpp outputs/profiles.cpp)
 target_link_libraries(granular-euler PRIVATE granular_euler_core granular_common)
 record_git_commit(granular-euler engines/common engines/continuum CMakeLists.txt cmake)

@@ -24,7 +24,7 @@ const GranularEos& eos_of<GranularEos>(const Options& o) { return o.granular; }
 template <>
 const IdealEos& eos_of<IdealEos>(const Options& o) { return o.ideal; }
 
-template <class Eos, class Solver, class Limiter>
+template <EquationOfState Eos, RiemannSolver<Eos> Solver, SlopeLimiter Limiter>
 void hydro(const Options& o, const Grid& g, Fields& f, double dt, std::vector<Flux>& row) {
   muscl_hancock_step<Eos, Solver, Limiter>(eos_of<Eos>(o), g, f, dt, row);
 }
@@ -79,24 +79,29 @@ double primitive_pass(const Options& o, const Grid& g, Fields& f, double cool_dt
   return signal;
 }
 
+using HydroFn = void (*)(const Options&, const Grid&, Fields&, double, std::vector<Flux>&);
+
 template <class Eos, class Solver>
-auto pick_limiter_fn(const std::string& name) -> void (*)(const Options&, const Grid&, Fields&, double,
-                                                          std::vector<Flux>&) {
-  if (name == "none") return hydro<Eos, Solver, LimiterNone>;
-  if (name == "central") return hydro<Eos, Solver, LimiterCentral>;
-  if (name == "minmod") return hydro<Eos, Solver, LimiterMinmod>;
-  if (name == "vanleer") return hydro<Eos, Solver, LimiterVanLeer>;
-  if (name == "mc") return hydro<Eos, Solver, LimiterMC>;
-  if (name == "superbee") return hydro<Eos, Solver, LimiterSuperbee>;
-  throw std::invalid_argument("unknown limiter '" + name + "'");
+HydroFn hydro_for_limiter(LimiterKind limiter) {
+  switch (limiter) {
+    case LimiterKind::none: return hydro<Eos, Solver, LimiterNone>;
+    case LimiterKind::central: return hydro<Eos, Solver, LimiterCentral>;
+    case LimiterKind::minmod: return hydro<Eos, Solver, LimiterMinmod>;
+    case LimiterKind::vanleer: return hydro<Eos, Solver, LimiterVanLeer>;
+    case LimiterKind::mc: return hydro<Eos, Solver, LimiterMC>;
+    case LimiterKind::superbee: return hydro<Eos, Solver, LimiterSuperbee>;
+  }
+  throw std::invalid_argument("unknown limiter");
 }
 
 template <class Eos>
-auto pick_solver_fn(const Options& o) {
-  if (o.riemann == "hllc") return pick_limiter_fn<Eos, SolverHllc>(o.limiter);
-  if (o.riemann == "hlle") return pick_limiter_fn<Eos, SolverHlle>(o.limiter);
-  if (o.riemann == "hybrid") return pick_limiter_fn<Eos, SolverHybrid>(o.limiter);
-  throw std::invalid_argument("unknown Riemann solver '" + o.riemann + "'");
+HydroFn hydro_for(const Options& o) {
+  switch (o.riemann) {
+    case RiemannKind::hllc: return hydro_for_limiter<Eos, SolverHllc>(o.limiter);
+    case RiemannKind::hlle: return hydro_for_limiter<Eos, SolverHlle>(o.limiter);
+    case RiemannKind::hybrid: return hydro_for_limiter<Eos, SolverHybrid>(o.limiter);
+  }
+  throw std::invalid_argument("unknown Riemann solver");
 }
 
 }  // namespace
@@ -104,21 +109,21 @@ auto pick_solver_fn(const Options& o) {
 Simulation::Simulation(const Grid& grid, const Options& options, Boundaries boundaries)
     : grid_(grid), options_(options), boundaries_(std::move(boundaries)) {
   fields_.allocate(grid_);
-  if (options_.eos == "granular") {
-    hydro_ = pick_solver_fn<GranularEos>(options_);
-    prim_ = primitive_pass<GranularEos>;
-  } else if (options_.eos == "ideal") {
-    hydro_ = pick_solver_fn<IdealEos>(options_);
-    prim_ = primitive_pass<IdealEos>;
-  } else {
-    throw std::invalid_argument("unknown EOS '" + options_.eos + "'");
+  switch (options_.eos) {
+    case EosKind::granular:
+      hydro_ = hydro_for<GranularEos>(options_);
+      prim_ = primitive_pass<GranularEos>;
+      break;
+    case EosKind::ideal:
+      hydro_ = hydro_for<IdealEos>(options_);
+      prim_ = primitive_pass<IdealEos>;
+      break;
   }
 }
 
 void Simulation::set_primitive(int i, int j, const PrimState& w) {
   const int k = grid_.index(i, j);
-  const double e = options_.eos == "granular" ? options_.granular.internal_energy(w.rho, w.p)
-                                              : options_.ideal.internal_energy(w.rho, w.p);
+  const double e = with_eos([&](const auto& eos) { return eos.internal_energy(w.rho, w.p); });
   fields_.U[RHO][k] = w.rho;
   fields_.U[MX][k] = w.rho * w.u;
   fields_.U[MY][k] = w.rho * w.v;
@@ -137,7 +142,7 @@ double Simulation::step(double dt_max) {
   double dt = options_.cfl / signal_;
   if (!(dt > 0.0) || !std::isfinite(dt)) throw StateError("time step is not positive at t = " + std::to_string(time_));
   dt = std::min(dt, dt_max);
-  const bool cooling = options_.eos == "granular" && options_.cooling.on;
+  const bool cooling = options_.cools();
   if (cooling) to_primitive(0.5 * dt);  // C(Δt/2); the CFL step of the uncooled state is safe
   boundaries_.apply(grid_, fields_, time_, cooling ? time_ + 0.5 * dt : time_);
   hydro_(options_, grid_, fields_, dt, row_);
@@ -162,14 +167,12 @@ PrimState Simulation::primitive(int i, int j) const {
 
 double Simulation::temperature(int i, int j) const {
   const PrimState w = primitive(i, j);
-  if (options_.eos == "granular") return options_.granular.internal_energy(w.rho, w.p);
-  return w.p / w.rho;
+  return with_eos([&](const auto& eos) { return eos.temperature(w.rho, w.p); });
 }
 
 double Simulation::sound_speed(int i, int j) const {
   const PrimState w = primitive(i, j);
-  return std::sqrt(options_.eos == "granular" ? options_.granular.sound_speed2(w.rho, w.p)
-                                              : options_.ideal.sound_speed2(w.rho, w.p));
+  return std::sqrt(with_eos([&](const auto& eos) { return eos.sound_speed2(w.rho, w.p); }));
 }
 
 double Simulation::total_mass() const {

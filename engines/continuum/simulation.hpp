@@ -1,6 +1,6 @@
 // The finite-volume driver of granular-euler (SPEC section 4): conserved (ρ, ρu, ρv, E) on a
 // uniform grid, second-order MUSCL-Hancock (muscl_hancock.hpp), Riemann solver, limiter and EOS
-// chosen at run time, CFL time step, and the cooling source by Strang splitting:
+// chosen at run time (choices.hpp: enums, dispatched once to templates), CFL time step, and the cooling source by Strang splitting:
 //   U^{n+1} = C(Δt/2) H(Δt) C(Δt/2) U^n   (C: cooling per cell, H: hydrodynamics).
 // A state that becomes non-finite, non-positive or beyond close packing stops the run with a
 // StateError naming the time, the cell and the variable.
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bvals/boundaries.hpp"
+#include "choices.hpp"
 #include "eos/granular.hpp"
 #include "eos/ideal.hpp"
 #include "grid.hpp"
@@ -23,13 +24,14 @@ struct StateError : std::runtime_error {
 };
 
 struct Options {
-  std::string eos = "granular";     // granular | ideal
-  std::string riemann = "hybrid";   // hybrid (HLLC, HLLE across strong shocks) | hllc | hlle
-  std::string limiter = "vanleer";  // none | central | minmod | vanleer | mc | superbee
+  EosKind eos = EosKind::granular;
+  RiemannKind riemann = RiemannKind::hybrid;  // hybrid: HLLC, HLLE across strong shocks
+  LimiterKind limiter = LimiterKind::vanleer;
   double cfl = 0.4;                 // Δt = cfl / max(Σ_d (|u_d| + c)/Δx_d)
   GranularEos granular;
   IdealEos ideal;
   Cooling cooling;                  // only with the granular EOS
+  bool cools() const { return eos == EosKind::granular && cooling.on; }
 };
 
 class Simulation {
@@ -75,6 +77,11 @@ class Simulation {
   using PrimFn = double (*)(const Options&, const Grid&, Fields&, double, double);
   HydroFn hydro_ = nullptr;
   PrimFn prim_ = nullptr;
+  // f(eos) with the EOS of the options.
+  template <class F>
+  decltype(auto) with_eos(F&& f) const {
+    return options_.eos == EosKind::granular ? f(options_.granular) : f(options_.ideal);
+  }
 };
 
 }  // namespace granular::euler

@@ -14,9 +14,9 @@ namespace {
 
 double wave_error(int n, const std::string& limiter) {
   Options o;
-  o.eos = "ideal";
+  o.eos = EosKind::ideal;
   o.ideal.gamma = 1.4;
-  o.limiter = limiter;
+  o.limiter = from_name(kLimiterNames, limiter);
   o.cfl = 0.4;
   Boundaries bc;
   bc.x_lo = bc.x_hi = bc.y_lo = bc.y_hi = Bc::periodic;
@@ -60,7 +60,7 @@ TEST(Convergence, SmoothWave2DSecondOrder) {
 TEST(Symmetry, ShockTubeAlongXEqualsAlongY) {
   const int n = 64, m = 4;
   Options o;
-  o.eos = "ideal";
+  o.eos = EosKind::ideal;
   o.ideal.gamma = 1.4;
   o.cfl = 0.4;
   Boundaries bx;  // tube along x, walls along y

@@ -16,7 +16,7 @@ namespace {
 
 Simulation closed_box(double eta1, double eps, double ustar, double rho, double T) {
   Options o;
-  o.eos = "granular";
+  o.eos = EosKind::granular;
   o.granular = {eta1, eps};
   o.cooling = {true, eta1, eps, ustar, granular::diameter(eta1), 0.0};
   Boundaries bc;

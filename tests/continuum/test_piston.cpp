@@ -59,7 +59,7 @@ TEST(Piston, ElasticShockSpeedMatchesRankineHugoniot) {
     const double up = 5.0, T1 = 0.5, L = 10.0;
     const int n = 1000;
     Options o;
-    o.eos = "granular";
+    o.eos = EosKind::granular;
     o.granular = {eta1, 1.0};  // ε = 1: Z = Z_H
     Boundaries bc;
     bc.x_lo = Bc::reflective;
@@ -86,7 +86,7 @@ TEST(Piston, ElasticShockSpeedMatchesRankineHugoniot) {
 
 TEST(Conservation, ClosedBoxMassToRoundOff) {
   Options o;
-  o.eos = "granular";
+  o.eos = EosKind::granular;
   o.granular = {0.05, 0.9};
   o.cooling = {true, 0.05, 0.9, 0.5, granular::diameter(0.05), 0.0};
   Boundaries bc;
@@ -116,7 +116,7 @@ TEST(Conservation, ReflectiveWallCarriesNoMass) {
   // A 1D gas driven against walls at both ends keeps its mass exactly (bit for bit per step:
   // the wall fluxes vanish and interior fluxes telescope).
   Options o;
-  o.eos = "granular";
+  o.eos = EosKind::granular;
   o.granular = {0.012, 1.0};
   Boundaries bc;
   bc.x_lo = bc.x_hi = Bc::reflective;
@@ -130,7 +130,7 @@ TEST(Conservation, ReflectiveWallCarriesNoMass) {
 
 TEST(Errors, NonPhysicalStateNamesTimeCellAndVariable) {
   Options o;
-  o.eos = "ideal";
+  o.eos = EosKind::ideal;
   Boundaries bc;
   bc.x_lo = bc.x_hi = Bc::outflow;
   Simulation s(Grid::make(1, 10, 1, 0.1, 1.0), o, bc);

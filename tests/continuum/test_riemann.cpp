@@ -37,10 +37,10 @@ struct Result {
 
 Result run(const Problem& pr, int cells, const std::string& riemann = "hllc", const std::string& limiter = "vanleer") {
   Options o;
-  o.eos = "ideal";
+  o.eos = EosKind::ideal;
   o.ideal.gamma = 1.4;
-  o.riemann = riemann;
-  o.limiter = limiter;
+  o.riemann = from_name(kRiemannNames, riemann);
+  o.limiter = from_name(kLimiterNames, limiter);
   o.cfl = 0.8;
   Boundaries bc;
   bc.x_lo = bc.x_hi = Bc::outflow;

@@ -11,7 +11,7 @@
 #pragma once
 #include <functional>
 
-#include "../grid.hpp"
+#include "grid.hpp"
 
 namespace granular::euler {
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "closures.hpp"
+#include "eos/eos.hpp"
 
 namespace granular::euler {
 
@@ -33,9 +34,11 @@ struct GranularEos {
     const double p_over_rho = p / rho;
     return {p_over_rho / c.z, p_over_rho * (1.0 + c.z + c.eta_dz_over_z)};
   }
-  double temperature(double /*rho*/, double e) const { return e; }
+  double temperature(double rho, double p) const { return internal_energy(rho, p); }  // e = T
   // The EOS diverges at η = 1; hexagonal close packing bounds physical states.
   bool admissible(double rho) const { return eta1 * rho < granular::kCloseHexPacking; }
 };
+
+static_assert(EquationOfState<GranularEos>);
 
 }  // namespace granular::euler

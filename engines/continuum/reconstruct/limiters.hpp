@@ -3,11 +3,18 @@
 // Toro, "Riemann Solvers and Numerical Methods for Fluid Dynamics", 3rd ed., section 13.4 / 14.2;
 // van Leer (1977), MC: van Leer (1977) monotonised central. "none" gives first-order Godunov;
 // "central" is the unlimited Fromm slope (a + b)/2, for smooth problems and order-of-accuracy checks.
+// A new limiter: a struct with slope(a, b), a name in choices.hpp, a case in Simulation's dispatch.
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 
 namespace granular::euler {
+
+template <class L>
+concept SlopeLimiter = requires(double a, double b) {
+  { L::slope(a, b) } -> std::same_as<double>;
+};
 
 struct LimiterNone {
   static double slope(double, double) { return 0.0; }

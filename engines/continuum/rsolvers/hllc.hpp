@@ -11,8 +11,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hlle.hpp"
-#include "state.hpp"
+#include "rsolvers/hlle.hpp"
+#include "rsolvers/rsolver.hpp"
+#include "rsolvers/state.hpp"
 
 namespace granular::euler {
 
@@ -52,5 +53,7 @@ struct SolverHllc {
     return hllc_flux(eos, l, r);
   }
 };
+
+static_assert(RiemannSolver<SolverHllc>);
 
 }  // namespace granular::euler

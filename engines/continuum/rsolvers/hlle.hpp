@@ -7,8 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../grid.hpp"
-#include "state.hpp"
+#include "grid.hpp"
+#include "rsolvers/rsolver.hpp"
+#include "rsolvers/state.hpp"
 
 namespace granular::euler {
 
@@ -46,5 +47,7 @@ struct SolverHlle {
     return hlle_flux(eos, l, r);
   }
 };
+
+static_assert(RiemannSolver<SolverHlle>);
 
 }  // namespace granular::euler

@@ -14,9 +14,9 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "../grid.hpp"
-#include "hllc.hpp"
-#include "hlle.hpp"
+#include "grid.hpp"
+#include "rsolvers/hllc.hpp"
+#include "rsolvers/hlle.hpp"
 
 namespace granular::euler {
 
@@ -59,5 +59,7 @@ struct SolverHybrid {
     return transverse_shock ? hlle_flux(eos, l, r) : hllc_flux(eos, l, r);
   }
 };
+
+static_assert(RiemannSolver<SolverHybrid>);
 
 }  // namespace granular::euler

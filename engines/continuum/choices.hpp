@@ -1,0 +1,45 @@
+// The run-time choices of granular-euler (EOS, Riemann solver, slope limiter) as enums, each with the
+// one table of its flag names (--eos, --riemann, --limiter): the flags are read into these once, and
+// the solver dispatches on them to templates instantiated per choice (simulation.cpp).
+#pragma once
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace granular::euler {
+
+enum class EosKind { granular, ideal };
+enum class RiemannKind { hybrid, hllc, hlle };
+enum class LimiterKind { none, central, minmod, vanleer, mc, superbee };
+
+template <class Kind, std::size_t N>
+using NameTable = std::array<std::pair<const char*, Kind>, N>;
+
+inline constexpr NameTable<EosKind, 2> kEosNames{{{"granular", EosKind::granular}, {"ideal", EosKind::ideal}}};
+inline constexpr NameTable<RiemannKind, 3> kRiemannNames{
+    {{"hybrid", RiemannKind::hybrid}, {"hllc", RiemannKind::hllc}, {"hlle", RiemannKind::hlle}}};
+inline constexpr NameTable<LimiterKind, 6> kLimiterNames{{{"none", LimiterKind::none},
+                                                          {"central", LimiterKind::central},
+                                                          {"minmod", LimiterKind::minmod},
+                                                          {"vanleer", LimiterKind::vanleer},
+                                                          {"mc", LimiterKind::mc},
+                                                          {"superbee", LimiterKind::superbee}}};
+
+// The flag's accepted words, and the choice a word names (an unknown one throws: the flag parser
+// accepts only the table's words).
+template <class Kind, std::size_t N>
+std::vector<std::string> names(const NameTable<Kind, N>& table) {
+  std::vector<std::string> out;
+  for (const auto& [name, kind] : table) out.emplace_back(name);
+  return out;
+}
+template <class Kind, std::size_t N>
+Kind from_name(const NameTable<Kind, N>& table, const std::string& word) {
+  for (const auto& [name, kind] : table)
+    if (word == name) return kind;
+  throw std::invalid_argument("unknown choice '" + word + "'");
+}
+
+}  // namespace granular::euler
