@@ -23,10 +23,10 @@ inline Flux hllc_flux(const Eos& eos, const FaceState& l, const FaceState& r) {
   const double cl = std::sqrt(tl.c2), cr = std::sqrt(tr.c2);
   const double sl = std::min(l.un - cl, r.un - cr);
   const double sr = std::max(l.un + cl, r.un + cr);
-  const double El = l.rho * (tl.e + 0.5 * (l.un * l.un + l.ut * l.ut));
-  if (sl >= 0.0) return {l.rho * l.un, l.rho * l.un * l.un + l.p, l.rho * l.un * l.ut, (El + l.p) * l.un};
-  const double Er = r.rho * (tr.e + 0.5 * (r.un * r.un + r.ut * r.ut));
-  if (sr <= 0.0) return {r.rho * r.un, r.rho * r.un * r.un + r.p, r.rho * r.un * r.ut, (Er + r.p) * r.un};
+  const double El = total_energy(l, tl.e);
+  if (sl >= 0.0) return physical_flux(l, El);
+  const double Er = total_energy(r, tr.e);
+  if (sr <= 0.0) return physical_flux(r, Er);
   // Toro eq. 10.37
   const double ml = l.rho * (sl - l.un), mr = r.rho * (sr - r.un);  // mass fluxes through S_L, S_R
   const double ss = (r.p - l.p + l.un * ml - r.un * mr) / (ml - mr);

@@ -24,11 +24,10 @@ inline Flux hlle_flux(const Eos& eos, const FaceState& l, const FaceState& r) {
   const double d = std::sqrt(d2);
   const double sl = std::min(l.un - std::sqrt(cl2), u_roe - d);
   const double sr = std::max(r.un + std::sqrt(cr2), u_roe + d);
-  const double El = l.rho * (tl.e + 0.5 * (l.un * l.un + l.ut * l.ut));
-  const double Er = r.rho * (tr.e + 0.5 * (r.un * r.un + r.ut * r.ut));
-  const Flux fl{l.rho * l.un, l.rho * l.un * l.un + l.p, l.rho * l.un * l.ut, (El + l.p) * l.un};
+  const double El = total_energy(l, tl.e), Er = total_energy(r, tr.e);
+  const Flux fl = physical_flux(l, El);
   if (sl >= 0.0) return fl;
-  const Flux fr{r.rho * r.un, r.rho * r.un * r.un + r.p, r.rho * r.un * r.ut, (Er + r.p) * r.un};
+  const Flux fr = physical_flux(r, Er);
   if (sr <= 0.0) return fr;
   // F = (S_R F_L - S_L F_R + S_L S_R (U_R - U_L)) / (S_R - S_L)   (Toro eq. 10.21)
   const double inv = 1.0 / (sr - sl), slsr = sl * sr;

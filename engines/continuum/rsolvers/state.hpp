@@ -11,10 +11,10 @@ struct Flux {
   double mass, mom_n, mom_t, energy;
 };
 
-// Physical flux and total energy of a state, with e from the EOS.
-template <class Eos>
-inline double total_energy(const Eos& eos, const FaceState& w) {
-  return w.rho * (eos.internal_energy(w.rho, w.p) + 0.5 * (w.un * w.un + w.ut * w.ut));
+// Total energy of a state with internal energy e, and its physical flux (E the total energy).
+inline double total_energy(const FaceState& w, double e) { return w.rho * (e + 0.5 * (w.un * w.un + w.ut * w.ut)); }
+inline Flux physical_flux(const FaceState& w, double E) {
+  return {w.rho * w.un, w.rho * w.un * w.un + w.p, w.rho * w.un * w.ut, (E + w.p) * w.un};
 }
 
 }  // namespace granular::euler

@@ -61,10 +61,7 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
   const Disks& s = sim.disks();
   const double xp = sim.piston_position(t);
   times_.push_back(t);
-  // Raw moments per strip (piston-frame velocities), and the 2D counts.
-  struct Moments {  // of one strip (one record per strip: one address per disk)
-    double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
-  };
+  // Raw moments per strip (piston-frame velocities), and the bins of the 2D field.
   std::vector<Moments> moments(ns_);
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double x = s[i].x_at(t) - xp;
@@ -82,6 +79,12 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     a.sxy += vx * vy;
     field_bins_.push_back(static_cast<std::int32_t>(k * ny2_ + j));
   }
+  record_strips(moments, xp, t);
+  record_diagnostics(sim, t, wall_seconds);
+  reset(t);
+}
+
+void Sampler::record_strips(const std::vector<Moments>& moments, double xp, double t) {
   const double dt = t - interval_start_;
   states_.assign(ns_, StripState{0, 0, 0, 0});
   for (std::size_t k = 0; k < ns_; ++k) {
@@ -125,7 +128,10 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     pxx_.push_back(dt > 0 ? Pxx / c_.p1 : kNaN);
     p_.push_back(dt > 0 ? 0.5 * (Pxx + Pyy) / c_.p1 : kNaN);
   }
-  // Global diagnostics (counts cumulative from t = 0).
+}
+
+void Sampler::record_diagnostics(const Simulation& sim, double t, double wall_seconds) {
+  // (counts cumulative from t = 0)
   const Counters& k = sim.counters;
   diag_.time.push_back(t);
   diag_.kinetic_energy.push_back(sim.kinetic_energy());
@@ -140,7 +146,6 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
   diag_.stale_events.push_back(static_cast<double>(k.stale - origin_.stale));
   diag_.wall_seconds.push_back(wall_seconds);
   diag_.cell_size.push_back(sim.cell_size());
-  reset(t);
 }
 
 void Sampler::snapshot(const Simulation& sim, double t) {

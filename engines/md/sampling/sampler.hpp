@@ -51,6 +51,14 @@ class Sampler {
   std::size_t strips() const { return ns_; }
 
  private:
+  struct Moments {  // of one strip (one record per strip: one address per disk)
+    double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  };
+  // The strips' series at t from their moments (piston at xp) and the collisional sums; the
+  // global diagnostics.
+  void record_strips(const std::vector<Moments>& moments, double xp, double t);
+  void record_diagnostics(const Simulation& sim, double t, double wall_seconds);
+
   Box box_;
   SamplerConfig c_;
   std::size_t n_, ns_, ny2_;
