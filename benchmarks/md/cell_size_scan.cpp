@@ -3,7 +3,7 @@
 // of a shared machine (runs of separate processes drift by 20-40 % here); each size with the scans'
 // single-precision pre-test and without it. Prints, per size and scan, the median and the lowest
 // CPU ns per collision over the segments, and events per collision.
-// Used to fit the cost model of engines/md/cell_size.cpp.
+// Used to fit the cost model of engines/md/cells/cell_size.cpp.
 // Usage: cell_size_scan [-L] [-H] N ETA LY SEGMENT ROUNDS SIZE...   (sizes in the units of SPEC section 1;
 // -L: each variant also with the look-ahead prefetching of large runs on and off; -H: also without
 // the cell crossings' hysteresis)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The machine's memory latency and memory-level parallelism (benchmarks/md/memory_chase.cpp), written
 # to benchmarks/md/MEMORY.md with the machine, the date and the commit: the yardstick of the MD event
-# loop's cost at large N (engines/md/README.md, "Session 5").
+# loop's cost at large N (benchmarks/md/LOG.md, 2026-12-12).
 # Usage: [MD_CHASE_BIN=...] benchmarks/md/memory.sh [MAX_MB] [HOPS]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)

@@ -1,11 +1,11 @@
 // The memory of this machine as the MD event loop sees it: random accesses, one 64-byte line each,
-// in huge-page memory like the engine's per-disk arrays (engines/md/huge_pages.hpp).
+// in huge-page memory like the engine's per-disk arrays (engines/md/support/huge_pages.hpp).
 // (1) Latency against the size of the data: one dependent chain over a random cyclic permutation
 //     of the lines (each load's address is the previous load's value, as in a queue's links).
 // (2) Memory-level parallelism: K independent chains over the largest size, interleaved; the time
 //     per access falls as K grows until the core's outstanding misses (its fill buffers) are all in
 //     use. Beyond that point a loop is bound by lines per step x latency / parallelism, however its
-//     prefetches are placed (Little's law) -- the bound of engines/md/README.md, "Session 5".
+//     prefetches are placed (Little's law) -- the bound in benchmarks/md/LOG.md (2026-12-12).
 // Usage: md-memory-chase [MAX_MB] [HOPS]   (default 256 MB, 4 million hops per measurement)
 #include <algorithm>
 #include <chrono>
