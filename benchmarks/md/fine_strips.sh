@@ -14,9 +14,13 @@ reps=${REPS:-5}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 case_args b
+flags=()  # case (b) without its --dx
+for ((k = 0; k < ${#args[@]}; k++)); do
+  if [[ ${args[k]} == --dx ]]; then ((k += 1)); else flags+=("${args[k]}"); fi
+done
 for r in $(seq "$reps"); do
   for dx in 5 0.5; do
-    nice -n 10 "$bin" "${args[@]}" --dx "$dx" --progress off --out "$work/run.h5"
+    nice -n 10 "$bin" "${flags[@]}" --dx "$dx" --progress off --out "$work/run.h5"
     /usr/bin/python3 -c "import h5py, sys; a = h5py.File(sys.argv[1]).attrs
 print(a['simulation_cpu_seconds'], a['n_collisions'], a['git_commit'].decode() if isinstance(a['git_commit'], bytes) else a['git_commit'])" \
       "$work/run.h5" >>"$work/dx$dx"

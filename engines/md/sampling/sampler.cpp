@@ -63,6 +63,9 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
   times_.push_back(t);
   // Raw moments per strip (piston-frame velocities), and the bins of the 2D field.
   std::vector<Moments> moments(ns_);
+  const std::size_t b0 = field_bins_.size();
+  field_bins_.resize(b0 + s.size());
+  std::int32_t* const bins = field_bins_.data() + b0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double x = s[i].x_at(t) - xp;
     double y = s[i].y_at(t);
@@ -77,7 +80,7 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     a.sxx += vx * vx;
     a.syy += vy * vy;
     a.sxy += vx * vy;
-    field_bins_.push_back(static_cast<std::int32_t>(k * ny2_ + j));
+    bins[i] = static_cast<std::int32_t>(k * ny2_ + j);
   }
   record_strips(moments, xp, t);
   record_diagnostics(sim, t, wall_seconds);

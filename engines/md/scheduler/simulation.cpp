@@ -212,9 +212,10 @@ void BasicSimulation<Queue>::collide_pair(std::int32_t i, std::int32_t j) {
 template <EventQueue Queue>
 void BasicSimulation<Queue>::predict(std::int32_t i, std::int32_t excluded) {
   s_[i].advance(now_);
-  // the boundary event first: its queue slot (the likely one) is fetched during the scan
+  // (No prefetch of the boundary's queue slot here, unlike after a crossing: after a collision the
+  // scan's new candidate usually decides the slot, and the prefetch costs a fifth more of the
+  // prediction's fixed instructions.)
   const Boundary ahead = next_boundary(i);
-  prefetch_slot(ahead.t);
   Candidate best;
   int list[9];
   neighbourhood(s_[i].cx, s_[i].cy, list);
@@ -229,7 +230,7 @@ void BasicSimulation<Queue>::predict_after_crossing(std::int32_t i, EventKind di
   // candidate bounds every collision with the old neighbours: only the new row/column is scanned.
   Candidate best = s_[i].candidate;
   const Boundary ahead = next_boundary(i);
-  prefetch_slot(std::min(ahead.t, best.t));  // (see predict)
+  prefetch_slot(std::min(ahead.t, best.t));  // fetched during the scan (the likely slot: the old candidate bounds the new)
   // the column (or row) ahead, from one side of the disk's row (column) to the other
   const CellStep step = cell_step(dir);
   const int sx = step.dy != 0, sy = step.dx != 0;  // along the row ahead

@@ -84,7 +84,9 @@ class BasicSimulation {
   bool progress = false;        // progress line on stderr, at most every 5 s of wall time
   bool look_ahead = false;      // prefetch the data of the coming events (set for large N; PrefetchingQueue only)
 
+ private:
   // The look-ahead's view of the disks (queues/look_ahead.hpp): prefetches, no effect on results.
+  friend class LookAhead;
   void fetch(std::int32_t id) const {
     __builtin_prefetch(&s_[id]);
     __builtin_prefetch(&kind_[id]);
@@ -92,8 +94,6 @@ class BasicSimulation {
   void fetch_around(std::int32_t id) const;
   double next_time(std::int32_t id, double t) const;
   void fetch_scan_data(std::int32_t id) const;
-
- private:
   // The steps of the event loop marked always_inline are compiled into it: the loop's state stays in
   // registers (callgrind: 14 % fewer instructions per event; the calendar's find_min inlined as well
   // was 4 % worse).
