@@ -1,5 +1,6 @@
-# The event-driven MD engine granular-md (SPEC sections 1, 3, 7): a library (used by the tests)
-# and the executable.
+# The event-driven MD engine granular-md (SPEC sections 1, 3, 7): its roles as a library (used by
+# the tests and benchmark tools; the header-only folders dynamics/, boundaries/, queues/, scans/,
+# support/ with it) and the program (main.cpp and run/: flags, one run, output).
 add_library(granular_md STATIC scheduler/simulation.cpp setup/setup.cpp sampling/sampler.cpp cells/cell_size.cpp)
 target_include_directories(granular_md PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granular_md PUBLIC granular_common)

@@ -33,8 +33,8 @@ PistonRun::PistonRun(const Flags& f, const Cli& cli)
       auto_cells_(f.cell_size == 0),
       max_cell_(box_.periodic ? f.ly / Simulation::kMinPeriodicRows : f.ly),
       cell_initial_(auto_cells_ ? default_cell_size(box_.d, number_density(f.eta), max_cell_) : f.cell_size),
-      sampler_(box_, f.sampler_config(), static_cast<std::size_t>(f.n)),
-      sim_(box_, CollisionRule{f.eps, f.ustar, f.tc, true}, f.up, cell_initial_, place_disks(f, box_, cli), -f.t_therm) {
+      sim_(box_, CollisionRule{f.eps, f.ustar, f.tc, true}, f.up, cell_initial_, place_disks(f, box_, cli), -f.t_therm),
+      sampler_(box_, f.sampler_config(), static_cast<std::size_t>(f.n)) {
   setup_seconds_ = wall();
   sim_.progress = f.progress == "on";
   sim_.tally = &sampler_.tally();

@@ -40,8 +40,8 @@ class PistonRun {
   double max_cell_, cell_initial_;
   double setup_seconds_ = 0, sim_seconds_ = 0, sim_cpu_seconds_ = 0;
   long regrids_ = 0;
-  Sampler sampler_;
   Simulation sim_;
+  Sampler sampler_;  // (allocated after the simulation's arrays, as they are used in the event loop)
 };
 
 }  // namespace granular::md
