@@ -5,8 +5,10 @@
 # compares every pair of outputs: the root attributes with h5py (compare_root.py), all but the timing
 # figures and the git commit, which differ by design; then everything else with h5diff, on copies
 # whose one timing series (/diagnostics/wall_seconds, MD) is zeroed.
-# Usage: benchmarks/md/compare_outputs.sh OLD_DIR NEW_DIR [profile...]   (default: ci quick)
-# Exit 0 when every output is identical; the list of outputs and the verdicts go to stdout.
+# Usage: [RECORD=benchmarks/md/OUTPUTS.md] benchmarks/md/compare_outputs.sh OLD_DIR NEW_DIR [profile...]
+#        (default profiles: ci quick)
+# Exit 0 when every output is identical; the list of outputs and the verdicts go to stdout (and, with
+# RECORD, to that Markdown file with the date and the git commits of both builds).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 old=$(cd "$1" && pwd) new=$(cd "$2" && pwd)
@@ -35,8 +37,25 @@ for profile in "${profiles[@]}"; do
     h5diff --exclude-attribute / "$work/a.h5" "$work/b.h5" >"$work/diff.txt" 2>&1 ||
       verdict="DIFFERENT (h5diff: $(head -c 300 "$work/diff.txt" | tr '\n' ' '))"
     [[ $verdict == identical ]] || status=1
-    echo "$profile $engine $out: $verdict"
+    echo "$profile $engine $out: $verdict" | tee -a "$work/verdicts"
+    commits="$(/usr/bin/python3 -c "import h5py, sys
+for f in sys.argv[1:]:
+    c = h5py.File(f).attrs['git_commit']; print(c.decode() if isinstance(c, bytes) else c)" "$a" "$b" | tr '\n' ' ')"
   done <"$work/$profile.cmds"
 done
+if [ -n "${RECORD:-}" ]; then
+  read -r old_commit new_commit <<<"$commits"
+  {
+    echo "# Engine outputs of two builds compared bit for bit"
+    echo
+    echo "Written by \`benchmarks/md/compare_outputs.sh\` on $(date -u +%Y-%m-%d): every granular-md and granular-euler"
+    echo "command line of the profiles ${profiles[*]} (as \`snakemake -n -p\` prints them), run with the build of"
+    echo "commit $old_commit and with that of commit $new_commit. Data and attributes compared with h5diff, root"
+    echo "attributes with h5py, all but the timing figures and the git commit (and the MD series"
+    echo "/diagnostics/wall_seconds). $(grep -c ': identical$' "$work/verdicts") of $(wc -l <"$work/verdicts") outputs identical."
+    echo
+    sed 's/^/    /' "$work/verdicts"
+  } >"$RECORD"
+fi
 [ -z "${COMPARE_DIR:-}" ] && rm -rf "$work"
 exit $status
