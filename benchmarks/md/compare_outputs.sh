@@ -18,6 +18,7 @@ profiles=("$@")
 work=${COMPARE_DIR:-$(mktemp -d)}
 mkdir -p "$work"
 status=0
+declare -A commits  # per engine: the git commits the two builds record
 for profile in "${profiles[@]}"; do
   # the engine command lines of the profile: "rm -f ...; build/bin/ENGINE FLAGS --out PATH 2> LOG"
   (cd "$root" && snakemake -n -p -F --config profile="$profile" 2>/dev/null) |
@@ -38,19 +39,22 @@ for profile in "${profiles[@]}"; do
       verdict="DIFFERENT (h5diff: $(head -c 300 "$work/diff.txt" | tr '\n' ' '))"
     [[ $verdict == identical ]] || status=1
     echo "$profile $engine $out: $verdict" | tee -a "$work/verdicts"
-    commits="$(/usr/bin/python3 -c "import h5py, sys
+    commits[$engine]="$(/usr/bin/python3 -c "import h5py, sys
 for f in sys.argv[1:]:
     c = h5py.File(f).attrs['git_commit']; print(c.decode() if isinstance(c, bytes) else c)" "$a" "$b" | tr '\n' ' ')"
   done <"$work/$profile.cmds"
 done
 if [ -n "${RECORD:-}" ]; then
-  read -r old_commit new_commit <<<"$commits"
   {
     echo "# Engine outputs of two builds compared bit for bit"
     echo
     echo "Written by \`benchmarks/md/compare_outputs.sh\` on $(date -u +%Y-%m-%d): every granular-md and granular-euler"
-    echo "command line of the profiles ${profiles[*]} (as \`snakemake -n -p\` prints them), run with the build of"
-    echo "commit $old_commit and with that of commit $new_commit. Data and attributes compared with h5diff, root"
+    echo "command line of the profiles ${profiles[*]} (as \`snakemake -n -p\` prints them), run with two builds"
+    for engine in "${!commits[@]}"; do
+      read -r old_commit new_commit <<<"${commits[$engine]}"
+      echo "(${engine}: commit $old_commit, and $new_commit),"
+    done
+    echo "each in its own directory with the same relative paths. Data and attributes compared with h5diff, root"
     echo "attributes with h5py, all but the timing figures and the git commit (and the MD series"
     echo "/diagnostics/wall_seconds). $(grep -c ': identical$' "$work/verdicts") of $(wc -l <"$work/verdicts") outputs identical."
     echo
