@@ -90,46 +90,50 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
 void Sampler::record_strips(const std::vector<Moments>& moments, double xp, double t) {
   const double dt = t - interval_start_;
   states_.assign(ns_, StripState{0, 0, 0, 0});
+  // This output time's row of each series (the derived fields NaN unless the strip has disks).
+  auto row = [this](auto& series, auto fill) {
+    series.resize(series.size() + ns_, fill);
+    return series.data() + series.size() - ns_;
+  };
+  std::int32_t *count = row(count_, 0), *collisions = row(collisions_, 0), *inelastic = row(inelastic_, 0);
+  double *sx = row(sum_vx_, 0.0), *sy = row(sum_vy_, 0.0), *sxx = row(sum_vxx_, 0.0), *syy = row(sum_vyy_, 0.0),
+         *sxy = row(sum_vxy_, 0.0), *dissipation = row(dissipation_, 0.0), *vxx = row(virial_xx_, 0.0),
+         *vyy = row(virial_yy_, 0.0), *density = row(density_, 0.0);
+  double *ux = row(ux_, kNaN), *uy = row(uy_, kNaN), *T = row(T_, kNaN), *Txx = row(Txx_, kNaN), *Tyy = row(Tyy_, kNaN),
+         *p = row(p_, kNaN), *pxx = row(pxx_, kNaN);
   for (std::size_t k = 0; k < ns_; ++k) {
     const Moments& a = moments[k];
-    count_.push_back(static_cast<std::int32_t>(a.n));
-    sum_vx_.push_back(a.sx);
-    sum_vy_.push_back(a.sy);
-    sum_vxx_.push_back(a.sxx);
-    sum_vyy_.push_back(a.syy);
-    sum_vxy_.push_back(a.sxy);
-    collisions_.push_back(tally_.collisions[k]);
-    inelastic_.push_back(tally_.inelastic[k]);
-    dissipation_.push_back(tally_.dissipation[k]);
-    virial_xx_.push_back(tally_.jxrx[k]);
-    virial_yy_.push_back(tally_.jyry[k]);
+    count[k] = static_cast<std::int32_t>(a.n);
+    sx[k] = a.sx;
+    sy[k] = a.sy;
+    sxx[k] = a.sxx;
+    syy[k] = a.syy;
+    sxy[k] = a.sxy;
+    collisions[k] = tally_.collisions[k];
+    inelastic[k] = tally_.inelastic[k];
+    dissipation[k] = tally_.dissipation[k];
+    vxx[k] = tally_.jxrx[k];
+    vyy[k] = tally_.jyry[k];
     // Area of the strip inside the box: the far wall is at x' = L_x - x_p.
     const double width = std::clamp(box_.lx - xp - k * c_.dx, 0.0, c_.dx);
     const double area = width * box_.ly;
-    if (area <= 0.0) {
-      density_.push_back(0.0);
-      for (auto* v : {&ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_}) v->push_back(kNaN);
-      continue;
-    }
-    density_.push_back(a.n / area / c_.n1);
-    if (a.n == 0) {
-      for (auto* v : {&ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_}) v->push_back(kNaN);
-      continue;
-    }
+    if (area <= 0.0) continue;  // (density 0, the rest NaN)
+    density[k] = a.n / area / c_.n1;
+    if (a.n == 0) continue;
     const double u = a.sx / a.n, w = a.sy / a.n;
     const double txx = a.sxx / a.n - u * u, tyy = a.syy / a.n - w * w;  // m <c_x²>, m = 1
-    ux_.push_back(u);
-    uy_.push_back(w);
+    ux[k] = u;
+    uy[k] = w;
     states_[k] = {a.n, a.n / area, 0.5 * (txx + tyy), u + c_.up};
-    Txx_.push_back(txx / kT1);
-    Tyy_.push_back(tyy / kT1);
-    T_.push_back(0.5 * (txx + tyy) / kT1);
+    Txx[k] = txx / kT1;
+    Tyy[k] = tyy / kT1;
+    T[k] = 0.5 * (txx + tyy) / kT1;
     // Pressure tensor: kinetic n<c_a c_a> plus collisional Σ J_a r_a / (A Δt); no interval (t = 0
     // of a run without thermalisation), no collisional part: NaN rather than the kinetic part alone.
     const double Pxx = a.n * txx / area + tally_.jxrx[k] / (area * dt);
     const double Pyy = a.n * tyy / area + tally_.jyry[k] / (area * dt);
-    pxx_.push_back(dt > 0 ? Pxx / c_.p1 : kNaN);
-    p_.push_back(dt > 0 ? 0.5 * (Pxx + Pyy) / c_.p1 : kNaN);
+    pxx[k] = dt > 0 ? Pxx / c_.p1 : kNaN;
+    p[k] = dt > 0 ? 0.5 * (Pxx + Pyy) / c_.p1 : kNaN;
   }
 }
 

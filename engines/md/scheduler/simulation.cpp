@@ -17,13 +17,13 @@ BasicSimulation<Queue>::BasicSimulation(const Box& box, const CollisionRule& r, 
                                         double t0)
     : rule(r), box_(box), piston_(up), now_(t0), radius_(0.5 * box.d), s_(std::move(disks)) {
   const std::size_t n = s_.size();
-  scans_.reset(box_, n);
   build_grid(cell_size);
   for (std::size_t i = 0; i < n; ++i) {
     s_[i].t = t0;
     cells_.insert(s_.disk, static_cast<std::int32_t>(i), cells_.column_of(s_[i].x), cells_.row_of(s_[i].y));
   }
   scans_.size_buffer(cells_);
+  scans_.reset(box_, n);
   scans_.choose(this->cell_size(), s_.disk, now_);
   // Bucket width: about one event per bucket (~5 events per disk per unit time when dilute).
   queue_.reset(n, 0.2 / static_cast<double>(std::max<std::size_t>(n, 1)), t0);
