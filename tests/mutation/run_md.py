@@ -27,7 +27,7 @@ def main(selected):
                        capture_output=True)
         (work / "build").symlink_to(build)
         py_tests = test_files(work, "test_md_*.py")
-        make = ["make", "-C", build, "-j1", "granular-md", "test_md"]
+        make = ["make", "-C", build, "-j1", "granular-md", "granular-euler", "test_md"]  # (an MD output test also runs granular-euler)
         made = run(make, work, 1800)
         if made is None or made.returncode != 0:
             print("the unmutated engine does not build", file=sys.stderr)
