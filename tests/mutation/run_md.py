@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Mutation check of the MD engine's tests: seeds each plausible bug of md_mutants.py (the collision
 rule, the collision, prediction, sampling, set-up), one at a time, into a scratch git worktree of
-HEAD, rebuilds granular-md and test_md there (one compile job) and runs the engine's C++ tests and its
+HEAD, rebuilds granular-md, granular-euler and test_md there (one compile job) and runs the engine's C++ tests and its
 Python tests (tests/python/test_md_*.py); a mutant they do not catch is reported SURVIVED. The
 unmutated tree must build and pass first. A test run that hangs (past 120 s, 180 s) or crashes counts
 as caught, and says so ("(hang)"); a mutant that does not compile is reported "error". The scratch
