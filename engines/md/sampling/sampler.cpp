@@ -1,5 +1,5 @@
 // Sampling and output of the MD engine (SPEC sections 3 and 7); see sampler.hpp.
-#include "sampler.hpp"
+#include "sampling/sampler.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,12 +14,36 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 std::size_t bins(double length, double width) {
   return static_cast<std::size_t>(std::ceil(length / width - 1e-9));
 }
+// Per strip and output time: count, collisions, inelastic (int32); five moments, two virial sums,
+// dissipation and eight derived fields (double). The 2D field: a bin per disk and output time, and
+// the counts per bin made from them when written (int32). Per output time: 13 diagnostics. Per disk
+// of a snapshot: x, y, vx, vy and the disk coordinate written with them.
+constexpr double kStripBytes = 3 * 4 + 16 * 8, kInt = 4, kDiagnosticBytes = 13 * 8, kSnapshotDiskBytes = 5 * 8;
 }  // namespace
 
-Sampler::Sampler(const Box& box, const SamplerConfig& config)
-    : box_(box), c_(config), ns_(bins(box.lx, config.dx)), ny2_(bins(box.ly, config.dx)) {
+OutputBytes output_bytes(const Box& box, const SamplerConfig& c, std::size_t n) {
+  const double strips = static_cast<double>(bins(box.lx, c.dx)), rows = static_cast<double>(bins(box.ly, c.dx));
+  const double records = static_cast<double>(c.records);
+  return {kStripBytes * strips * records, kInt * (strips * rows + static_cast<double>(n)) * records,
+          kSnapshotDiskBytes * static_cast<double>(n) * static_cast<double>(c.snapshots), kDiagnosticBytes * records};
+}
+
+Sampler::Sampler(const Box& box, const SamplerConfig& config, std::size_t n)
+    : box_(box), c_(config), n_(n), ns_(bins(box.lx, config.dx)), ny2_(bins(box.ly, config.dx)) {
   tally_.dx = c_.dx;
   tally_.resize(ns_);
+  const std::size_t cells = ns_ * c_.records;
+  for (auto* v : {&count_, &collisions_, &inelastic_}) v->reserve(cells);
+  for (auto* v : {&sum_vx_, &sum_vy_, &sum_vxx_, &sum_vyy_, &sum_vxy_, &virial_xx_, &virial_yy_, &dissipation_, &density_,
+                  &ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_})
+    v->reserve(cells);
+  field_bins_.reserve(c_.records * n_);
+  times_.reserve(c_.records);
+  for (auto* v : {&diag_.time, &diag_.kinetic_energy, &diag_.piston_work, &diag_.dissipated, &diag_.collisions,
+                  &diag_.inelastic_collisions, &diag_.events, &diag_.cell_crossings, &diag_.wall_hits,
+                  &diag_.piston_hits, &diag_.stale_events, &diag_.wall_seconds, &diag_.cell_size})
+    v->reserve(c_.records);
+  snapshots_.reserve(c_.snapshots);
 }
 
 void Sampler::reset(double t) {
@@ -37,13 +61,11 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
   const Disks& s = sim.disks();
   const double xp = sim.piston_position(t);
   times_.push_back(t);
-  // Raw moments per strip (piston-frame velocities), and the 2D counts.
-  struct Moments {  // of one strip (one record per strip: one address per disk)
-    double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
-  };
+  // Raw moments per strip (piston-frame velocities), and the bins of the 2D field.
   std::vector<Moments> moments(ns_);
-  const std::size_t f0 = field_.size();
-  field_.resize(f0 + ns_ * ny2_, 0);
+  const std::size_t b0 = field_bins_.size();
+  field_bins_.resize(b0 + s.size());
+  std::int32_t* const bins = field_bins_.data() + b0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double x = s[i].x_at(t) - xp;
     double y = s[i].y_at(t);
@@ -58,52 +80,65 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
     a.sxx += vx * vx;
     a.syy += vy * vy;
     a.sxy += vx * vy;
-    field_[f0 + k * ny2_ + j] += 1;
+    bins[i] = static_cast<std::int32_t>(k * ny2_ + j);
   }
+  record_strips(moments, xp, t);
+  record_diagnostics(sim, t, wall_seconds);
+  reset(t);
+}
+
+void Sampler::record_strips(const std::vector<Moments>& moments, double xp, double t) {
   const double dt = t - interval_start_;
   states_.assign(ns_, StripState{0, 0, 0, 0});
+  // This output time's row of each series (the derived fields NaN unless the strip has disks).
+  auto row = [this](auto& series, auto fill) {
+    series.resize(series.size() + ns_, fill);
+    return series.data() + series.size() - ns_;
+  };
+  std::int32_t *count = row(count_, 0), *collisions = row(collisions_, 0), *inelastic = row(inelastic_, 0);
+  double *sx = row(sum_vx_, 0.0), *sy = row(sum_vy_, 0.0), *sxx = row(sum_vxx_, 0.0), *syy = row(sum_vyy_, 0.0),
+         *sxy = row(sum_vxy_, 0.0), *dissipation = row(dissipation_, 0.0), *vxx = row(virial_xx_, 0.0),
+         *vyy = row(virial_yy_, 0.0), *density = row(density_, 0.0);
+  double *ux = row(ux_, kNaN), *uy = row(uy_, kNaN), *T = row(T_, kNaN), *Txx = row(Txx_, kNaN), *Tyy = row(Tyy_, kNaN),
+         *p = row(p_, kNaN), *pxx = row(pxx_, kNaN);
   for (std::size_t k = 0; k < ns_; ++k) {
     const Moments& a = moments[k];
-    count_.push_back(static_cast<std::int32_t>(a.n));
-    sum_vx_.push_back(a.sx);
-    sum_vy_.push_back(a.sy);
-    sum_vxx_.push_back(a.sxx);
-    sum_vyy_.push_back(a.syy);
-    sum_vxy_.push_back(a.sxy);
-    collisions_.push_back(tally_.collisions[k]);
-    inelastic_.push_back(tally_.inelastic[k]);
-    dissipation_.push_back(tally_.dissipation[k]);
-    virial_xx_.push_back(tally_.jxrx[k]);
-    virial_yy_.push_back(tally_.jyry[k]);
+    count[k] = static_cast<std::int32_t>(a.n);
+    sx[k] = a.sx;
+    sy[k] = a.sy;
+    sxx[k] = a.sxx;
+    syy[k] = a.syy;
+    sxy[k] = a.sxy;
+    collisions[k] = tally_.collisions[k];
+    inelastic[k] = tally_.inelastic[k];
+    dissipation[k] = tally_.dissipation[k];
+    vxx[k] = tally_.jxrx[k];
+    vyy[k] = tally_.jyry[k];
     // Area of the strip inside the box: the far wall is at x' = L_x - x_p.
     const double width = std::clamp(box_.lx - xp - k * c_.dx, 0.0, c_.dx);
     const double area = width * box_.ly;
-    if (area <= 0.0) {
-      density_.push_back(0.0);
-      for (auto* v : {&ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_}) v->push_back(kNaN);
-      continue;
-    }
-    density_.push_back(a.n / area / c_.n1);
-    if (a.n == 0) {
-      for (auto* v : {&ux_, &uy_, &T_, &Txx_, &Tyy_, &p_, &pxx_}) v->push_back(kNaN);
-      continue;
-    }
+    if (area <= 0.0) continue;  // (density 0, the rest NaN)
+    density[k] = a.n / area / c_.n1;
+    if (a.n == 0) continue;
     const double u = a.sx / a.n, w = a.sy / a.n;
     const double txx = a.sxx / a.n - u * u, tyy = a.syy / a.n - w * w;  // m <c_x²>, m = 1
-    ux_.push_back(u);
-    uy_.push_back(w);
+    ux[k] = u;
+    uy[k] = w;
     states_[k] = {a.n, a.n / area, 0.5 * (txx + tyy), u + c_.up};
-    Txx_.push_back(txx / kT1);
-    Tyy_.push_back(tyy / kT1);
-    T_.push_back(0.5 * (txx + tyy) / kT1);
+    Txx[k] = txx / kT1;
+    Tyy[k] = tyy / kT1;
+    T[k] = 0.5 * (txx + tyy) / kT1;
     // Pressure tensor: kinetic n<c_a c_a> plus collisional Σ J_a r_a / (A Δt); no interval (t = 0
     // of a run without thermalisation), no collisional part: NaN rather than the kinetic part alone.
     const double Pxx = a.n * txx / area + tally_.jxrx[k] / (area * dt);
     const double Pyy = a.n * tyy / area + tally_.jyry[k] / (area * dt);
-    pxx_.push_back(dt > 0 ? Pxx / c_.p1 : kNaN);
-    p_.push_back(dt > 0 ? 0.5 * (Pxx + Pyy) / c_.p1 : kNaN);
+    pxx[k] = dt > 0 ? Pxx / c_.p1 : kNaN;
+    p[k] = dt > 0 ? 0.5 * (Pxx + Pyy) / c_.p1 : kNaN;
   }
-  // Global diagnostics (counts cumulative from t = 0).
+}
+
+void Sampler::record_diagnostics(const Simulation& sim, double t, double wall_seconds) {
+  // (counts cumulative from t = 0)
   const Counters& k = sim.counters;
   diag_.time.push_back(t);
   diag_.kinetic_energy.push_back(sim.kinetic_energy());
@@ -118,7 +153,6 @@ void Sampler::record(const Simulation& sim, double t, double wall_seconds) {
   diag_.stale_events.push_back(static_cast<double>(k.stale - origin_.stale));
   diag_.wall_seconds.push_back(wall_seconds);
   diag_.cell_size.push_back(sim.cell_size());
-  reset(t);
 }
 
 void Sampler::snapshot(const Simulation& sim, double t) {
@@ -138,6 +172,16 @@ void Sampler::snapshot(const Simulation& sim, double t) {
     snap.vy[i] = s[i].vy;
   }
   snapshots_.push_back(std::move(snap));
+}
+
+std::vector<std::int32_t> Sampler::field2d() const {
+  const std::size_t bins = ns_ * ny2_;
+  std::vector<std::int32_t> field(times_.size() * bins, 0);
+  for (std::size_t r = 0; r < times_.size(); ++r) {
+    std::int32_t* counts = field.data() + r * bins;
+    for (std::size_t i = r * n_; i < (r + 1) * n_; ++i) ++counts[field_bins_[i]];
+  }
+  return field;
 }
 
 void Sampler::write(H5Group& root) const {
@@ -177,7 +221,7 @@ void Sampler::write(H5Group& root) const {
     g.coordinate("time", times_, TU, "time since the piston started");
     g.coordinate("x", x, L, "bin centre, distance from the piston face");
     g.coordinate("y", y, L, "bin centre");
-    g.variable("count", {"time", "x", "y"}, field_, "1", "disks per bin");
+    g.variable("count", {"time", "x", "y"}, field2d(), "1", "disks per bin");
     g.attribute("bin", c_.dx);
   }
   {
