@@ -201,7 +201,9 @@ Cli& Cli::word(const std::string& flag, std::string& value, const std::string& h
 }
 
 Cli& Cli::output(const std::string& flag, std::string& value, const std::string& help) {
-  word(flag, value, help);
+  // (not among parameters(): where a file is written is not what it holds, and the same run written
+  // elsewhere gives the same bytes)
+  app_->add_option(flag, value, help);
   rules_.push_back([&value, flag]() -> std::string {
     namespace fs = std::filesystem;
     if (value.empty()) return flag + ": empty path";
@@ -257,6 +259,17 @@ Cli& Cli::times(const std::string& flag, std::vector<double>& value, const std::
 }
 
 void Cli::parse(int argc, char** argv) {
+  // Every flag at most once, lists included: a second value replacing (or extending) the first one
+  // hides a mistake in the command that made the line.
+  std::vector<std::string> given;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0) continue;
+    const std::string flag = arg.substr(0, arg.find('='));
+    if (app_->get_option_no_throw(flag) == nullptr) continue;  // (unknown: CLI11's message below)
+    if (std::find(given.begin(), given.end(), flag) != given.end()) fail(flag + ": given more than once");
+    given.push_back(flag);
+  }
   // An empty item ("1,,2", "1,") is a typo CLI11 would silently drop.
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];

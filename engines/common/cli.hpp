@@ -1,6 +1,7 @@
 // Command-line flags with the validation rules of SPEC section 7: every flag has a default, an
 // invalid value stops the program before any work with one line naming the flag and the accepted
-// range, and a non-zero exit. Built on CLI11; every flag is also recorded as an output attribute.
+// range, and a non-zero exit; a flag given twice is refused. Built on CLI11; every flag but the
+// output path is also recorded as an output attribute.
 #pragma once
 #include <functional>
 #include <limits>
@@ -58,11 +59,11 @@ class Cli {
   // A check across flags, run after parsing: returns an error line or "".
   Cli& rule(std::function<std::string()> check);
 
-  // Parses argv; on --help prints usage and exits 0, on any error prints one line to stderr
+  // Parses argv; on --help prints usage and exits 0, on any error (a flag given twice included) prints one line to stderr
   // ("<program>: error: ...") and exits 2.
   void parse(int argc, char** argv);
 
-  // Every flag by its name with '-' as '_' (so --t-therm is "t_therm"), with its final value.
+  // Every flag but output() ones by its name with '-' as '_' (so --t-therm is "t_therm"), with its final value.
   Attributes parameters() const;
   const std::string& program() const { return program_; }
 

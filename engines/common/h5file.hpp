@@ -6,6 +6,8 @@
 // * Coordinates are dimension scales, and variables attach them by name, so that
 //   xarray.open_dataset(path, engine="h5netcdf", group=...) returns a fully labelled Dataset.
 // * Object time stamps are off, so identical runs give identical bytes.
+// * Every non-empty dataset is chunked with a Fletcher-32 checksum: a corrupted byte is a read error.
+// * Every HDF5 identifier is owned by an object that closes it, also when a check throws.
 #pragma once
 #include <hdf5.h>
 
@@ -50,7 +52,8 @@ class H5Group {
 
  private:
   std::size_t dim_length(const std::string& dim) const;
-  void attach(hid_t dset, const std::vector<std::string>& dims, const std::vector<hsize_t>& shape);
+  void attach(hid_t dset, const std::vector<std::string>& dims);
+  void close();
   template <class T>
   void write_variable(const std::string& name, const std::vector<std::string>& dims, const std::vector<T>& data,
                       hid_t type, const std::string& units, const std::string& long_name);

@@ -40,7 +40,7 @@ struct Flags {
   double gamma = 1.4;
   std::vector<double> left{1.0, 0.0, 1.0}, right{0.125, 0.0, 0.1};
   double x0 = 0.5, cfl = 0.4, eta_elastic = 0.0;
-  std::string limiter = "vanleer", riemann = "hybrid", walls = "reflective", out = "run.h5";
+  std::string limiter = "vanleer", riemann = "hybrid", walls = "reflective", out = "run.h5", timing = "on";
 };
 
 // Output series: y-averaged profiles per output time (1D: the cells themselves). In 2D they are strip
@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
       .real("--eta-elastic", f.eta_elastic, "no cooling above this packing fraction (0: off)",
             {0.0, kCloseHexPacking, false, true})
       .word("--walls", f.walls, "top/bottom boundaries (2D)", {"reflective", "periodic"})
+      .word("--timing", f.timing, "record wall-clock values (off: zeros, for byte-identical files)", {"on", "off"})
       .output("--out", f.out, "output HDF5 file");
   // Cells along x and y: nx from --cells or --dx (length/nx an integer), square cells in 2D (ny rounded
   // from height/dx); as doubles, so that absurd values are caught by the rule below, not wrapped.
@@ -329,7 +330,7 @@ int main(int argc, char** argv) {
         throw StateError(msg);
       }
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall = f.timing == "on" ? std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() : 0.0;
 
     H5Group g = file.root().group("profiles");
     std::vector<double> xs(grid.nx);

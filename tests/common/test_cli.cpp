@@ -47,6 +47,30 @@ TEST(CliDeathTest, RejectsMalformed) {
   EXPECT_EXIT(parse({"--out", "/nonexistent/dir/run.h5"}), testing::ExitedWithCode(2), "--out.*does not exist");
 }
 
+TEST(CliDeathTest, RefusesEveryRepeatedFlag) {
+  // A list flag as much as a number or a word: a second occurrence neither extends nor replaces.
+  EXPECT_EXIT(parse({"--snapshots", "0.3", "--snapshots", "1.5"}), testing::ExitedWithCode(2),
+              "^granular-test: error: --snapshots: given more than once\n$");
+  EXPECT_EXIT(parse({"--eps", "0.9", "--eps=0.8"}), testing::ExitedWithCode(2), "--eps: given more than once");
+  EXPECT_EXIT(parse({"--walls", "periodic", "--n", "5", "--walls", "periodic"}), testing::ExitedWithCode(2),
+              "--walls: given more than once");
+}
+
+TEST(Cli, OutputPathIsNotAParameter) {
+  // Where a file is written is not what it holds: the same run written elsewhere has the same attributes.
+  Flags f;
+  Cli cli("granular-test", "test");
+  cli.real("--eps", f.eps, "restitution", restitution()).output("--out", f.out, "output");
+  std::vector<std::string> args{"granular-test", "--eps", "1", "--out", "elsewhere.h5"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  cli.parse(static_cast<int>(argv.size()), argv.data());
+  EXPECT_EQ(f.out, "elsewhere.h5");
+  const auto params = cli.parameters();
+  ASSERT_EQ(params.size(), 1u);
+  EXPECT_EQ(params[0].first, "eps");
+}
+
 TEST(Cli, AcceptsValidAndRecordsParameters) {
   Flags f;
   Cli cli("granular-test", "test");
