@@ -39,6 +39,7 @@ import numpy as np
 import xarray as xr
 
 from . import closures, instability, manifest, shock
+from .config import case_tag, member_seed
 from .statistics import jackknife_error
 from .io import open_group, open_netcdf, write_netcdf
 
@@ -213,9 +214,76 @@ def reduce_field2d(field2d: Iterable[xr.Dataset], bands=instability.DEFAULT_BAND
     return out
 
 
+class MemberError(ValueError):
+    """A run that does not belong in the reduction (another case, a repeated or unexpected seed, a
+    corrupted count or energy record, another engine's output): its message names the file."""
+
+
+# A member's energy record: KE(t) - KE(0) = W_piston(t) - Q_dissipated(t), to round-off (the MD
+# tests hold granular-md to 1e-9 of the kinetic energy; healthy runs reach about 1e-12).
+ENERGY_TOLERANCE = 1e-9
+# Root attributes that may differ between the members of one case: the seed, and where and by
+# which build each was written (a mixed ensemble says so in engine_git_commit).
+MEMBER_ATTRIBUTES = ("seed", "git_commit", "source")
+
+
+def check_members(paths: Sequence[str | Path], case: str | None = None, seeds: Sequence[int] | None = None) -> None:
+    """Each file an intact granular-md member of one case: the same parameters as the first (but the
+    seed), the case `case` (e.g. up20_eps0.95) when given, distinct seeds, equal to `seeds` in order
+    when given (the workflow's member_seed), Σ count over the strips = N at every output time, and
+    the energy balance within ENERGY_TOLERANCE. Raises MemberError naming the file."""
+    import h5py
+    first, seen = None, {}
+    for k, path in enumerate(paths):
+        try:
+            with h5py.File(path, "r") as f:
+                attrs = {a: _plain(v) for a, v in f.attrs.items()}
+                count = f["profiles/count"][...] if "profiles/count" in f else None
+                energy = {v: f[f"diagnostics/{v}"][...] for v in ("kinetic_energy", "piston_work", "dissipated")
+                          if f"diagnostics/{v}" in f}
+        except OSError as e:  # (a Fletcher-32 mismatch is one: a corrupted byte)
+            raise MemberError(f"{path}: cannot be read ({e})") from None
+        if attrs.get("engine") != "granular-md":
+            raise MemberError(f"{path}: written by {attrs.get('engine', 'no engine')}, not granular-md")
+        params = {a: v for a, v in case_attributes(attrs).items() if a not in MEMBER_ATTRIBUTES}
+        params.pop("engine_git_commit", None)
+        if first is None:
+            first = (path, params)
+        else:
+            differ = sorted(a for a in set(params) | set(first[1])
+                            if not _same(params.get(a), first[1].get(a)))
+            if differ:
+                a = differ[0]
+                raise MemberError(f"{path}: {a} = {params.get(a)!r}, where {first[0]} has {first[1].get(a)!r} "
+                                  "(members of one case share every parameter but the seed)")
+        if case is not None and case_tag(attrs["up"], attrs["eps"]) != case:
+            raise MemberError(f"{path}: a member of {case_tag(attrs['up'], attrs['eps'])}, not of {case}")
+        seed = int(attrs.get("seed", -1))
+        if seed in seen:
+            raise MemberError(f"{path}: seed {seed} again (also {seen[seed]}): the same member twice")
+        seen[seed] = path
+        if seeds is not None and seed != int(seeds[k]):
+            raise MemberError(f"{path}: seed {seed}, where the workflow derived {int(seeds[k])} for member {k}")
+        if count is None or len(energy) < 3:
+            raise MemberError(f"{path}: no profiles/count or energy diagnostics (not a complete granular-md output)")
+        totals = count.sum(axis=-1)
+        if not np.all(totals == int(attrs["n"])):
+            t = int(np.argmax(totals != int(attrs["n"])))
+            raise MemberError(f"{path}: the strips hold {totals[t]:.0f} disks at output {t}, not n = {attrs['n']}")
+        ke, work, lost = energy["kinetic_energy"], energy["piston_work"], energy["dissipated"]
+        imbalance = np.abs((ke - ke[0]) - (work - lost)) / np.abs(ke)
+        if not np.all(imbalance <= ENERGY_TOLERANCE):
+            t = int(np.argmax(~(imbalance <= ENERGY_TOLERANCE)))
+            raise MemberError(f"{path}: energy balance off by {imbalance[t]:.3g} of the kinetic energy at output {t} "
+                              f"(tolerance {ENERGY_TOLERANCE:g})")
+
+
 def reduce_md(paths: Sequence[str | Path], bands=instability.DEFAULT_BANDS,
-              threshold: float = instability.THRESHOLD) -> xr.Dataset:
-    """Reduce the MD output files of one case (one file per seed) with their 2D fields."""
+              threshold: float = instability.THRESHOLD, case: str | None = None,
+              seeds: Sequence[int] | None = None) -> xr.Dataset:
+    """Reduce the MD output files of one case (one file per seed) with their 2D fields, once
+    check_members has passed them (``case`` and ``seeds`` as it takes them)."""
+    check_members(paths, case=case, seeds=seeds)
     # Keep only what the reduction uses, so 25 members of the paper's size stay small in memory.
     members = [_subset(open_group(p, "profiles")) for p in paths]
     has_2d = all(_has_group(p, "field2d") for p in paths)
@@ -235,8 +303,11 @@ def reduce_md(paths: Sequence[str | Path], bands=instability.DEFAULT_BANDS,
 
 def reduce_continuum(path: str | Path, bands=instability.DEFAULT_BANDS, threshold: float = instability.THRESHOLD,
                      planar_window=instability.PLANAR_WINDOW) -> xr.Dataset:
-    """A continuum output reduced to the MD variable names; 2D runs add the density-RMS growth."""
+    """A continuum output reduced to the MD variable names; 2D runs add the density-RMS growth. A file
+    another engine wrote is refused (MemberError naming it)."""
     prof = open_group(path, "profiles")
+    if prof.attrs.get("engine") != "granular-euler":
+        raise MemberError(f"{path}: written by {prof.attrs.get('engine', 'no engine')}, not granular-euler")
     out = prof[[v for v in CONTINUUM_FIELDS if v in prof]]
     dim = int(prof.attrs.get("dim", 2 if "density_rms" in prof else 1))
     if "density_rms" in prof:
@@ -256,11 +327,6 @@ def case_attributes(run_attrs: dict) -> dict:
     return out
 
 
-def case_tag(up: float, eps: float) -> str:
-    """The case part of every file name, e.g. ``up20_eps0.95`` (SPEC section 7; ε with two decimals)."""
-    return f"up{float(up):g}_eps{float(eps):.2f}"
-
-
 def case_name(attrs: dict) -> str:
     """File stem of a reduced case, e.g. ``md_up20_eps0.95``, as the workflow names it."""
     return f"{attrs['model']}_{case_tag(attrs['up'], attrs['eps'])}"
@@ -278,6 +344,18 @@ def write_reduced(ds: xr.Dataset, path: str | Path) -> Path:
 def open_reduced(path: str | Path) -> xr.Dataset:
     """Read a reduced case file into memory."""
     return open_netcdf(path)
+
+
+def _plain(value):
+    if isinstance(value, bytes):
+        return value.decode()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def _same(a, b) -> bool:
+    return a == b if not isinstance(a, float) or not isinstance(b, float) else (a == b or (a != a and b != b))
 
 
 def _subset(ds: xr.Dataset) -> xr.Dataset:

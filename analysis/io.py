@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import sys
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -51,12 +52,59 @@ def write_text(path: str | Path, text: str) -> Path:
 
 
 def write_netcdf(ds: xr.Dataset, path: str | Path, **to_netcdf) -> Path:
-    """Write through h5netcdf to a temporary name renamed when complete (replacing())."""
+    """Write through h5netcdf to a temporary name renamed when complete (replacing()), byte for byte the
+    same for the same Dataset: attributes sorted by name, each variable's ``coordinates`` attribute in
+    sorted order (xarray's follows the order of a set, so PYTHONHASHSEED), no HDF5 object time stamps."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    with replacing(path) as tmp:
-        ds.to_netcdf(tmp, engine="h5netcdf", **to_netcdf)
+    with replacing(path) as tmp, untimed_hdf5():
+        canonical(ds).to_netcdf(tmp, engine="h5netcdf", **to_netcdf)
     return path
+
+
+def canonical(ds: xr.Dataset) -> xr.Dataset:
+    """A shallow copy of ``ds`` whose serialised form does not depend on insertion or hash order."""
+    out = ds.copy(deep=False)
+    out.attrs = dict(sorted(ds.attrs.items()))
+    extra = [name for name, c in out.coords.items() if name not in out.dims]
+    for name, v in out.variables.items():
+        v.attrs = dict(sorted(v.attrs.items()))
+        if "coordinates" not in v.encoding and "coordinates" not in v.attrs and name not in extra:
+            mine = sorted(str(c) for c in extra if set(out[c].dims) <= set(v.dims))
+            if mine:
+                v.encoding["coordinates"] = " ".join(mine)
+    return out
+
+
+@contextmanager
+def untimed_hdf5():
+    """Files h5py creates inside the block carry no creation or modification times. h5py already
+    leaves them out of datasets; its root group (made from the file creation property list) and
+    groups keep HDF5's default, time stamps, and so would differ on every write."""
+    files = sys.modules[h5py.File.__module__]
+    groups = sys.modules[h5py.Group.__module__]
+    make_fcpl, create_group = files.make_fcpl, h5py.Group.create_group
+
+    def untimed_fcpl(*args, **kwargs):
+        plist = make_fcpl(*args, **kwargs) or h5py.h5p.create(h5py.h5p.FILE_CREATE)
+        plist.set_obj_track_times(False)
+        return plist
+
+    def untimed_group(self, name, track_order=None):
+        with groups.phil:
+            name, lcpl = self._e(name, lcpl=True)
+            gcpl = h5py.h5p.create(h5py.h5p.GROUP_CREATE)
+            gcpl.set_obj_track_times(False)
+            if track_order if track_order is not None else h5py.get_config().track_order:
+                gcpl.set_link_creation_order(h5py.h5p.CRT_ORDER_TRACKED | h5py.h5p.CRT_ORDER_INDEXED)
+                gcpl.set_attr_creation_order(h5py.h5p.CRT_ORDER_TRACKED | h5py.h5p.CRT_ORDER_INDEXED)
+            return h5py.Group(h5py.h5g.create(self.id, name, lcpl=lcpl, gcpl=gcpl))
+
+    files.make_fcpl, h5py.Group.create_group = untimed_fcpl, untimed_group
+    try:
+        yield
+    finally:
+        files.make_fcpl, h5py.Group.create_group = make_fcpl, create_group
 
 
 def open_group(path: str | Path, group: str = "profiles") -> xr.Dataset:

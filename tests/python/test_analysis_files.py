@@ -21,9 +21,12 @@ def _write(path, groups, attrs):
             f.attrs[k] = v
 
 
-def _md_member(path, seed):
+N = 400  # disks of the synthetic members: Σ count over the strips at every time, as in an engine run
+
+
+def _md_member(path, seed, **attrs):
     rng = np.random.default_rng(seed)
-    count = rng.poisson(40, (3, 10)).astype(float)
+    count = rng.multinomial(N, np.full(10, 0.1), size=3).astype(float)
     vx = rng.normal(-1.0, 1.0, (3, 10))
     prof = xr.Dataset({"count": (("time", "x"), count), "sum_vx": (("time", "x"), count * vx),
                        "sum_vy": (("time", "x"), 0 * count), "sum_vxx": (("time", "x"), count * (vx**2 + 0.5)),
@@ -31,9 +34,12 @@ def _md_member(path, seed):
                        "p": (("time", "x"), rng.normal(1.0, 0.1, (3, 10)))}, coords={"time": TIMES, "x": X})
     f2d = xr.Dataset({"count": (("time", "x", "y"), rng.poisson(8, (3, 10, 34)).astype(np.int32))},
                      coords={"time": TIMES, "x": X, "y": Y})
-    _write(path, {"profiles": prof, "field2d": f2d},
-           {"engine": "granular-md", "eta": 0.012, "ly": 17.2, "dx": 0.5, "eps": 0.95, "up": 20.0,
-            "ustar": 10.0, "seed": seed, "walls": "reflective"})
+    work, lost = np.array([0.0, 50.0, 90.0]), np.array([0.0, 5.0, 20.0])
+    diag = xr.Dataset({"kinetic_energy": ("time", 200.0 + work - lost), "piston_work": ("time", work),
+                       "dissipated": ("time", lost)}, coords={"time": TIMES})
+    _write(path, {"profiles": prof, "field2d": f2d, "diagnostics": diag},
+           {"engine": "granular-md", "n": N, "eta": 0.012, "ly": 17.2, "dx": 0.5, "eps": 0.95, "up": 20.0,
+            "ustar": 10.0, "seed": seed, "walls": "reflective", **attrs})
     return prof
 
 
@@ -55,6 +61,63 @@ def test_reduce_md_files(tmp_path):
     assert out.name == "md_up20_eps0.95.nc" and not list(out.parent.glob(out.name + ".tmp*"))
     back = ensemble.open_reduced(out)
     xr.testing.assert_allclose(back["T"], red["T"])
+
+
+def _members(tmp_path, seeds=(1, 2, 3)):
+    paths = [tmp_path / f"member{k}.h5" for k in range(len(seeds))]
+    for p, s in zip(paths, seeds):
+        _md_member(p, s)
+    return paths
+
+
+@pytest.mark.parametrize("edit, problem", [
+    # (a member of the ε = 0.90 case copied over one of ε = 0.95 had gone into md_up20_eps0.95.nc)
+    (lambda f: f.attrs.modify("eps", 0.90), "member2.h5: eps = 0.9, where .*member0.h5 has 0.95"),
+    (lambda f: f.attrs.modify("seed", 1), "member2.h5: seed 1 again"),
+    (lambda f: f["profiles/count"].__setitem__((1, 4), 836299.0), "member2.h5: the strips hold 836.* disks at output 1, not n = 400"),
+    (lambda f: f["diagnostics/dissipated"].__setitem__(2, 21.0), "member2.h5: energy balance off by 0.0037 of the kinetic energy at output 2"),
+    (lambda f: f.attrs.modify("engine", "granular-euler"), "member2.h5: written by granular-euler, not granular-md"),
+    (lambda f: f.__delitem__("diagnostics"), "member2.h5: no profiles/count or energy diagnostics"),
+])
+def test_reduce_md_refuses_a_member_that_does_not_belong(tmp_path, edit, problem):
+    paths = _members(tmp_path)
+    ensemble.check_members(paths)  # (the healthy ensemble passes)
+    with h5py.File(paths[2], "a") as f:
+        edit(f)
+    with pytest.raises(ensemble.MemberError, match=problem):
+        ensemble.reduce_md(paths)
+
+
+def test_reduce_md_checks_the_case_and_the_workflows_seeds(tmp_path):
+    paths = _members(tmp_path, seeds=(11, 12))
+    ensemble.check_members(paths, case="up20_eps0.95", seeds=[11, 12])
+    with pytest.raises(ensemble.MemberError, match="member0.h5: a member of up20_eps0.95, not of up20_eps0.90"):
+        ensemble.check_members(paths, case="up20_eps0.90")
+    with pytest.raises(ensemble.MemberError, match="member1.h5: seed 12, where the workflow derived 13 for member 1"):
+        ensemble.check_members(paths, seeds=[11, 13])
+
+
+def test_a_flipped_byte_in_an_engine_member_stops_the_reduction(bin_dir, tmp_path):
+    from conftest import run
+    paths = [tmp_path / f"member{s}.h5" for s in (1, 2)]
+    for s, p in zip((1, 2), paths):
+        r = run([bin_dir / "granular-md", "--n", 1200, "--ly", 3, "--t-therm", 1, "--t-end", 1, "--seed", s,
+                 "--progress", "off", "--out", p])
+        assert r.returncode == 0, r.stderr
+    ensemble.check_members(paths)
+    with h5py.File(paths[1], "r") as f:
+        offset = f["profiles/count"].id.get_chunk_info(0).byte_offset
+    data = bytearray(paths[1].read_bytes())
+    data[offset + 3] ^= 0x01
+    paths[1].write_bytes(bytes(data))
+    with pytest.raises(ensemble.MemberError, match="member2.h5: cannot be read"):
+        ensemble.reduce_md(paths)
+
+
+def test_reduce_continuum_refuses_an_md_file(tmp_path):
+    paths = _members(tmp_path, seeds=(1,))
+    with pytest.raises(ensemble.MemberError, match="member0.h5: written by granular-md, not granular-euler"):
+        ensemble.reduce_continuum(paths[0])
 
 
 def test_reduce_continuum_2d(tmp_path):

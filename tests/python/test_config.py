@@ -5,6 +5,7 @@ workflow/schemas/config.schema.yaml. Every shipped profile passes.
 Dry runs only (``snakemake -n``): a few seconds each, no engine is built.
 """
 import os
+import re
 import subprocess
 
 import pytest
@@ -88,17 +89,26 @@ def test_nested_override_is_read_as_numbers(tmp_path):
 
 
 @pytest.mark.parametrize("override, key, problem", [
-    ("md={snapshots: [0.3, 0.3]}", "md.snapshots", "[0.3, 0.3] has non-unique elements"),
+    # (each of these had passed the dry run: every MD job then failed, or figure 4 came out blank)
+    ("md={snapshots: []}", "md.snapshots", "[] is too short"),
+    ("gas={eta: 0.6}", "gas.eta", "0.6 is greater than the maximum of 0.53"),
+    ("md={snapshots: [0.3, 2.5]}", "md.snapshots", "2.5 is after md.t_end = 2"),
     ("md={dt_out: 0.3}", "md.t_end", "2 is not a whole number of md.dt_out = 0.3 intervals"),
     ("continuum_1d={dt_out: 0.3}", "continuum_1d.t_end",
      "2 is not a whole number of continuum_1d.dt_out = 0.3 intervals"),
     ("inelastic_1d={t_end: 1.95}", "inelastic_1d.t_end", "1.95 is not a whole number of continuum_1d.dt_out"),
 ])
 def test_values_the_engines_would_refuse_fail_the_dry_run(tmp_path, override, key, problem):
-    # (the engines refuse a repeated snapshot time, and a t_end that is not a whole number of output
-    # intervals, only when the job runs: the dry run must catch them first)
+    # (the engines refuse these only when the job runs: the dry run must catch them first)
     _, line = refusal(tmp_path, override)
     assert line.startswith(f"invalid configuration, {key}: {problem}"), line
+
+
+def test_snapshot_lists_reach_the_jobs_sorted_and_once(tmp_path):
+    code, output = dry_run(tmp_path, "profile=ci", "md={snapshots: [1.5, 0.3, 1.5]}", args=["-p"])
+    assert code == 0, output[-3000:]
+    lists = re.findall(r"--snapshots (\S+) ", output)
+    assert len(lists) == 12 and set(lists) == {"0.3,1.5"}  # 10 MD members and 2 continuum 2D runs
 
 
 @pytest.mark.parametrize("override, key, problem", [

@@ -7,7 +7,8 @@ CONTINUUM_CASES = {"cont1d": CONT1D_CASES, "cont2d": CONT2D_CASES, "inelastic1d"
 def continuum_flags(wc):
     case = CONTINUUM_CASES[wc.model][wc.case]
     values = {"eta": config["gas"]["eta"], "eps": case["eps"], "up": case["up"], "ustar": config["gas"]["ustar"],
-              "length": C1["length"], "dx": C1["dx"], "t_end": C1["t_end"], "dt_out": C1["dt_out"], "dim": 1}
+              "length": C1["length"], "dx": C1["dx"], "t_end": C1["t_end"], "dt_out": C1["dt_out"], "dim": 1,
+              "timing": "off"}  # (wall-clock times go to the job's benchmark file: the run's bytes stay its own)
     if wc.model == "cont2d":
         values.update({k: C2[k] for k in ("length", "height", "dx", "t_end", "dt_out", "perturb", "perturb_cell",
                                           "seed", "snapshots")}, dim=2)

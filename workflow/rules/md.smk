@@ -10,6 +10,7 @@ def md_flags(wc):
         "t_end": MD["t_end"], "dt_out": MD["dt_out"], "dx": MD["dx"],
         "snapshots": MD["snapshots"], "walls": MD["walls"],
         "seed": member_seed(wc.case, int(wc.member)),
+        "timing": "off",  # (wall-clock times go to the job's benchmark file: the run's bytes stay its own)
     })
 
 

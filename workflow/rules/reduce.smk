@@ -19,6 +19,7 @@ rule reduce:
     params:
         bands=BANDS,
         threshold=config["analysis"]["instability_threshold"],
+        seeds=lambda wc: [member_seed(wc.case, m) for m in MEMBERS] if wc.model == "md" else [],
     log:
         f"{R}/logs/reduce/{{model}}_{{case}}.log",
     resources:

@@ -1,7 +1,8 @@
 # JSON schema of the merged configuration (workflow/config/default.yaml, then the profile's file, then
 # --config), checked by workflow/rules/common.smk before any rule is defined. Every level sets
 # additionalProperties: false, so that a misspelt key (md={nn: 100}) is an error, not silently ignored.
-# Ranges follow the engines' own flag checks (engines/md/main.cpp, engines/continuum/main.cpp).
+# Ranges follow the engines' own flag checks (engines/md/main.cpp, engines/continuum/main.cpp); what
+# several keys allow together (t_end and dt_out, snapshots and t_end, the MD box) is analysis/config.py's.
 # Draft 4 on purpose: its "integer" rejects 2.0 (later drafts accept it, and range(2.0) then fails);
 # its exclusiveMinimum/exclusiveMaximum are booleans that make minimum/maximum strict.
 $schema: "http://json-schema.org/draft-04/schema#"
@@ -22,10 +23,10 @@ definitions:
     type: integer
     minimum: 1
   times:
-    description: output times (later than t_end are skipped by the engines), each at most once
+    description: output times in (0, t_end] (checked against t_end by analysis/config.py), sorted and each kept once before a job sees them
     type: array
-    uniqueItems: true
-    items: {$ref: "#/definitions/non_negative"}
+    minItems: 1
+    items: {$ref: "#/definitions/positive"}
   case:
     description: one case, piston speed up (u_rms1) and restitution eps
     type: object
@@ -67,12 +68,11 @@ properties:
     required: [eta, ustar]
     properties:
       eta:
-        description: initial packing fraction, 0 < eta < 0.9069 (hexagonal close packing)
+        description: initial packing fraction, 0 < eta <= 0.53 (the MD set-up's random sequential addition jams near 0.547)
         type: number
         minimum: 0
         exclusiveMinimum: true
-        maximum: 0.9069
-        exclusiveMaximum: true
+        maximum: 0.53
       ustar:
         description: impact-speed threshold u* in u_rms1 (0 = purely inelastic)
         $ref: "#/definitions/non_negative"

@@ -8,10 +8,16 @@ sys.stderr = open(sm.log[0], "w")
 bands = [tuple(b) for b in sm.params.bands]
 # (the MD onset level is at least the no-structure ratio's 99.9 % quantile for the member count)
 level = float(sm.params.threshold)
-if sm.wildcards.model == "md":
-    reduced = ensemble.reduce_md(sm.input.runs, bands=bands, threshold=level)
-else:
-    reduced = ensemble.reduce_continuum(sm.input.runs[0], bands=bands, threshold=level)
+try:
+    if sm.wildcards.model == "md":
+        reduced = ensemble.reduce_md(sm.input.runs, bands=bands, threshold=level, case=sm.wildcards.case,
+                                     seeds=sm.params.seeds)
+    else:
+        reduced = ensemble.reduce_continuum(sm.input.runs[0], bands=bands, threshold=level)
+except ensemble.MemberError as e:  # (one line naming the file, in the log and on the terminal)
+    for stream in (sys.stderr, sys.__stderr__):
+        print(f"reduce: {e}", file=stream, flush=True)
+    sys.exit(1)
 reduced.attrs["model"] = sm.wildcards.model
 reduced.attrs.update(manifest.stamp(sm.input.runs, sm.config, "workflow/scripts/reduce.py"))
 ensemble.write_reduced(reduced, sm.output[0])

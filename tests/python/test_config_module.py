@@ -1,0 +1,124 @@
+"""analysis.config, the workflow's configuration checks, on configurations built here: each refusal is
+one line naming the key, every shipped profile passes, and the option guard stops oversized or
+alias-expanding YAML before Snakemake would parse it."""
+import copy
+import subprocess
+import time
+
+import pytest
+import yaml
+
+from analysis import config as configuration
+from conftest import ROOT
+
+SCHEMA = configuration.load_schema(ROOT / configuration.SCHEMA)
+
+
+def profile(name="ci"):
+    merged = yaml.safe_load((ROOT / "workflow/config/default.yaml").read_text())
+    merged.update(yaml.safe_load((ROOT / f"workflow/config/profiles/{name}.yaml").read_text()))
+    merged["profile"] = name
+    return merged
+
+
+def refusal(config):
+    with pytest.raises(configuration.ConfigError) as e:
+        configuration.check_merged(config, SCHEMA)
+    message = str(e.value)
+    assert "\n" not in message
+    return message
+
+
+@pytest.mark.parametrize("name", ["ci", "quick", "paper"])
+def test_shipped_profiles_pass_and_name_their_cases(name):
+    cases = configuration.check_merged(profile(name), SCHEMA)
+    assert set(cases) == set(configuration.SECTIONS)
+    assert all("up20_eps0.95" in cases[s] for s in configuration.SECTIONS)
+
+
+@pytest.mark.parametrize("section, key, value, start", [
+    ("md", "snapshots", [], "invalid configuration, md.snapshots: [] is too short"),
+    ("continuum_2d", "snapshots", [], "invalid configuration, continuum_2d.snapshots: [] is too short"),
+    ("md", "snapshots", [0, 1.5], "invalid configuration, md.snapshots[0]: 0 is less than or equal to the minimum of 0"),
+    ("md", "snapshots", [0.3, 2.5], "invalid configuration, md.snapshots: 2.5 is after md.t_end = 2"),
+    ("continuum_2d", "snapshots", [3.0], "invalid configuration, continuum_2d.snapshots: 3 is after continuum_2d.t_end = 2"),
+    ("gas", "eta", 0.6, "invalid configuration, gas.eta: 0.6 is greater than the maximum of 0.53"),
+    ("md", "dx", 3.0, "invalid configuration, md.dx: 3 is wider than md.ly = 2"),
+    ("md", "n", 100, "invalid configuration, md.cases: u_p = 20 to md.t_end = 2 compresses the gas beyond eta = 0.8"),
+    ("md", "dt_out", 0.3, "invalid configuration, md.t_end: 2 is not a whole number of md.dt_out = 0.3 intervals"),
+])
+def test_values_the_engines_would_refuse_are_refused_naming_the_key(section, key, value, start):
+    config = profile()
+    config[section][key] = value
+    message = refusal(config)
+    assert message.startswith(start), message
+
+
+def test_the_largest_packing_the_md_set_up_takes_passes():
+    # (granular-md takes 0 < eta <= 0.53; the ci box is then too short for the piston, so a slow one)
+    config = profile()
+    config["gas"]["eta"] = 0.53
+    config["md"].update(n=20000, ly=20.0)
+    configuration.check_merged(config, SCHEMA)
+
+
+def test_snapshot_lists_are_sorted_and_deduplicated():
+    config = profile()
+    config["md"]["snapshots"] = [1.5, 0.3, 1.5]
+    config["continuum_2d"]["snapshots"] = [1.5, 0.3]
+    configuration.check_merged(config, SCHEMA)
+    assert config["md"]["snapshots"] == [0.3, 1.5] and config["continuum_2d"]["snapshots"] == [0.3, 1.5]
+
+
+def test_case_lists_and_unknown_profile():
+    config = profile()
+    config["md"]["cases"] = [{"up": 20, "eps": 0.95}, {"up": 20, "eps": 0.951}]
+    assert "md.cases[1]: {up: 20, eps: 0.951} is not spelt exactly" in refusal(copy.deepcopy(config))
+    config["md"]["cases"] = [{"up": 10, "eps": 0.95}]
+    assert refusal(config).startswith("invalid configuration, md.cases: no {up: 20, eps: 0.95}")
+    with pytest.raises(configuration.ConfigError, match="unknown profile 'nosuch'; valid profiles: ci, paper, quick"):
+        configuration.check_profile("nosuch", ROOT / configuration.PROFILES_DIR)
+
+
+def test_nested_override_strings_become_numbers():
+    assert configuration.numbers_from_strings({"members": "3", "walls": "reflective", "x": ["0.3", "nan"]}) == \
+        {"members": 3, "walls": "reflective", "x": [0.3, "nan"]}
+
+
+def test_member_seeds_are_the_documented_hash():
+    # first 8 hex digits of SHA-256("md/up20_eps0.95/0"), computed independently
+    import hashlib
+    assert configuration.member_seed("up20_eps0.95", 0) == int(hashlib.sha256(b"md/up20_eps0.95/0").hexdigest()[:8], 16)
+    assert len({configuration.member_seed(c, m) for c in ("up20_eps0.95", "up10_eps0.95") for m in range(25)}) == 50
+
+
+def bomb(levels):
+    """A YAML "billion laughs": 9**levels list items from about 30 characters a level."""
+    parts = ["&a0 [1,1,1,1,1,1,1,1,1]"]
+    for k in range(1, levels):
+        parts.append(f"&a{k} [" + ",".join([f"*a{k - 1}"] * 9) + "]")
+    return "[" + ",".join(parts) + "]"
+
+
+def test_alias_bomb_is_counted_without_expanding_it():
+    start = time.process_time()
+    assert configuration.expanded_nodes(bomb(9)) > configuration.MAX_EXPANDED_NODES
+    assert time.process_time() - start < 5  # (expanded, 9**9 items: minutes and gigabytes)
+    assert configuration.expanded_nodes("md: {members: 3, snapshots: [0.3, 1.5]}") == 9
+
+
+def test_guard_refuses_a_bomb_in_config_and_configfile_before_snakemake(tmp_path):
+    def guard(*args):
+        return subprocess.run(["/usr/bin/python3", "-m", "analysis.config", *args], cwd=ROOT,
+                              capture_output=True, text=True, timeout=60)
+    r = guard("--config", "profile=ci", f"x={bomb(7)}")
+    assert r.returncode == 2 and r.stderr.startswith("reproduce: --config x: expands to more than 100000 YAML nodes"), r.stderr
+    f = tmp_path / "bomb.yaml"
+    f.write_text(f"md: {{snapshots: {bomb(7)}}}\n")
+    r = guard("--configfile", str(f))
+    assert r.returncode == 2 and "--configfile" in r.stderr and "YAML nodes" in r.stderr, r.stderr
+    f.write_text("x: '" + "a" * 70000 + "'\n")
+    r = guard("--configfile", str(f))
+    assert r.returncode == 2 and "more than the 65536 allowed" in r.stderr, r.stderr
+    r = guard("--config", "profile=ci", "md={members: 3}", "--configfile", str(ROOT / "workflow/config/profiles/paper.yaml"))
+    assert r.returncode == 0, r.stderr
