@@ -1,5 +1,11 @@
 """Provenance of workflow artifacts: the git commit, the configuration, package versions and checksums.
 
+The same inputs give the same bytes: the engines run with ``--timing off`` (wall-clock times go to
+Snakemake's benchmark files instead), derived netCDF files are written canonically (analysis.io) and
+dates in PDFs are the commit's. A manifest therefore confirms a reproduction checksum by checksum,
+except for the products that quote the run's own compute time (TIMED, marked ``"timed": true``).
+``/usr/bin/python3 -m analysis.manifest A.json B.json`` compares two manifests that way.
+
 Debian's xarray reports its version as "999", so package versions come from dpkg-query.
 """
 from __future__ import annotations
@@ -7,6 +13,7 @@ from __future__ import annotations
 import hashlib
 import json
 import subprocess
+import sys
 from pathlib import Path
 
 PACKAGES = ("snakemake", "python3-numpy", "python3-scipy", "python3-xarray", "python3-h5py", "python3-h5netcdf",
@@ -108,6 +115,30 @@ def package_versions(packages=PACKAGES) -> dict[str, str]:
     return out
 
 
+# Products that quote the compute time of the run's engine jobs (summary's core hours, and the
+# manuscript's numbers from it): they differ between two runs of the same inputs.
+TIMED = ("summary.json", "summary.md", "manuscript/numbers.tex", "manuscript/numbers_table.tex",
+         "manuscript/reproduction.pdf")
+
+
+def timed(path: str | Path) -> bool:
+    return any(str(path).endswith("/" + name) for name in TIMED)
+
+
+def differences(a: dict, b: dict) -> list[str]:
+    """What two manifests of the same profile disagree on: a file listed in one only, or with other bytes
+    (the TIMED products excepted), one line each."""
+    out = []
+    for kind in ("artifacts", "inputs"):
+        left = {e["path"]: e["sha256"] for e in a[kind]}
+        right = {e["path"]: e["sha256"] for e in b[kind]}
+        out += [f"{kind}: {p} only in the first" for p in sorted(set(left) - set(right))]
+        out += [f"{kind}: {p} only in the second" for p in sorted(set(right) - set(left))]
+        out += [f"{kind}: {p} differs" for p in sorted(set(left) & set(right))
+                if left[p] != right[p] and not timed(p)]
+    return out
+
+
 def manifest(artifacts, inputs, config: dict, profile: str, root: str | Path = ".") -> dict:
     """Everything a reader needs to trust an artifact: commit, configuration, packages, and the
     SHA-256 of every artifact and of every raw input it was derived from."""
@@ -115,7 +146,7 @@ def manifest(artifacts, inputs, config: dict, profile: str, root: str | Path = "
 
     def entry(p):
         p = Path(p)
-        return {"path": str(p), "bytes": p.stat().st_size, "sha256": sha256(p)}
+        return {"path": str(p), "bytes": p.stat().st_size, "sha256": sha256(p), **({"timed": True} if timed(p) else {})}
 
     return {
         "git_commit": git_commit(root),
@@ -126,3 +157,21 @@ def manifest(artifacts, inputs, config: dict, profile: str, root: str | Path = "
         "artifacts": [entry(p) for p in sorted(map(str, artifacts))],
         "inputs": [entry(p) for p in sorted(map(str, inputs))],
     }
+
+
+def main(argv) -> int:
+    if len(argv) != 2:
+        print("usage: /usr/bin/python3 -m analysis.manifest A/manifest.json B/manifest.json", file=sys.stderr)
+        return 2
+    a, b = (json.loads(Path(p).read_text()) for p in argv)
+    found = differences(a, b)
+    for line in found:
+        print(f"manifest: {line}", file=sys.stderr)
+    n = sum(len(a[k]) for k in ("artifacts", "inputs"))
+    print(f"manifest: {n - len(found)} of {n} files the same" + (" (but the timed products)" if not found else ""),
+          file=sys.stderr)
+    return 1 if found else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

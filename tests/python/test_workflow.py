@@ -149,15 +149,56 @@ def test_changed_config_value_changes_its_number(ci_run):
     assert before == 0.5 and after == 0.6
 
 
-def test_offline_html_report(ci_run):
+@pytest.fixture(scope="module")
+def report_html(ci_run):
     out = ci_run / "report.html"
     r = subprocess.run([str(ROOT / "workflow/scripts/report"), str(out), "--config", "profile=ci",
                         f"results={ci_run.parent}"], cwd=ROOT, capture_output=True, text=True,
                        env={**os.environ, "https_proxy": "http://127.0.0.1:9", "http_proxy": "http://127.0.0.1:9"})
     assert r.returncode == 0, r.stderr[-2000:]
-    html = out.read_text(errors="replace")
+    return out
+
+
+def test_offline_html_report(report_html):
+    html = report_html.read_text(errors="replace")
     assert all(f"{name}.png" in html for name in FIGURES)
     assert html.count("data:image/png;") >= len(FIGURES)  # the figures themselves are embedded (base64)
+
+
+# In the report's own page, once its scripts have run: each figure's PNG decoded by the browser (its
+# pixel size), the first page's link to the claims, and what the claims page it lists holds.
+FIGURES_DECODED = """Promise.all(Object.values(results).filter(r => r.mime_type == "image/png").map(r =>
+  new Promise(done => { const img = new Image(); img.onload = () => done([r.name, img.naturalWidth]);
+                        img.onerror = () => done([r.name, 0]); img.src = r.data_uri; })))"""
+OPEN_CLAIMS = """(async () => {
+  const link = [...document.querySelectorAll("a")].find(a => a.textContent.trim() == "Claims");
+  if (!link) return "no link named Claims on the first page";
+  link.click();
+  await new Promise(done => setTimeout(done, 500));
+  return document.body.innerText; })()"""
+CLAIMS_ROWS = """(() => {
+  const page = Object.values(results).find(r => r.name == "claims.html");
+  const html = new TextDecoder().decode(Uint8Array.from(atob(page.data_uri.split(",")[1]), c => c.charCodeAt(0)));
+  return new DOMParser().parseFromString(html, "text/html").querySelectorAll("#claims tbody tr").length; })()"""
+
+
+def test_report_in_a_browser(report_html, tmp_path):
+    import browser
+    if browser.chromium() is None:
+        pytest.skip("chromium is not installed: environment.txt lists it and scripts/bootstrap installs it")
+    with browser.Page(report_html.as_uri(), tmp_path / "profile") as page:
+        widths = dict(page.evaluate(FIGURES_DECODED))
+        assert {f"{name}.png" for name in FIGURES} <= set(widths), sorted(widths)
+        assert all(w > 100 for w in widths.values()), widths
+        shown = page.evaluate(OPEN_CLAIMS)
+        assert "claims.html" in shown, shown[-2000:]
+        assert page.evaluate(CLAIMS_ROWS) == CLAIM_IDS
+        assert page.failed_loads == [] and page.errors == [], (page.failed_loads, page.errors)
+
+
+def test_reordered_snapshots_rerun_nothing(ci_run):
+    # (the list reaches the engines sorted and once: changing its order or repeating a time is no change)
+    assert job_counts(snakemake(ci_run.parent, "-n", config=["md={snapshots: [1.5, 0.3, 1.5]}"]).stdout) == {}
 
 
 def test_editing_a_source_reruns_exactly_its_dependents(ci_run):
@@ -224,3 +265,17 @@ def test_slurm_profile_plans_one_job_per_member(tmp_path):
     assert r.returncode == 0, r.stderr[-2000:]
     counts = job_counts(r.stdout)
     assert counts["md_member"] == 10 and counts["continuum"] == 8
+
+
+def test_rerun_gives_the_same_bytes(ci_run):
+    # Every job but the build redone in place: the manifest's checksums, raw runs included, must not
+    # change (but the products that quote the run's compute time, manifest.TIMED).
+    from analysis import manifest
+    before = json.loads((ci_run / "manifest.json").read_text())
+    rules = [r for r in snakemake(ci_run.parent, "--list").stdout.split() if r not in ("all", "build_engine")]
+    snakemake(ci_run.parent, "--forcerun", *rules)
+    after = json.loads((ci_run / "manifest.json").read_text())
+    assert manifest.differences(before, after) == []
+    assert len(after["inputs"]) == 18 and len(after["artifacts"]) > 100
+    timed = {e["path"] for e in after["artifacts"] if e.get("timed")}
+    assert {str(ci_run / name) for name in manifest.TIMED} == timed

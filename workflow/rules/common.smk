@@ -103,4 +103,4 @@ def analysis_code(*modules):
 def final_targets():
     """Everything `snakemake` with no target builds: figures, claims, summary, manifest, manuscript."""
     return all_figures() + [f"{R}/{name}" for name in ("claims.json", "claims.md", "summary.json", "manifest.json",
-                                                       "manuscript/reproduction.pdf")]
+                                                       "manuscript/reproduction.pdf", "report/claims.html")]

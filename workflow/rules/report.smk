@@ -61,5 +61,15 @@ rule manifest:
         "../scripts/manifest.py"
 
 
+rule claims_table:
+    input:
+        claims=f"{R}/claims.json",
+        code=analysis_code("report"),
+    output:
+        report(f"{R}/report/claims.html", category="Claims"),
+    script:
+        "../scripts/claims_table.py"
+
+
 # On a cluster (workflow/profiles/slurm) these light jobs run where Snakemake runs, not as batch jobs.
-localrules: build_engine, claims, summary, manifest, manuscript_tex, reproduction_pdf
+localrules: build_engine, claims, claims_table, summary, manifest, manuscript_tex, reproduction_pdf
