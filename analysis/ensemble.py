@@ -41,7 +41,7 @@ import xarray as xr
 from . import closures, instability, manifest, shock
 from .config import case_tag, member_seed
 from .statistics import jackknife_error
-from .io import open_group, open_netcdf, write_netcdf
+from .io import open_group, open_netcdf, provenance, write_netcdf
 
 MOMENTS = ("count", "sum_vx", "sum_vy", "sum_vxx", "sum_vyy", "sum_vxy")
 KINETIC_FIELDS = ("density", "ux", "uy", "T", "Txx", "Tyy")
@@ -236,8 +236,8 @@ def check_members(paths: Sequence[str | Path], case: str | None = None, seeds: S
     first, seen = None, {}
     for k, path in enumerate(paths):
         try:
+            attrs = provenance(path)
             with h5py.File(path, "r") as f:
-                attrs = {a: _plain(v) for a, v in f.attrs.items()}
                 count = f["profiles/count"][...] if "profiles/count" in f else None
                 energy = {v: f[f"diagnostics/{v}"][...] for v in ("kinetic_energy", "piston_work", "dissipated")
                           if f"diagnostics/{v}" in f}
@@ -346,16 +346,11 @@ def open_reduced(path: str | Path) -> xr.Dataset:
     return open_netcdf(path)
 
 
-def _plain(value):
-    if isinstance(value, bytes):
-        return value.decode()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    return value.item() if isinstance(value, np.generic) else value
-
-
 def _same(a, b) -> bool:
-    return a == b if not isinstance(a, float) or not isinstance(b, float) else (a == b or (a != a and b != b))
+    """Attribute values equal (NaN equal to NaN; arrays element by element)."""
+    if isinstance(a, (str, type(None))) or isinstance(b, (str, type(None))):
+        return a == b
+    return bool(np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True))
 
 
 def _subset(ds: xr.Dataset) -> xr.Dataset:

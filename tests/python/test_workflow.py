@@ -259,6 +259,28 @@ def test_interrupted_workflow_resumes_without_redoing_members(tmp_path):
     assert not list((results / "ci" / "runs").rglob("*.tmp-*")), "a temporary file was left behind"
 
 
+def test_ctrl_c_resumes_as_the_readme_says(tmp_path):
+    # Ctrl-C (SIGINT to the whole process group) the moment a member's file appears under its final
+    # name, before Snakemake has recorded its job as finished: Snakemake then counts that complete
+    # file as incomplete, the plain rerun stops naming --rerun-incomplete, and that rerun redoes it.
+    results = tmp_path / "results"
+    members = [f"{results}/ci/runs/md/{c}/member{m}.h5" for c in ("up20_eps0.95", "up15_eps0.95") for m in range(2)]
+    cmd = ["snakemake", *members, "--cores", "1", "--config", "profile=ci", f"results={results}"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and proc.poll() is None and not any(Path(m).exists() for m in members):
+        time.sleep(0.001)
+    os.killpg(proc.pid, signal.SIGINT)
+    proc.wait()
+    assert 0 < sum(Path(m).exists() for m in members) < len(members)
+    plain = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert plain.returncode == 0 or "--rerun-incomplete" in plain.stderr, plain.stderr[-2000:]
+    resumed = subprocess.run(cmd + ["--rerun-incomplete"], cwd=ROOT, capture_output=True, text=True)
+    assert resumed.returncode == 0, resumed.stderr[-2000:]
+    assert all(Path(m).exists() for m in members)
+    assert not list((results / "ci" / "runs").rglob("*.tmp-*")), "a temporary file was left behind"
+
+
 def test_slurm_profile_plans_one_job_per_member(tmp_path):
     r = subprocess.run(["snakemake", "--profile", "workflow/profiles/slurm", "-n", "--config", "profile=ci",
                         f"results={tmp_path}"], cwd=ROOT, capture_output=True, text=True)
