@@ -140,6 +140,28 @@ def check_md_box(config: dict) -> None:
                                   f"eta = 0.8 (u_p t_end must stay below {room:.4g} in a box of L_x = {lx:.4g})")
 
 
+def check_continuum_grids(config: dict) -> None:
+    """The continuum grids as granular-euler's own rules see them: at least 4 cells along x, a row of
+    square cells across the 2D height, perturbation cells of at least a tenth of a grid cell, and the
+    perturbed densities 1 ± 3 perturb below close packing."""
+    eta = config["gas"]["eta"]
+    for section in ("continuum_1d", "continuum_2d"):
+        c = config[section]
+        nx = max(1, round(c["length"] / c["dx"]))
+        if nx < 4:
+            raise invalid(f"{section}.dx", f"{c['dx']:g} gives {nx} cells along {section}.length = {c['length']:g} "
+                                           "(at least 4)")
+    c = config["continuum_2d"]
+    side = c["length"] / max(1, round(c["length"] / c["dx"]))
+    if round(c["height"] / side) < 1:
+        raise invalid("continuum_2d.height", f"{c['height']:g} is below half a cell side ({side:g}): no row of cells")
+    if c["perturb"] > 0 and c["perturb_cell"] < 0.1 * side:
+        raise invalid("continuum_2d.perturb_cell", f"{c['perturb_cell']:g} is below a tenth of a grid cell ({side:g})")
+    if c["perturb"] > 0 and not (1 + 3 * c["perturb"]) * eta < 0.9069:
+        raise invalid("continuum_2d.perturb", f"{c['perturb']:g}: the densities 1 + 3 perturb exceed close packing "
+                                              f"at gas.eta = {eta:g} ((1 + 3 perturb) eta must stay below 0.9069)")
+
+
 def check_analysis_ranges(config: dict) -> None:
     """Each instability band [lo, hi) with lo < hi, ξ paths start < stop."""
     a = config["analysis"]
@@ -215,6 +237,7 @@ def check_merged(config: dict, schema: dict, schema_path: str = SCHEMA) -> dict[
     check_output_grids(config)
     check_snapshots(config)
     check_md_box(config)
+    check_continuum_grids(config)
     check_analysis_ranges(config)
     cases = {section: cases_by_name(config, section) for section in SECTIONS}
     check_case_lists(cases)

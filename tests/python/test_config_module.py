@@ -46,6 +46,9 @@ def test_shipped_profiles_pass_and_name_their_cases(name):
     ("md", "dx", 3.0, "invalid configuration, md.dx: 3 is wider than md.ly = 2"),
     ("md", "n", 100, "invalid configuration, md.cases: u_p = 20 to md.t_end = 2 compresses the gas beyond eta = 0.8"),
     ("md", "dt_out", 0.3, "invalid configuration, md.t_end: 2 is not a whole number of md.dt_out = 0.3 intervals"),
+    ("continuum_1d", "dx", 20.0, "invalid configuration, continuum_1d.dx: 20 gives 2 cells along continuum_1d.length = 45"),
+    ("continuum_2d", "height", 0.2, "invalid configuration, continuum_2d.height: 0.2 is below half a cell side (0.5)"),
+    ("continuum_2d", "perturb_cell", 0.01, "invalid configuration, continuum_2d.perturb_cell: 0.01 is below a tenth"),
 ])
 def test_values_the_engines_would_refuse_are_refused_naming_the_key(section, key, value, start):
     config = profile()
@@ -122,3 +125,12 @@ def test_guard_refuses_a_bomb_in_config_and_configfile_before_snakemake(tmp_path
     assert r.returncode == 2 and "more than the 65536 allowed" in r.stderr, r.stderr
     r = guard("--config", "profile=ci", "md={members: 3}", "--configfile", str(ROOT / "workflow/config/profiles/paper.yaml"))
     assert r.returncode == 0, r.stderr
+
+
+def test_perturbed_densities_stay_below_close_packing():
+    config = profile()
+    config["gas"]["eta"], config["continuum_2d"]["perturb"] = 0.5, 0.3  # 1.9 x 0.5 > 0.9069
+    with pytest.raises(configuration.ConfigError, match="continuum_2d.perturb: 0.3: the densities 1 \\+ 3 perturb"):
+        configuration.check_continuum_grids(config)
+    config["continuum_2d"]["perturb"] = 0.2  # 1.6 x 0.5 = 0.8
+    configuration.check_continuum_grids(config)
