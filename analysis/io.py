@@ -62,6 +62,13 @@ def write_netcdf(ds: xr.Dataset, path: str | Path, **to_netcdf) -> Path:
     return path
 
 
+def write_netcdf_part(ds: xr.Dataset, path: str | Path, **to_netcdf) -> None:
+    """One part of a file written in several calls (the root with mode="w", then groups with mode="a",
+    group="..."), as canonically as write_netcdf; the caller writes to a temporary name (replacing())."""
+    with untimed_hdf5():
+        canonical(ds).to_netcdf(path, engine="h5netcdf", **to_netcdf)
+
+
 def canonical(ds: xr.Dataset) -> xr.Dataset:
     """A shallow copy of ``ds`` whose serialised form does not depend on insertion or hash order."""
     out = ds.copy(deep=False)

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .io import open_netcdf, replacing, write_netcdf
+from .io import open_netcdf, replacing, write_netcdf, write_netcdf_part
 
 GROUPS = {"front": ("shock_front", "shock_front_density", "front_velocity"),
           "particle_paths": ("particle_paths",), "relaxation": (), "repressurisation": ()}
@@ -61,7 +61,7 @@ def _write_groups(diag: dict, path: Path, provenance: dict | None) -> None:
     attributes; a valid file even with nothing but numbers."""
     mode = "w"
     if provenance is not None:
-        xr.Dataset(attrs=provenance).to_netcdf(path, engine="h5netcdf", mode=mode)
+        write_netcdf_part(xr.Dataset(attrs=provenance), path, mode=mode)
         mode = "a"
     for group, names in GROUPS.items():
         if names:
@@ -73,14 +73,14 @@ def _write_groups(diag: dict, path: Path, provenance: dict | None) -> None:
             ds = diag[group]
         else:
             continue
-        ds.to_netcdf(path, engine="h5netcdf", group=group, mode=mode, invalid_netcdf=True)
+        write_netcdf_part(ds, path, group=group, mode=mode, invalid_netcdf=True)
         mode = "a"
     if "instability" in diag:
-        diag["instability"]["series"].to_dataset(name="series").to_netcdf(
-            path, engine="h5netcdf", group="instability", mode=mode, invalid_netcdf=True)
+        write_netcdf_part(diag["instability"]["series"].to_dataset(name="series"), path, group="instability",
+                          mode=mode, invalid_netcdf=True)
         mode = "a"
     if mode == "w":
-        xr.Dataset().to_netcdf(path, engine="h5netcdf")
+        write_netcdf_part(xr.Dataset(), path)
 
 
 def save_diagnostics(diag: dict, stem: str | Path, provenance: dict | None = None) -> list[Path]:

@@ -294,7 +294,9 @@ def test_rerun_gives_the_same_bytes(ci_run):
     # change (but the products that quote the run's compute time, manifest.TIMED).
     from analysis import manifest
     before = json.loads((ci_run / "manifest.json").read_text())
-    rules = [r for r in snakemake(ci_run.parent, "--list").stdout.split() if r not in ("all", "build_engine")]
+    listed = snakemake(ci_run.parent, "--list").stdout.splitlines()  # (with Snakemake's notes on the configs)
+    rules = [r for r in listed if re.fullmatch(r"\w+", r) and r not in ("all", "build_engine")]
+    assert "md_member" in rules and "figure" in rules
     snakemake(ci_run.parent, "--forcerun", *rules)
     after = json.loads((ci_run / "manifest.json").read_text())
     assert manifest.differences(before, after) == []
