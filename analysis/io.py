@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import os
 import sys
+import warnings
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -57,7 +58,8 @@ def write_netcdf(ds: xr.Dataset, path: str | Path, **to_netcdf) -> Path:
     sorted order (xarray's follows the order of a set, so PYTHONHASHSEED), no HDF5 object time stamps."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    with replacing(path) as tmp, untimed_hdf5():
+    with replacing(path) as tmp, untimed_hdf5(), warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "cannot serialize global coordinates")  # (canonical() wrote them)
         canonical(ds).to_netcdf(tmp, engine="h5netcdf", **to_netcdf)
     return path
 
@@ -65,7 +67,8 @@ def write_netcdf(ds: xr.Dataset, path: str | Path, **to_netcdf) -> Path:
 def write_netcdf_part(ds: xr.Dataset, path: str | Path, **to_netcdf) -> None:
     """One part of a file written in several calls (the root with mode="w", then groups with mode="a",
     group="..."), as canonically as write_netcdf; the caller writes to a temporary name (replacing())."""
-    with untimed_hdf5():
+    with untimed_hdf5(), warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "cannot serialize global coordinates")  # (canonical() wrote them)
         canonical(ds).to_netcdf(path, engine="h5netcdf", **to_netcdf)
 
 
@@ -74,12 +77,18 @@ def canonical(ds: xr.Dataset) -> xr.Dataset:
     out = ds.copy(deep=False)
     out.attrs = dict(sorted(ds.attrs.items()))
     extra = [name for name, c in out.coords.items() if name not in out.dims]
+    attached = set()
     for name, v in out.variables.items():
         v.attrs = dict(sorted(v.attrs.items()))
         if "coordinates" not in v.encoding and "coordinates" not in v.attrs and name not in extra:
             mine = sorted(str(c) for c in extra if set(out[c].dims) <= set(v.dims))
+            attached.update(mine)
             if mine:
                 v.encoding["coordinates"] = " ".join(mine)
+    # (coordinates no variable lies on: xarray lists them, in set order, in a global attribute)
+    unattached = sorted(str(c) for c in extra if str(c) not in attached)
+    if unattached and "coordinates" not in out.attrs:
+        out.attrs = dict(sorted({**out.attrs, "coordinates": " ".join(unattached)}.items()))
     return out
 
 

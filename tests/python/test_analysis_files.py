@@ -210,3 +210,27 @@ def test_a_product_that_fails_midway_leaves_the_old_one_and_no_temporary(tmp_pat
             tmp.write_text("half")
             raise RuntimeError("killed mid-write")
     assert target.read_text() == "old" and [p.name for p in tmp_path.iterdir()] == ["claims.json"]
+
+
+def test_derived_netcdf_bytes_do_not_depend_on_hash_order_or_time(tmp_path):
+    # (xarray orders a variable's, and the file's, "coordinates" attribute as a set: by PYTHONHASHSEED;
+    # HDF5 stamps groups with their creation time)
+    import subprocess
+    import sys
+    from conftest import ROOT
+    script = f"""import sys; sys.path.insert(0, {str(ROOT)!r})
+import numpy as np, xarray as xr
+from analysis.io import write_netcdf
+ds = xr.Dataset({{"a": (("time", "x"), np.arange(6.0).reshape(2, 3))}},
+                coords={{"time": [0.0, 1.0], "x": [0.0, 1.0, 2.0], "lat": ("time", [5.0, 6.0]), "lon": ("time", [7.0, 8.0]),
+                        "zz": ("time", [1.0, 2.0]), "k": [0, 1], "w1": ("k", [1.0, 2.0]), "w2": ("k", [3.0, 4.0])}},
+                attrs={{"z": 1, "a": "x"}})
+write_netcdf(ds, sys.argv[1])"""
+    written = []
+    for seed in ("1", "2", "3"):
+        out = tmp_path / f"seed{seed}.nc"
+        subprocess.run([sys.executable, "-c", script, str(out)], check=True, env={"PYTHONHASHSEED": seed})
+        written.append(out.read_bytes())
+    assert written[0] == written[1] == written[2]
+    back = ensemble.open_reduced(tmp_path / "seed1.nc")
+    assert set(back.coords) == {"time", "x", "lat", "lon", "zz", "k", "w1", "w2"}

@@ -299,7 +299,8 @@ def test_rerun_gives_the_same_bytes(ci_run):
     assert "md_member" in rules and "figure" in rules
     snakemake(ci_run.parent, "--forcerun", *rules)
     after = json.loads((ci_run / "manifest.json").read_text())
-    assert manifest.differences(before, after) == []
+    differences = manifest.differences(before, after)
+    assert differences == [], "\n".join(differences)
     assert len(after["inputs"]) == 18 and len(after["artifacts"]) > 100
     timed = {e["path"] for e in after["artifacts"] if e.get("timed")}
     assert {str(ci_run / name) for name in manifest.TIMED} == timed
