@@ -11,6 +11,7 @@ def md_flags(wc):
         "t_end": case.get("t_end", MD["t_end"]), "dt_out": MD["dt_out"], "dx": MD["dx"],
         "snapshots": MD["snapshots"], "walls": MD["walls"],
         "seed": member_seed(wc.case, int(wc.member), wc.ensemble),
+        "timing": "off",  # (wall-clock times go to the job's benchmark file: the run's bytes stay its own)
     })
 
 
