@@ -147,8 +147,8 @@ def check_md_box(config: dict) -> None:
     if md["dx"] > md["ly"]:
         raise invalid("md.dx", f"{md['dx']:g} is wider than md.ly = {md['ly']:g}")
     room = lx * (1 - eta / 0.8)
-    travel, c = max((c["up"] * case_end(config, "md", c), c) for c in md["cases"])
-    if travel >= room:
+    c = max(md["cases"], key=lambda case: case["up"] * case_end(config, "md", case))
+    if c["up"] * case_end(config, "md", c) >= room:
         raise invalid("md.cases", f"u_p = {c['up']:g} to t_end = {case_end(config, 'md', c):g} compresses the gas "
                                   f"beyond eta = 0.8 (u_p t_end must stay below {room:.4g} in a box of L_x = {lx:.4g})")
 

@@ -29,7 +29,7 @@ def refusal(config):
     return message
 
 
-@pytest.mark.parametrize("name", ["ci", "quick", "paper"])
+@pytest.mark.parametrize("name", ["ci", "quick", "paper", "extended"])
 def test_shipped_profiles_pass_and_name_their_cases(name):
     cases = configuration.check_merged(profile(name), SCHEMA)
     assert set(cases) == set(configuration.SECTIONS)
@@ -44,9 +44,9 @@ def test_shipped_profiles_pass_and_name_their_cases(name):
     ("continuum_2d", "snapshots", [3.0], "invalid configuration, continuum_2d.snapshots: 3 is after continuum_2d.t_end = 2"),
     ("gas", "eta", 0.6, "invalid configuration, gas.eta: 0.6 is greater than the maximum of 0.53"),
     ("md", "dx", 3.0, "invalid configuration, md.dx: 3 is wider than md.ly = 2"),
-    ("md", "n", 100, "invalid configuration, md.cases: u_p = 20 to md.t_end = 2 compresses the gas beyond eta = 0.8"),
+    ("md", "n", 100, "invalid configuration, md.cases: u_p = 20 to t_end = 2.5 compresses the gas beyond eta = 0.8"),
     ("md", "dt_out", 0.3, "invalid configuration, md.t_end: 2 is not a whole number of md.dt_out = 0.3 intervals"),
-    ("continuum_1d", "dx", 20.0, "invalid configuration, continuum_1d.dx: 20 gives 2 cells along continuum_1d.length = 45"),
+    ("continuum_1d", "dx", 20.0, "invalid configuration, continuum_1d.dx: 20 gives 3 cells along continuum_1d.length = 55"),
     ("continuum_2d", "height", 0.2, "invalid configuration, continuum_2d.height: 0.2 is below half a cell side (0.5)"),
     ("continuum_2d", "perturb_cell", 0.01, "invalid configuration, continuum_2d.perturb_cell: 0.01 is below a tenth"),
 ])
@@ -79,7 +79,7 @@ def test_case_lists_and_unknown_profile():
     assert "md.cases[1]: {up: 20, eps: 0.951} is not spelt exactly" in refusal(copy.deepcopy(config))
     config["md"]["cases"] = [{"up": 10, "eps": 0.95}]
     assert refusal(config).startswith("invalid configuration, md.cases: no {up: 20, eps: 0.95}")
-    with pytest.raises(configuration.ConfigError, match="unknown profile 'nosuch'; valid profiles: ci, paper, quick"):
+    with pytest.raises(configuration.ConfigError, match="unknown profile 'nosuch'; valid profiles: ci, extended, paper, quick"):
         configuration.check_profile("nosuch", ROOT / configuration.PROFILES_DIR)
 
 
@@ -134,3 +134,23 @@ def test_perturbed_densities_stay_below_close_packing():
         configuration.check_continuum_grids(config)
     config["continuum_2d"]["perturb"] = 0.2  # 1.6 x 0.5 = 0.8
     configuration.check_continuum_grids(config)
+
+
+def test_a_case_t_end_is_checked_as_its_runs_see_it():
+    # A case's own t_end (SPEC section 8's run lengths) must be a whole number of output intervals, and
+    # its piston's travel u_p t_end must leave the gas below eta = 0.8 (ci: L_x = 59.8, room 58.9).
+    c = profile("ci")
+    c["md"]["cases"][1]["t_end"] = 2.05
+    assert refusal(c).startswith("invalid configuration, md.cases[1].t_end: 2.05 is not a whole number")
+    c = profile("ci")
+    c["md"]["cases"][1]["t_end"] = 4.0  # u_p = 15: 60 > 58.9, though the section's t_end = 2 leaves room
+    assert refusal(copy.deepcopy(c)).startswith("invalid configuration, md.cases: u_p = 15 to t_end = 4 compresses")
+
+
+def test_the_confirmation_ensemble_has_seeds_of_its_own():
+    bases = configuration.seed_bases(profile("ci"))
+    assert bases == {"md": "md", "md_confirmation": "confirmation-1/md"}
+    assert configuration.seed_bases(profile("paper")) == {"md": "md"}
+    main = {configuration.member_seed("up20_eps0.95", m) for m in range(25)}
+    fresh = {configuration.member_seed("up20_eps0.95", m, bases["md_confirmation"]) for m in range(25)}
+    assert len(main) == len(fresh) == 25 and not main & fresh
