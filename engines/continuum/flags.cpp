@@ -108,6 +108,7 @@ void declare_flags(Cli& cli, Flags& f) {
       .real("--eta-elastic", f.eta_elastic, "no cooling above this packing fraction (0: off)",
             {0.0, kCloseHexPacking, false, true})
       .word("--walls", f.walls, "top/bottom boundaries (2D)", {"reflective", "periodic"})
+      .word("--timing", f.timing, "record wall-clock values (off: zeros, for byte-identical files)", {"on", "off"})
       .output("--out", f.out, "output HDF5 file");
   cli.rule([&f] { return check_state(f, "--left", f.left); })
       .rule([&f] { return check_state(f, "--right", f.right); })

@@ -26,7 +26,7 @@ struct Flags {
   double gamma = 1.4;
   std::vector<double> left{1.0, 0.0, 1.0}, right{0.125, 0.0, 0.1};
   double x0 = 0.5, cfl = 0.4, eta_elastic = 0.0;
-  std::string limiter = "vanleer", riemann = "hybrid", walls = "reflective", out = "run.h5";
+  std::string limiter = "vanleer", riemann = "hybrid", walls = "reflective", out = "run.h5", timing = "on";
 
   bool piston() const { return problem == "piston"; }
   EosKind eos_kind() const { return from_name(kEosNames, eos); }

@@ -96,7 +96,8 @@ int main(int argc, char** argv) {
     file.provenance("granular-euler", cli.parameters());
     H5Group snapshots = file.root().group("snapshots");
     Profiles profiles;
-    const double wall = run(f, sim, problem, snapshots, profiles);
+    const double measured = run(f, sim, problem, snapshots, profiles);
+    const double wall = f.timing == "on" ? measured : 0.0;
     profiles.write(file.root(), grid, problem.units);
     const double updates = static_cast<double>(sim.cell_updates());
     file.root().attributes({{"d", diameter(f.eta)},

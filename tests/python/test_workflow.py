@@ -152,15 +152,56 @@ def test_changed_config_value_changes_its_number(ci_run):
     assert before == 0.5 and after == 0.6
 
 
-def test_offline_html_report(ci_run):
+@pytest.fixture(scope="module")
+def report_html(ci_run):
     out = ci_run / "report.html"
     r = subprocess.run([str(ROOT / "workflow/scripts/report"), str(out), "--config", "profile=ci",
                         f"results={ci_run.parent}"], cwd=ROOT, capture_output=True, text=True,
                        env={**os.environ, "https_proxy": "http://127.0.0.1:9", "http_proxy": "http://127.0.0.1:9"})
     assert r.returncode == 0, r.stderr[-2000:]
-    html = out.read_text(errors="replace")
+    return out
+
+
+def test_offline_html_report(report_html):
+    html = report_html.read_text(errors="replace")
     assert all(f"{name}.png" in html for name in FIGURES)
     assert html.count("data:image/png;") >= len(FIGURES)  # the figures themselves are embedded (base64)
+
+
+# In the report's own page, once its scripts have run: each figure's PNG decoded by the browser (its
+# pixel size), the first page's link to the claims, and what the claims page it lists holds.
+FIGURES_DECODED = """Promise.all(Object.values(results).filter(r => r.mime_type == "image/png").map(r =>
+  new Promise(done => { const img = new Image(); img.onload = () => done([r.name, img.naturalWidth]);
+                        img.onerror = () => done([r.name, 0]); img.src = r.data_uri; })))"""
+OPEN_CLAIMS = """(async () => {
+  const link = [...document.querySelectorAll("a")].find(a => a.textContent.trim() == "Claims");
+  if (!link) return "no link named Claims on the first page";
+  link.click();
+  await new Promise(done => setTimeout(done, 500));
+  return document.body.innerText; })()"""
+CLAIMS_ROWS = """(() => {
+  const page = Object.values(results).find(r => r.name == "claims.html");
+  const html = new TextDecoder().decode(Uint8Array.from(atob(page.data_uri.split(",")[1]), c => c.charCodeAt(0)));
+  return new DOMParser().parseFromString(html, "text/html").querySelectorAll("#claims tbody tr").length; })()"""
+
+
+def test_report_in_a_browser(report_html, tmp_path):
+    import browser
+    if browser.chromium() is None:
+        pytest.skip("chromium is not installed: environment.txt lists it and scripts/bootstrap installs it")
+    with browser.Page(report_html.as_uri(), tmp_path / "profile") as page:
+        widths = dict(page.evaluate(FIGURES_DECODED))
+        assert {f"{name}.png" for name in FIGURES} <= set(widths), sorted(widths)
+        assert all(w > 100 for w in widths.values()), widths
+        shown = page.evaluate(OPEN_CLAIMS)
+        assert "claims.html" in shown, shown[-2000:]
+        assert page.evaluate(CLAIMS_ROWS) == CLAIM_IDS
+        assert page.failed_loads == [] and page.errors == [], (page.failed_loads, page.errors)
+
+
+def test_reordered_snapshots_rerun_nothing(ci_run):
+    # (the list reaches the engines sorted and once: changing its order or repeating a time is no change)
+    assert job_counts(snakemake(ci_run.parent, "-n", config=["md={snapshots: [1.5, 0.3, 1.5]}"]).stdout) == {}
 
 
 def test_editing_a_source_reruns_exactly_its_dependents(ci_run):
@@ -221,9 +262,48 @@ def test_interrupted_workflow_resumes_without_redoing_members(tmp_path):
     assert not list((results / "ci" / "runs").rglob("*.tmp-*")), "a temporary file was left behind"
 
 
+def test_ctrl_c_resumes_as_the_readme_says(tmp_path):
+    # Ctrl-C (SIGINT to the whole process group) the moment a member's file appears under its final
+    # name, before Snakemake has recorded its job as finished: Snakemake then counts that complete
+    # file as incomplete, the plain rerun stops naming --rerun-incomplete, and that rerun redoes it.
+    results = tmp_path / "results"
+    members = [f"{results}/ci/runs/md/{c}/member{m}.h5" for c in ("up20_eps0.95", "up15_eps0.95") for m in range(2)]
+    cmd = ["snakemake", *members, "--cores", "1", "--config", "profile=ci", f"results={results}"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and proc.poll() is None and not any(Path(m).exists() for m in members):
+        time.sleep(0.001)
+    os.killpg(proc.pid, signal.SIGINT)
+    proc.wait()
+    assert 0 < sum(Path(m).exists() for m in members) < len(members)
+    plain = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert plain.returncode == 0 or "--rerun-incomplete" in plain.stderr, plain.stderr[-2000:]
+    resumed = subprocess.run(cmd + ["--rerun-incomplete"], cwd=ROOT, capture_output=True, text=True)
+    assert resumed.returncode == 0, resumed.stderr[-2000:]
+    assert all(Path(m).exists() for m in members)
+    assert not list((results / "ci" / "runs").rglob("*.tmp-*")), "a temporary file was left behind"
+
+
 def test_slurm_profile_plans_one_job_per_member(tmp_path):
     r = subprocess.run(["snakemake", "--profile", "workflow/profiles/slurm", "-n", "--config", "profile=ci",
                         f"results={tmp_path}"], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
     counts = job_counts(r.stdout)
     assert counts["md_member"] == 10 and counts["continuum"] == 8
+
+
+def test_rerun_gives_the_same_bytes(ci_run):
+    # Every job but the build redone in place: the manifest's checksums, raw runs included, must not
+    # change (but the products that quote the run's compute time, manifest.TIMED).
+    from analysis import manifest
+    before = json.loads((ci_run / "manifest.json").read_text())
+    listed = snakemake(ci_run.parent, "--list").stdout.splitlines()  # (with Snakemake's notes on the configs)
+    rules = [r for r in listed if re.fullmatch(r"\w+", r) and r not in ("all", "build_engine")]
+    assert "md_member" in rules and "figure" in rules
+    snakemake(ci_run.parent, "--forcerun", *rules)
+    after = json.loads((ci_run / "manifest.json").read_text())
+    differences = manifest.differences(before, after)
+    assert differences == [], "\n".join(differences)
+    assert len(after["inputs"]) == 18 and len(after["artifacts"]) > 100
+    timed = {e["path"] for e in after["artifacts"] if e.get("timed")}
+    assert {str(ci_run / name) for name in manifest.TIMED} == timed
