@@ -108,7 +108,7 @@ def test_snapshot_lists_reach_the_jobs_sorted_and_once(tmp_path):
     code, output = dry_run(tmp_path, "profile=ci", "md={snapshots: [1.5, 0.3, 1.5]}", args=["-p"])
     assert code == 0, output[-3000:]
     lists = re.findall(r"--snapshots (\S+) ", output)
-    assert len(lists) == 12 and set(lists) == {"0.3,1.5"}  # 10 MD members and 2 continuum 2D runs
+    assert len(lists) == 22 and set(lists) == {"0.3,1.5"}  # 20 MD members (main and confirmation) and 2 continuum 2D runs
 
 
 @pytest.mark.parametrize("override, key, problem", [
