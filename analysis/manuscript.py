@@ -104,10 +104,11 @@ def claims_tex(claims: list[dict], head: str) -> str:
 
 def figures_tex(figures: list[dict], head: str) -> str:
     r"""A figure environment per entry {"file", "caption", "label", "width" (optional)}; without a width
-    the figure keeps its natural size (the manuscript figures are drawn at the paper's layout)."""
+    the figure keeps its natural size (the manuscript figures are drawn at the paper's layout), at most
+    0.8 of the text height so that its caption stays on the page (adjustbox's max height)."""
     parts = [head]
     for f in figures:
-        option = f"[width={f['width']}]" if "width" in f else ""
+        option = f"[width={f['width']}]" if "width" in f else "[max height=0.8\\textheight]"
         parts.append("\\begin{figure}[htbp]\n\\centering\n"
                      f"\\includegraphics{option}{{{f['file']}}}\n"
                      f"\\caption{{{f['caption']}}}\n\\label{{{f['label']}}}\n\\end{{figure}}\n")

@@ -21,7 +21,7 @@ from conftest import ROOT
 FIGURES = ["fig1_developed_structures", "fig2_xt_temperature", "fig3_xt_density_pressure", "fig4_morphology",
            "fig5_xt_up_ratio", "fig6_relaxation_up_ratio", "fig7_front_relaxation_eps", "fig8_instability",
            "figS1_sound_speed_characteristics"]
-CLAIM_IDS = 12
+CLAIM_IDS = 13
 SNAKEMAKE = ["snakemake", "--cores", "2", "--config", "profile=ci"]
 
 
@@ -222,7 +222,7 @@ def test_editing_a_source_reruns_exactly_its_dependents(ci_run):
     assert engine.get("build_engine") == 1 and engine.get("continuum") == 8
     assert "md_member" not in engine
     analysis = dry_run_after_editing("analysis/relaxation.py", "# edited by a test\n")
-    assert analysis.get("diagnose") == 13, analysis
+    assert analysis.get("diagnose") == 18, analysis  # 13 cases and the 5 of the confirmation ensemble
     assert not {"md_member", "continuum", "reduce", "build_engine"} & set(analysis)
 
 
@@ -289,7 +289,7 @@ def test_slurm_profile_plans_one_job_per_member(tmp_path):
                         f"results={tmp_path}"], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
     counts = job_counts(r.stdout)
-    assert counts["md_member"] == 10 and counts["continuum"] == 8
+    assert counts["md_member"] == 20 and counts["continuum"] == 8  # (main and confirmation ensembles)
 
 
 def test_rerun_gives_the_same_bytes(ci_run):
@@ -304,6 +304,6 @@ def test_rerun_gives_the_same_bytes(ci_run):
     after = json.loads((ci_run / "manifest.json").read_text())
     differences = manifest.differences(before, after)
     assert differences == [], "\n".join(differences)
-    assert len(after["inputs"]) == 18 and len(after["artifacts"]) > 100
+    assert len(after["inputs"]) == 28 and len(after["artifacts"]) > 100  # 20 MD members, 8 continuum runs
     timed = {e["path"] for e in after["artifacts"] if e.get("timed")}
     assert {str(ci_run / name) for name in manifest.TIMED} == timed
