@@ -79,7 +79,7 @@ M = [
 ("D3","diagnostics.py","xi_max = float((s + up * s.time).max())","xi_max = float(s.max())","default xi ignores upstream advection"),
 ("D4","diagnostics.py","after = float(np.asarray(series.attrs.get(\"planar_window\", [0.0]))[0])","after = 0.0","onset from t=0 for continuum"),
 ("D5","diagnostics.py","tau_R_se=float(good.tau_R_se.median())","tau_R_se=float(good.tau_R_se.median() / np.sqrt(good.sizes['xi']))","tau se divided by sqrt(n)"),
-# session 7: the re-pressurisation's jackknife error and the three-valued checks
+# the re-pressurisation's jackknife error and the three-valued checks
 ("K1","ensemble.py","loo = ((total - da.fillna(0.0)) / others).where(others > 0)","loo = ((total - da.fillna(0.0)) / count).where(others > 0)","leave-one-out mean divided by all members"),
 ("K2","structure.py","out[\"rebound_fraction_se\"] = jackknife_error(fractions)","out[\"rebound_fraction_se\"] = fractions.std(\"member\")","rebound error as the replicates' spread (not the jackknife)"),
 ("K3","structure.py","out.append(bool(o >= k * e and o > 0))","out.append(bool(o > 0))","re-pressurisation event without its error"),

@@ -314,7 +314,7 @@ def _repress(rebounds, se=None, rise=0.1):
 def test_earlier_rebound_criterion_within_its_error_of_the_threshold_does_not_decide():
     # (The criterion before SPEC section 8, a robustness entry.) The weak case: no pullback, no stall, a decaying front. Its re-pressurisation check decides only
     # when every rebound is below the 0.1 threshold by 2 jackknife errors (holds), or one above by as
-    # much (fails); a rebound of 0.092 ± 0.01 (session 7's MD ensemble) leaves the claim undecided,
+    # much (fails); a rebound of 0.092 ± 0.01 (the paper ensemble at u_p/u* = 1) leaves the claim undecided,
     # and without an error (the deterministic continuum) the threshold alone decides.
     v = xr.DataArray(np.linspace(4.0, 0.7, 100), dims="time", coords={"time": np.linspace(0.05, 6.0, 100)})
     weak = lambda r: [_diag(up=10.0, front_velocity=v, pullback=dict(occurred=False), stall=dict(stalled=False),

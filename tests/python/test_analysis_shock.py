@@ -132,7 +132,7 @@ def test_developed_speed_error_is_the_member_scatter():
 
 def test_a_steadily_running_front_is_not_stalled():
     # From 9 u_rms1 down to a developed 0.6, never stopping: a level of 10 % of the early maximum
-    # (0.9) sat above the developed speed and called this front stalled (review, session 5).
+    # (0.9) sat above the developed speed and called this front stalled.
     t = np.arange(0.05, 6.0001, 0.05)
     x_s = xr.DataArray(0.6 * t + 7.0 * (1 - np.exp(-t / 0.8)), coords={"time": t}, dims="time")
     st = structure.stall(x_s)

@@ -1,4 +1,4 @@
-"""granular-md output and interface (SPEC section 7, issue 3): HDF5 layout readable by xarray,
+"""granular-md output and interface (SPEC section 7): HDF5 layout readable by xarray,
 provenance and run statistics, piston-frame strips beyond the far wall, the energy balance
 KE(t) - KE(0) = W_piston - Q at every sample (1e-9), per-strip tallies adding up to the global
 diagnostics, seeds (same seed: identical bytes with --timing off; other seed: another run), flag

@@ -1,4 +1,4 @@
-"""MD engine against kinetic theory (issue 3): equilibrium hard-disk gas (Maxwellian velocities by a
+"""MD engine against kinetic theory: equilibrium hard-disk gas (Maxwellian velocities by a
 Kolmogorov-Smirnov test, virial pressure against n T Z_H(η) within 1.5 %, collision rate against
 Enskog's ν = 2 n d g2 √(πT/m) within 2 %, elastic energy conservation) and the elastic piston shock
 against Rankine-Hugoniot with Henderson's EOS (front speed within 3 %)."""

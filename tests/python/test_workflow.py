@@ -253,8 +253,8 @@ def test_interrupted_workflow_resumes_without_redoing_members(tmp_path):
     done = {m: Path(m).stat().st_mtime for m in finished}
     assert 0 < len(done) < len(members), "the kill did not land mid-run: " + text[-2000:]
     for m in done:  # what exists under a final name is complete
-        with h5py.File(m, "r") as f:
-            assert f["profiles/time"].shape[0] == 21
+        with h5py.File(m, "r") as f:  # (every output time to the run's own t_end: 2, or 2.5 for up20)
+            assert f["profiles/time"].shape[0] == round(float(f.attrs["t_end"]) / float(f.attrs["dt_out"])) + 1
     r = subprocess.run(resume, cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
     assert all(Path(m).exists() for m in members)
