@@ -6,6 +6,8 @@ from __future__ import annotations
 import math
 import re
 
+from .figure_registry import FIGURES
+
 _DIGITS = ["Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine"]
 
 
@@ -159,68 +161,10 @@ def numbers_table_tex(numbers: dict[str, dict], head: str) -> str:
             "\n".join(rows) + "\n\\bottomrule\n\\end{longtable}}\n")
 
 
-# Captions written from the paper's, with the run's own parameters; figure 8 and S1 go beyond the paper.
-CAPTIONS = {
-    "fig1_developed_structures": (
-        "Developed shock structures for media governed by purely inelastic ($u^*=0$, collisions elastic above "
-        "$\\eta = {eta_elastic}$) and viscoelastic ($u^*={ustar}$) collisions, continuum 1D, $u_p={up}$, "
-        "$\\varepsilon={eps}$: temperature on the $x$--$t$ plane with the shock front $x_s$ (green, dashed; top) "
-        "and the profiles at the last time (bottom). "
-        "(The paper's figure 1 is a sketch; this one is drawn from runs.)"),
-    "fig2_xt_temperature": (
-        "Evolution of temperature on an $x$ vs.~$t$ plane, in the piston frame of reference, comparing MD (left, "
-        "{members} members of $N={n}$) and continuum (right, $\\Delta x={dx1}\\,\\lambda_1$) models for $u_p={up}$, "
-        "$u^*={ustar}$ and $\\varepsilon={eps}$. Also shown are select particle paths (white), forward (black) and "
-        "backward (light blue) running characteristics ({sound_speed} sound speed), and the shock front $x_s$ (green, "
-        "dashed: the largest $x$ where $T$ is half way from $T_1$ to its peak). The forward characteristics end where "
-        "they reach $x_s$, which in MD lies behind the foot of the temperature rise, a front several mean free "
-        "paths wide; with the paper's printed sound speed, $\\sqrt{{2}}$ faster in the dilute limit, they would reach "
-        "it sooner (figure S1)."),
-    "fig3_xt_density_pressure": (
-        "Evolution of density and measured pressure (kinetic plus collisional) on an $x$ vs.~$t$ plane, in the piston "
-        "frame of reference, from the MD model, for $u_p={up}$, $u^*={ustar}$ and $\\varepsilon={eps}$. Also shown "
-        "are select particle paths (white), forward (black) and backward (light blue) running characteristics, and "
-        "the shock front $x_s$ (green, dashed)."),
-    "fig4_morphology": (
-        "Comparison of the evolution of shock morphology from MD (top, one member) and continuum 2D (bottom, "
-        "$\\Delta x={dx2}\\,\\lambda_1$, density perturbations of standard deviation {perturb}) models for "
-        "$u_p={up}$, $u^*={ustar}$ and $\\varepsilon={eps}$, within $10\\,\\lambda_1$ of the piston. MD: the local "
-        "density $\\rho/\\rho_1$ of the disks in $0.25\\,\\lambda_1$ bins (a linear scale, on which the clusters of "
-        "the dense layer show); continuum: $\\rho/\\langle\\rho\\rangle_y$, the density relative to its mean across the "
-        "strip, so that a transverse structure of a few per cent shows."),
-    "fig5_xt_up_ratio": (
-        "Comparison of the shock evolution for temperature (top) and pressure (bottom) obtained from MD for varying "
-        "$u_p/u^*$, with $u^*={ustar}$, $\\varepsilon=0.95$ and $\\eta_1={eta}$. Selected particle paths (white) and "
-        "forward running characteristics (black) are shown, where $\\xi=x(t=0)$. Temperature on a log scale with one "
-        "colour range for the three panels; pressure over the piston's ram pressure $\\rho_1 u_p^2$, which scales out "
-        "$u_p$, on one linear scale for the three panels (so that a re-pressurisation of 10--25\\,\\% shows)."),
-    "fig6_relaxation_up_ratio": (
-        "Relaxation time scales $\\tau_R$ obtained for each shocked particle path, where $\\xi=x(t=0)$, for varying "
-        "$u_p/u^*$ and $\\varepsilon=0.95$: MD (points, standard errors of the fit) and continuum (lines). Crosses: "
-        "paths left out (ill-posed fits, or windows shorter than twice the early $\\tau_R$), at their fitted value; "
-        "squares: fits whose asymptote sits at its bound $B=0$."),
-    "fig7_front_relaxation_eps": (
-        "Evolution of the shock front (left) for varying $\\varepsilon$, with $u^*={ustar}$ and $u_p={up}$, MD "
-        "(solid) and continuum (dashed), along with relaxation time scales $\\tau_R$ obtained for each shocked "
-        "particle path (right), where $\\xi=x(t=0)$; crosses and squares as in figure 6."),
-    "fig8_instability": (
-        "Instability measure near the piston face versus time for every case (beyond the paper, which shows the "
-        "instability in pictures only): MD ratio of the mean power of long (wavelength $\\geq 4\\,\\lambda_1$) to "
-        "short transverse density modes, pooled over the members with its jackknife standard error (left), and "
-        "the growth of the transverse density RMS of the continuum 2D runs (right), in bands of distance from the "
-        "piston (the last band, $[0, 5)\\,\\lambda_1$, is the growth test of the claims). The continuum measure is "
-        "drawn from the start of its normalisation window ($t > 0.25$; before it, the seed's first compression at "
-        "the piston). Dotted lines: onset times; dashed: the onset level of each measure."),
-    "figS1_sound_speed_characteristics": (
-        "Forward and backward characteristics of the MD case $u_p={up}$, $\\varepsilon={eps}$ with the sound "
-        "speed consistent with the equation of state (solid) and with the paper's printed formula (dashed), which "
-        "is $\\sqrt{{2}}$ faster in the dilute limit."),
-}
-
-
 def figure_captions(config: dict) -> dict[str, str]:
+    """Each figure's caption (its template in analysis.figure_registry) with the run's parameters."""
     values = dict(up=20, eps=0.95, ustar=config["gas"]["ustar"], eta=config["gas"]["eta"], n=config["md"]["n"],
                   members=config["md"]["members"], dx1=config["continuum_1d"]["dx"], dx2=config["continuum_2d"]["dx"],
                   perturb=config["continuum_2d"]["perturb"], eta_elastic=config["inelastic_1d"]["eta_elastic"],
                   sound_speed=config["analysis"]["sound_speed"])
-    return {name: text.format(**values) for name, text in CAPTIONS.items()}
+    return {f.name: f.caption.format(**values) for f in FIGURES}

@@ -16,11 +16,10 @@ from pathlib import Path
 import h5py
 import pytest
 
+from analysis import figure_registry
 from conftest import ROOT
 
-FIGURES = ["fig1_developed_structures", "fig2_xt_temperature", "fig3_xt_density_pressure", "fig4_morphology",
-           "fig5_xt_up_ratio", "fig6_relaxation_up_ratio", "fig7_front_relaxation_eps", "fig8_instability",
-           "figS1_sound_speed_characteristics"]
+FIGURES = figure_registry.NAMES
 CLAIM_IDS = 12
 SNAKEMAKE = ["snakemake", "--cores", "2", "--config", "profile=ci"]
 

@@ -1,8 +1,11 @@
 # Figures of SPEC section 6 (PNG + PDF + the data behind each, .nc), at screen size in figures/ and at the
-# paper's layout in manuscript/figures/. Cases are read off the config: the paper's main case
-# (u_p = 20, ε = 0.95), the ε = 0.95 cases by u_p (figures 5, 6), the u_p = 20 cases by ε (figure 7).
+# paper's layout in manuscript/figures/. Each figure (name, inputs, draw call, caption) is declared once in
+# analysis/figure_registry.py; its inputs are built here from the cases read off the config: the paper's main
+# case (u_p = 20, ε = 0.95), the ε = 0.95 cases by u_p (figures 5, 6), the u_p = 20 cases by ε (figure 7).
 # (MAIN, UP_SERIES, EPS_SERIES: common.smk, whose checks need them)
-FIGURE_CODE = analysis_code("figures", "products", "ensemble", "characteristics")
+from analysis import figure_registry
+
+FIGURE_CODE = analysis_code("figure_registry", "products", "ensemble")
 
 
 def diag(name):
@@ -17,32 +20,14 @@ def families(name, kind="eos"):
     return f"{R}/analysis/{name}_characteristics_{kind}.nc"
 
 
-FIGURE_INPUTS = {
-    "fig1_developed_structures": lambda: dict(
-        reduced=[reduced(f"inelastic1d_{MAIN}"), reduced(f"cont1d_{MAIN}")],
-        diagnostics=diag(f"inelastic1d_{MAIN}") + diag(f"cont1d_{MAIN}")),
-    "fig2_xt_temperature": lambda: dict(
-        reduced=[reduced(f"md_{MAIN}"), reduced(f"cont1d_{MAIN}")],
-        diagnostics=diag(f"md_{MAIN}") + diag(f"cont1d_{MAIN}"),
-        families=[families(f"md_{MAIN}"), families(f"cont1d_{MAIN}")]),
-    "fig3_xt_density_pressure": lambda: dict(
-        reduced=[reduced(f"md_{MAIN}")], diagnostics=diag(f"md_{MAIN}"), families=[families(f"md_{MAIN}")]),
-    "fig4_morphology": lambda: dict(
-        runs=[f"{R}/runs/md/{MAIN}/member0.h5", f"{R}/runs/cont2d/{MAIN}.h5"]),
-    "fig5_xt_up_ratio": lambda: dict(
-        reduced=[reduced(f"md_{c}") for c in UP_SERIES], diagnostics=sum((diag(f"md_{c}") for c in UP_SERIES), []),
-        families=[families(f"md_{c}") for c in UP_SERIES]),
-    "fig6_relaxation_up_ratio": lambda: dict(
-        diagnostics=sum((diag(f"{m}_{c}") for m in ("md", "cont1d") for c in UP_SERIES), [])),
-    "fig7_front_relaxation_eps": lambda: dict(
-        diagnostics=sum((diag(f"{m}_{c}") for m in ("md", "cont1d") for c in EPS_SERIES), [])),
-    "fig8_instability": lambda: dict(
-        reduced=[reduced(f"md_{c}") for c in MD_CASES],
-        diagnostics=sum((diag(f"md_{c}") for c in MD_CASES), []) + sum((diag(f"cont2d_{c}") for c in CONT2D_CASES), [])),
-    "figS1_sound_speed_characteristics": lambda: dict(
-        reduced=[reduced(f"md_{MAIN}")], diagnostics=diag(f"md_{MAIN}"),
-        families=[families(f"md_{MAIN}", "eos"), families(f"md_{MAIN}", "paper")]),
-}
+def run(path):
+    return f"{R}/runs/{path}"
+
+
+FIGURE_CASES = figure_registry.Cases(main=MAIN, up_series=UP_SERIES, eps_series=EPS_SERIES, md_cases=list(MD_CASES),
+                                     cont2d_cases=list(CONT2D_CASES), diag=diag, reduced=reduced, families=families,
+                                     run=run)
+FIGURE_INPUTS = {f.name: f.inputs(FIGURE_CASES) for f in figure_registry.FIGURES}
 
 
 def all_figures():
@@ -50,7 +35,7 @@ def all_figures():
 
 
 def figure_inputs(wc):
-    return {**FIGURE_INPUTS[wc.figure](), "code": FIGURE_CODE}
+    return {**FIGURE_INPUTS[wc.figure], "code": FIGURE_CODE}
 
 
 rule figure:

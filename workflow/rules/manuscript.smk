@@ -7,7 +7,7 @@ rule manuscript_tex:
     input:
         summary=f"{R}/summary.json",
         claims=f"{R}/claims.json",
-        code=["analysis/manuscript.py", "analysis/manifest.py", "analysis/closures.py"],
+        code=["analysis/manuscript.py", "analysis/figure_registry.py", "analysis/manifest.py", "analysis/closures.py"],
     output:
         numbers=f"{M}/numbers.tex",
         table=f"{M}/numbers_table.tex",

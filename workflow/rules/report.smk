@@ -52,7 +52,7 @@ rule manifest:
                    *expand(f"{R}/reduced/{{name}}.nc", name=DIAGNOSED + CONFIRMATION), *diagnostics_files(),
                    *diagnostics_files(CONFIRMATION),
                    *diagnostics_files(CLAIMED, front="density_front/"),
-                   *sorted({path for inputs in FIGURE_INPUTS.values() for path in inputs().get("families", [])}),
+                   *sorted({path for inputs in FIGURE_INPUTS.values() for path in inputs.get("families", [])}),
                    *(f"{R}/manuscript/{name}" for name in ("numbers.tex", "numbers_table.tex", "claims.tex",
                                                           "figures.tex", "reproduction.pdf")),
                    *(f"{R}/manuscript/figures/{figure}.pdf" for figure in FIGURE_INPUTS)],
