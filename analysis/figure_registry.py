@@ -50,10 +50,17 @@ def _diags(c: Cases, names) -> list[str]:
     return sum((c.diag(n) for n in names), [])
 
 
-def _md_and_continuum(diags: list) -> tuple[list, list]:
-    """Diagnostics listed as all-MD then all-continuum, as (md, continuum)."""
-    half = len(diags) // 2
-    return diags[:half], diags[half:]
+def _md_then_continuum(c: Cases, names) -> dict[str, list[str]]:
+    """The diagnostics of the MD cases `names`, then those of the continuum 1D cases of the same names."""
+    return dict(diagnostics=_diags(c, (f"{m}_{n}" for m in ("md", "cont1d") for n in names)))
+
+
+def _md_and_continuum(draw):
+    """A draw(md_diags, cont_diags) called on diagnostics listed as by `_md_then_continuum`."""
+    def adaptor(x: dict, p: dict):
+        half = len(x["diagnostics"]) // 2
+        return draw(x["diagnostics"][:half], x["diagnostics"][half:], style_name=p["style"])
+    return adaptor
 
 
 def _fig4(x: dict, p: dict):
@@ -139,16 +146,16 @@ FIGURES = (
         "$u_p$, on one linear scale for the three panels (so that a re-pressurisation of 10--25\\,\\% shows)."),
     Figure(
         "fig6_relaxation_up_ratio",
-        lambda c: dict(diagnostics=_diags(c, (f"{m}_{n}" for m in ("md", "cont1d") for n in c.up_series))),
-        lambda x, p: figures.fig6_relaxation_up_ratio(*_md_and_continuum(x["diagnostics"]), style_name=p["style"]),
+        lambda c: _md_then_continuum(c, c.up_series),
+        _md_and_continuum(figures.fig6_relaxation_up_ratio),
         "Relaxation time scales $\\tau_R$ obtained for each shocked particle path, where $\\xi=x(t=0)$, for varying "
         "$u_p/u^*$ and $\\varepsilon=0.95$: MD (points, standard errors of the fit) and continuum (lines). Crosses: "
         "paths left out (ill-posed fits, or windows shorter than twice the early $\\tau_R$), at their fitted value; "
         "squares: fits whose asymptote sits at its bound $B=0$."),
     Figure(
         "fig7_front_relaxation_eps",
-        lambda c: dict(diagnostics=_diags(c, (f"{m}_{n}" for m in ("md", "cont1d") for n in c.eps_series))),
-        lambda x, p: figures.fig7_front_relaxation_eps(*_md_and_continuum(x["diagnostics"]), style_name=p["style"]),
+        lambda c: _md_then_continuum(c, c.eps_series),
+        _md_and_continuum(figures.fig7_front_relaxation_eps),
         "Evolution of the shock front (left) for varying $\\varepsilon$, with $u^*={ustar}$ and $u_p={up}$, MD "
         "(solid) and continuum (dashed), along with relaxation time scales $\\tau_R$ obtained for each shocked "
         "particle path (right), where $\\xi=x(t=0)$; crosses and squares as in figure 6."),
