@@ -130,8 +130,8 @@ FIGURES = (
         "$\\Delta x={dx2}\\,\\lambda_1$, density perturbations of standard deviation {perturb}) models for "
         "$u_p={up}$, $u^*={ustar}$ and $\\varepsilon={eps}$, within $10\\,\\lambda_1$ of the piston. MD: the local "
         "density $\\rho/\\rho_1$ of the disks in $0.25\\,\\lambda_1$ bins (a linear scale, on which the clusters of "
-        "the dense layer show); continuum: $\\rho/\\langle\\rho\\rangle_y$, the density relative to its mean across the "
-        "strip, so that a transverse structure of a few per cent shows."),
+        "the dense layer show); continuum: $\\rho/\\langle\\rho\\rangle_y$, the density relative to its mean across "
+        "the strip, so that a transverse structure of a few per cent shows."),
     Figure(
         "fig5_xt_up_ratio",
         lambda c: dict(reduced=[c.reduced(f"md_{n}") for n in c.up_series],
