@@ -3,6 +3,7 @@
 Every figure is a function ``figN_...(inputs..., style)`` returning (matplotlib Figure, xarray Dataset of
 the data drawn), so the workflow can write PNG + PDF and the data behind each figure, at screen size or
 at the paper's layout (``style="manuscript"``: 0.5 of a 6.5 in line per panel, 8 pt fonts).
+Each figure is declared (name, inputs, draw call, caption) in analysis/figure_registry.py.
 Piston frame throughout: x (distance from the piston face, λ1) horizontal, t vertical. Characteristics in
 the paper's colours: particle paths P white, C+ black, C- blue. Every curve has a legend entry, and keys sit
 below the panels (``figure_key``, ``legend_below``) wherever a legend inside could hide data; times carry
