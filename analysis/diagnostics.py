@@ -89,7 +89,7 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
                                  for c in (1, structure.PULLBACK_CELLS, 4)}
 
     field = characteristics.FlowField(ds, sound_speed=sound_speed)
-    out["c_minus_from_stop"] = _c_minus_from_stop(ds, out, x_s, sound_speed)
+    out["c_minus_from_stop"] = _c_minus_from_stop(ds, out, x_s, field, sound_speed)
     xi = default_xi(x_s, out["up"], n=n_paths) if xi is None else np.asarray(xi, float)
     if xi.size:
         paths = characteristics.particle_paths(field, xi)
@@ -132,9 +132,11 @@ def _half_speed_time(v: xr.DataArray) -> float:
     return float(slow.time[0]) if slow.sizes["time"] else np.nan
 
 
-def _c_minus_from_stop(ds: xr.Dataset, out: dict, x_s: xr.DataArray, sound_speed: str) -> dict:
+def _c_minus_from_stop(ds: xr.Dataset, out: dict, x_s: xr.DataArray, field: characteristics.FlowField,
+                       sound_speed: str) -> dict:
     """t_stop (the front stops: the pullback's start, else the stall's), and t_C-, the time the C-
-    launched from the front at t_stop reaches the piston, with either sound speed (SPEC section 8)."""
+    launched from the front at t_stop reaches the piston, with either sound speed (SPEC section 8;
+    ``field`` is the case's own, of ``sound_speed``)."""
     pb, st = out["pullback"], out["stall"]
     t_stop = pb["t_start"] if products.flag(pb["occurred"]) else (st["t_start"] if products.flag(st["stalled"]) else np.nan)
     res = dict(t_stop=t_stop, stopped_by="pullback" if products.flag(pb["occurred"]) else
@@ -142,7 +144,8 @@ def _c_minus_from_stop(ds: xr.Dataset, out: dict, x_s: xr.DataArray, sound_speed
     for kind in ("eos", "paper"):
         t_c = np.nan
         if np.isfinite(t_stop):
-            curve = characteristics.c_minus(characteristics.FlowField(ds, sound_speed=kind), x_s, [t_stop])
+            flow = field if kind == sound_speed else characteristics.FlowField(ds, sound_speed=kind)
+            curve = characteristics.c_minus(flow, x_s, [t_stop])
             if str(curve["stop_reason"].values[0]) == "piston":
                 t_c = float(curve["t_stop"].values[0])
         res[f"t_c_minus_{kind}"] = t_c
@@ -154,7 +157,10 @@ def _instability(ds: xr.Dataset, name: str, until: float) -> dict:
     """Onsets per band over t ≤ ``until`` (after the planar window's start: the first compression is no
     instability), their jackknife errors (MD: the onsets of the leave-one-out ensembles) and the onsets
     at the level halved and doubled."""
-    series = ds[name].where(ds.time <= until + 1e-9, drop=True)
+    def judged(da):  # the times stability is judged over
+        return da.where(da.time <= until + 1e-9, drop=True)
+
+    series = judged(ds[name])
     level = float(series.attrs.get("threshold", instability.THRESHOLD))
     after = float(np.asarray(series.attrs.get("planar_window", [0.0]))[0])
     bands = [int(b) for b in series.band.values]
@@ -170,12 +176,11 @@ def _instability(ds: xr.Dataset, name: str, until: float) -> dict:
         floor = instability.null_quantile(int(series.attrs["dof_long"]), int(series.attrs["dof_short"]),
                                           int(series.attrs.get("members", 1)))
     res["onset_at_level"] = {k: onsets(series, max(f * level, floor)) for k, f in LEVEL_FACTORS.items()}
-    res["onset_se"] = {b: np.nan for b in bands}
     if f"{name}_se" in ds:
-        res["series_se"] = ds[f"{name}_se"].where(ds.time <= until + 1e-9, drop=True)
+        res["series_se"] = judged(ds[f"{name}_se"])
     if "power_long" in ds and ds.sizes.get("member", 0) >= 3:
-        pl = ds["power_long"].where(ds.time <= until + 1e-9, drop=True)
-        ps = ds["power_short"].where(ds.time <= until + 1e-9, drop=True)
+        res["onset_se"] = {}
+        pl, ps = judged(ds["power_long"]), judged(ds["power_short"])
         loo = (pl.sum("member") - pl) / (ps.sum("member") - ps)
         for b in bands:
             t = xr.DataArray([instability.onset_time(loo.isel(member=m).sel(band=b), threshold=level, after=after)

@@ -326,10 +326,10 @@ def pullback_deterministic(x_s: xr.DataArray, cell: float, cells: float = PULLBA
                     min_drop=cells * cell, samples=samples)
     v, t = s.values, s.time.values
     runmax = np.maximum.accumulate(v)
-    retreat = runmax - v >= cells * cell
+    drawdown = runmax - v
+    retreat = drawdown >= cells * cell
     run = np.convolve(retreat.astype(int), np.ones(samples, int), mode="valid")
     hits = np.flatnonzero(run == samples)
-    drawdown = runmax - v
     if hits.size == 0:
         i_end = int(np.argmax(drawdown))
         i_start = int(np.argmax(v[: i_end + 1]))

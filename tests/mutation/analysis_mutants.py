@@ -73,7 +73,7 @@ M = [
 ("Cl10","claims.py","if abs(difference) + errors * se <= tolerance:","if abs(difference) - errors * se <= tolerance:","equivalence: noise makes agreement easier"),
 ("Cl11","claims.py","row[\"holds\"] = equivalent(onset - t_c, se, tolerance)","row[\"holds\"] = equivalent(onset - cm[\"t_stop\"], se, tolerance)","onset compared with t_stop, not t_C-"),
 ("Cl12","structure.py","return (min(overshoot, rise), overshoot, rise,","return (overshoot, overshoot, rise,","re-pressurisation: a wiggle of a decay counts"),
-("Cl13","structure.py","retreat = runmax - v >= cells * cell","retreat = runmax - v >= 0.5 * cells * cell","deterministic pullback at half the cells"),
+("Cl13","structure.py","retreat = drawdown >= cells * cell","retreat = drawdown >= 0.5 * cells * cell","deterministic pullback at half the cells"),
 ("D1","diagnostics.py","good = good.isel(xi=slice(0, max(n // 3, 1)))","good = good.isel(xi=slice(-max(n // 3, 1), None))","tau early = last third"),
 ("D2","diagnostics.py","out[\"relaxation\"] = relaxation.relaxation_times(T_along, t_cross, noisy=noisy)","out[\"relaxation\"] = relaxation.relaxation_times(T_along, noisy=noisy)","t_cross not passed"),
 ("D3","diagnostics.py","xi_max = float((s + up * s.time).max())","xi_max = float(s.max())","default xi ignores upstream advection"),
