@@ -154,7 +154,7 @@ def check_md_box(config: dict) -> None:
 
 
 def check_continuum_grids(config: dict) -> None:
-    """The continuum grids as granular-euler's own rules see them: at least 4 cells along x, a row of
+    """The continuum grids as granular-continuum's own rules see them: at least 4 cells along x, a row of
     square cells across the 2D height, perturbation cells of at least a tenth of a grid cell, and the
     perturbed densities 1 ± 3 perturb below close packing."""
     eta = config["gas"]["eta"]

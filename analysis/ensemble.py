@@ -306,8 +306,8 @@ def reduce_continuum(path: str | Path, bands=instability.DEFAULT_BANDS, threshol
     """A continuum output reduced to the MD variable names; 2D runs add the density-RMS growth. A file
     another engine wrote is refused (MemberError naming it)."""
     prof = open_group(path, "profiles")
-    if prof.attrs.get("engine") != "granular-euler":
-        raise MemberError(f"{path}: written by {prof.attrs.get('engine', 'no engine')}, not granular-euler")
+    if prof.attrs.get("engine") != "granular-continuum":
+        raise MemberError(f"{path}: written by {prof.attrs.get('engine', 'no engine')}, not granular-continuum")
     out = prof[[v for v in CONTINUUM_FIELDS if v in prof]]
     dim = int(prof.attrs.get("dim", 2 if "density_rms" in prof else 1))
     if "density_rms" in prof:

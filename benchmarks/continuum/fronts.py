@@ -1,4 +1,4 @@
-"""Shock-front summary of 1D granular-euler runs (benchmarks/continuum/run.sh): for each file, the
+"""Shock-front summary of 1D granular-continuum runs (benchmarks/continuum/run.sh): for each file, the
 front x_s(t) (largest x with T >= (T1 + T_peak)/2, SPEC section 5), its first maximum, the minimum
 after it (pullback), x_s(6), the smoothed minimum front speed and the speed over the last unit of time.
 Usage: fronts.py LABEL=FILE ..."""

@@ -1,4 +1,4 @@
-"""Figures of the granular-euler benchmark runs (benchmarks/continuum/run.sh): the 1D paper case on
+"""Figures of the granular-continuum benchmark runs (benchmarks/continuum/run.sh): the 1D paper case on
 the x–t plane (temperature and density, with the shock front of SPEC section 5: the largest x where
 T >= (T1 + T_peak)/2), and the 2D density snapshots. Prints the front position x_s(t)."""
 import sys

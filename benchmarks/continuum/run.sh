@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of the continuum engine granular-euler: cell updates per second on a 2D
+# Benchmark of the continuum engine granular-continuum: cell updates per second on a 2D
 # 256x256 piston problem with the granular EOS and the cooling source, and the wall times of the
 # paper-scale runs (SPEC section 4) to t = 6 at u_p = 20, eps = 0.95, u* = 10; writes RESULTS.md
 # and the figures next to this script. Usage: benchmarks/continuum/run.sh [--skip-fine]
@@ -8,8 +8,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 cd "$root"
 [ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build build --target granular-euler -j2 > /dev/null
-bin=build/bin/granular-euler
+cmake --build build --target granular-continuum -j2 > /dev/null
+bin=build/bin/granular-continuum
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 attr() { /usr/bin/python3 -c "import h5py,sys; print(h5py.File(sys.argv[1]).attrs[sys.argv[2]])" "$1" "$2"; }
@@ -61,7 +61,7 @@ fronts=$(MPLBACKEND=Agg /usr/bin/python3 "$here/plot.py" "$work/p1.h5" "$work/p2
 
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
 cat > "$here/RESULTS.md" <<MD
-# granular-euler benchmark
+# granular-continuum benchmark
 
 Produced by \`benchmarks/continuum/run.sh\` on $(date -u +%Y-%m-%d) at commit $(git rev-parse --short HEAD),
 $cpu, one core (the machine was shared; rates vary by ~20 % between runs).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bit-for-bit check of two builds of the engines: runs every granular-md and granular-euler command
+# Bit-for-bit check of two builds of the engines: runs every granular-md and granular-continuum command
 # line of the given workflow profiles (as `snakemake -n -p` prints them) with the binaries of OLD_DIR
 # and of NEW_DIR, alternately, each in its own directory with the same relative --out path, and
 # compares every pair of outputs: the root attributes with h5py (compare_root.py), all but the timing
@@ -48,7 +48,7 @@ if [ -n "${RECORD:-}" ]; then
   {
     echo "# Engine outputs of two builds compared bit for bit"
     echo
-    echo "Written by \`benchmarks/md/compare_outputs.sh\` on $(date -u +%Y-%m-%d): every granular-md and granular-euler"
+    echo "Written by \`benchmarks/md/compare_outputs.sh\` on $(date -u +%Y-%m-%d): every granular-md and granular-continuum"
     echo "command line of the profiles ${profiles[*]} (as \`snakemake -n -p\` prints them), run with two builds"
     for engine in "${!commits[@]}"; do
       read -r old_commit new_commit <<<"${commits[$engine]}"

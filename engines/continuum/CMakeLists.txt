@@ -1,9 +1,9 @@
-# Continuum engine granular-euler (SPEC section 4): the solver as a library (used by the tests)
+# Continuum engine granular-continuum (SPEC section 4): the solver as a library (used by the tests)
 # and the command-line program.
-add_library(granular_euler_core STATIC simulation.cpp bvals/boundaries.cpp)
-target_include_directories(granular_euler_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(granular_euler_core PUBLIC granular_common)
+add_library(granular_continuum_core STATIC simulation.cpp bvals/boundaries.cpp)
+target_include_directories(granular_continuum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granular_continuum_core PUBLIC granular_common)
 
-add_executable(granular-euler main.cpp flags.cpp problems/piston.cpp problems/riemann.cpp outputs/profiles.cpp)
-target_link_libraries(granular-euler PRIVATE granular_euler_core granular_common)
-record_git_commit(granular-euler engines/common engines/continuum CMakeLists.txt cmake)
+add_executable(granular-continuum main.cpp flags.cpp problems/piston.cpp problems/riemann.cpp outputs/profiles.cpp)
+target_link_libraries(granular-continuum PRIVATE granular_continuum_core granular_common)
+record_git_commit(granular-continuum engines/common engines/continuum CMakeLists.txt cmake)

@@ -1,4 +1,4 @@
-// The run-time choices of granular-euler (EOS, Riemann solver, slope limiter) as enums, each with the
+// The run-time choices of granular-continuum (EOS, Riemann solver, slope limiter) as enums, each with the
 // one table of its flag names (--eos, --riemann, --limiter): the flags are read into these once, and
 // the solver dispatches on them to templates instantiated per choice (simulation.cpp).
 #pragma once

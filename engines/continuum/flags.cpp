@@ -1,4 +1,4 @@
-// The flags of granular-euler and their checks (see flags.hpp).
+// The flags of granular-continuum and their checks (see flags.hpp).
 #include "flags.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The flags of granular-euler (SPEC section 7) and the checks across them, run before any work
+// The flags of granular-continuum (SPEC section 7) and the checks across them, run before any work
 // (states of a Riemann problem, the EOS a problem needs, perturbation range, output intervals, grid
 // size and memory, time-step count).
 #pragma once

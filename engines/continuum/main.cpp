@@ -1,4 +1,4 @@
-// granular-euler: the continuum engine of the reproduction of Sirmas & Radulescu (piston-driven
+// granular-continuum: the continuum engine of the reproduction of Sirmas & Radulescu (piston-driven
 // shocks in granular gases with viscoelastic collisions), SPEC sections 2, 4 and 7: the flags
 // (flags.hpp), the grid, the problem's initial state (problems/), the time loop to every output and
 // snapshot time, and the output file (outputs/; written to a temporary name, renamed when complete).
@@ -79,7 +79,7 @@ double run(const Flags& f, Simulation& sim, const Problem& problem, H5Group& sna
 
 int main(int argc, char** argv) {
   Flags f;
-  Cli cli("granular-euler", "Second-order Godunov solver of the granular Euler equations (SPEC section 4)");
+  Cli cli("granular-continuum", "Second-order Godunov solver of the granular Euler equations (SPEC section 4)");
   declare_flags(cli, f);
   cli.parse(argc, argv);
   try {
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     check_steps(f, sim, cli);
 
     H5File file(f.out);
-    file.provenance("granular-euler", cli.parameters());
+    file.provenance("granular-continuum", cli.parameters());
     H5Group snapshots = file.root().group("snapshots");
     Profiles profiles;
     const double measured = run(f, sim, problem, snapshots, profiles);
@@ -117,10 +117,10 @@ int main(int argc, char** argv) {
                             {"wall_seconds", wall},
                             {"cell_updates_per_second", wall > 0 ? updates / wall : 0.0}});
     file.commit();
-    std::printf("granular-euler: %d x %d cells, %ld steps, %.3g s, %.3g cell updates/s -> %s\n", grid.nx, grid.ny,
+    std::printf("granular-continuum: %d x %d cells, %ld steps, %.3g s, %.3g cell updates/s -> %s\n", grid.nx, grid.ny,
                 sim.steps(), wall, wall > 0 ? updates / wall : 0.0, f.out.c_str());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "granular-euler: error: %s\n", e.what());
+    std::fprintf(stderr, "granular-continuum: error: %s\n", e.what());
     return 1;
   }
   return 0;

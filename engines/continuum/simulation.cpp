@@ -1,4 +1,4 @@
-// The driver of granular-euler (see simulation.hpp).
+// The driver of granular-continuum (see simulation.hpp).
 #include "simulation.hpp"
 
 #include <algorithm>

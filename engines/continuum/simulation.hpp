@@ -1,4 +1,4 @@
-// The finite-volume driver of granular-euler (SPEC section 4): conserved (ρ, ρu, ρv, E) on a
+// The finite-volume driver of granular-continuum (SPEC section 4): conserved (ρ, ρu, ρv, E) on a
 // uniform grid, second-order MUSCL-Hancock (muscl_hancock.hpp), Riemann solver, limiter and EOS
 // chosen at run time (choices.hpp: enums, dispatched once to templates), CFL time step, and the cooling source by Strang splitting:
 //   U^{n+1} = C(Δt/2) H(Δt) C(Δt/2) U^n   (C: cooling per cell, H: hydrodynamics).

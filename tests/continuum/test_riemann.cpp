@@ -1,4 +1,4 @@
-// Shock-tube verification of granular-euler with the ideal-gas EOS (γ = 1.4) against the exact
+// Shock-tube verification of granular-continuum with the ideal-gas EOS (γ = 1.4) against the exact
 // Riemann solver of Toro ch. 4 (exact_riemann.hpp): Sod, and Toro's five tests (Toro, "Riemann
 // Solvers and Numerical Methods for Fluid Dynamics", 3rd ed., table 4.1 / section 10.8).
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Mutation check of the MD engine's tests: seeds each plausible bug of md_mutants.py (the collision
 rule, the collision, prediction, sampling, set-up), one at a time, into a scratch git worktree of
-HEAD, rebuilds granular-md, granular-euler and test_md there (one compile job) and runs the engine's C++ tests and its
+HEAD, rebuilds granular-md, granular-continuum and test_md there (one compile job) and runs the engine's C++ tests and its
 Python tests (tests/python/test_md_*.py); a mutant they do not catch is reported SURVIVED. The
 unmutated tree must build and pass first. A test run that hangs (past 120 s, 180 s) or crashes counts
 as caught, and says so ("(hang)"); a mutant that does not compile is reported "error". The scratch
@@ -27,7 +27,7 @@ def main(selected):
                        capture_output=True)
         (work / "build").symlink_to(build)
         py_tests = test_files(work, "test_md_*.py")
-        make = ["make", "-C", build, "-j1", "granular-md", "granular-euler", "test_md"]  # (an MD output test also runs granular-euler)
+        make = ["make", "-C", build, "-j1", "granular-md", "granular-continuum", "test_md"]  # (an MD output test also runs granular-continuum)
         made = run(make, work, 1800)
         if made is None or made.returncode != 0:
             print("the unmutated engine does not build", file=sys.stderr)

@@ -76,7 +76,7 @@ def _members(tmp_path, seeds=(1, 2, 3)):
     (lambda f: f.attrs.modify("seed", 1), "member2.h5: seed 1 again"),
     (lambda f: f["profiles/count"].__setitem__((1, 4), 836299.0), "member2.h5: the strips hold 836.* disks at output 1, not n = 400"),
     (lambda f: f["diagnostics/dissipated"].__setitem__(2, 21.0), "member2.h5: energy balance off by 0.0037 of the kinetic energy at output 2"),
-    (lambda f: f.attrs.modify("engine", "granular-euler"), "member2.h5: written by granular-euler, not granular-md"),
+    (lambda f: f.attrs.modify("engine", "granular-continuum"), "member2.h5: written by granular-continuum, not granular-md"),
     (lambda f: f.__delitem__("diagnostics"), "member2.h5: no profiles/count or energy diagnostics"),
 ])
 def test_reduce_md_refuses_a_member_that_does_not_belong(tmp_path, edit, problem):
@@ -116,7 +116,7 @@ def test_a_flipped_byte_in_an_engine_member_stops_the_reduction(bin_dir, tmp_pat
 
 def test_reduce_continuum_refuses_an_md_file(tmp_path):
     paths = _members(tmp_path, seeds=(1,))
-    with pytest.raises(ensemble.MemberError, match="member0.h5: written by granular-md, not granular-euler"):
+    with pytest.raises(ensemble.MemberError, match="member0.h5: written by granular-md, not granular-continuum"):
         ensemble.reduce_continuum(paths[0])
 
 
@@ -128,7 +128,7 @@ def test_reduce_continuum_2d(tmp_path):
                       coords={"time": t, "x": x})
     prof["density_rms"] = (("time", "x"), rms)
     path = tmp_path / "cont2d.h5"
-    _write(path, {"profiles": prof}, {"engine": "granular-euler", "dim": 2, "eta": 0.012, "eps": 0.95,
+    _write(path, {"profiles": prof}, {"engine": "granular-continuum", "dim": 2, "eta": 0.012, "eps": 0.95,
                                       "up": 20.0, "ustar": 10.0})
     red = ensemble.reduce_continuum(path)
     assert red.attrs["model"] == "cont2d" and ensemble.case_name(red.attrs) == "cont2d_up20_eps0.95"

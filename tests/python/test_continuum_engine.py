@@ -1,4 +1,4 @@
-"""granular-euler at the HDF5 level (SPEC sections 4 and 7): layout and provenance, flag errors,
+"""granular-continuum at the HDF5 level (SPEC sections 4 and 7): layout and provenance, flag errors,
 the non-physical-state stop, and homogeneous cooling with the threshold against scipy's solve_ivp."""
 import math
 import signal
@@ -15,7 +15,7 @@ from conftest import run
 
 
 def euler(bin_dir):
-    return bin_dir / "granular-euler"
+    return bin_dir / "granular-continuum"
 
 
 def test_riemann_output_layout_and_provenance(bin_dir, tmp_path):
@@ -38,7 +38,7 @@ def test_riemann_output_layout_and_provenance(bin_dir, tmp_path):
     np.testing.assert_allclose(plateau["p"], 0.30313, rtol=2e-3)
     np.testing.assert_allclose(plateau["ux"], 0.92745, rtol=2e-3)
     a = provenance(out)
-    assert a["engine"] == "granular-euler" and a["problem"] == "riemann" and a["eos"] == "ideal"
+    assert a["engine"] == "granular-continuum" and a["problem"] == "riemann" and a["eos"] == "ideal"
     assert a["cells"] == 400 and a["cell_updates_per_second"] > 0 and a["wall_seconds"] >= 0
     assert set(a) >= {"version", "git_commit", "d", "riemann", "limiter", "cfl"}
 
@@ -142,7 +142,7 @@ def test_bad_flags_stop_with_one_line(bin_dir, tmp_path, args, pattern):
     r = run([euler(bin_dir), *args], cwd=tmp_path)
     assert r.returncode == 2
     lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("granular-euler: error:") and pattern in lines[0], r.stderr
+    assert len(lines) == 1 and lines[0].startswith("granular-continuum: error:") and pattern in lines[0], r.stderr
     assert not list(tmp_path.iterdir())
 
 
@@ -186,7 +186,7 @@ def _long_run(tmp_path, bin_dir, preexec_fn=_default_signals):
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_an_interrupted_run_leaves_no_file(bin_dir, tmp_path, sig):
-    # granular-euler writes as it goes: the temporary file must go too when the run is stopped.
+    # granular-continuum writes as it goes: the temporary file must go too when the run is stopped.
     proc = _long_run(tmp_path, bin_dir)
     try:
         assert list(tmp_path.iterdir()), "the run never opened its temporary file"

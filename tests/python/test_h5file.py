@@ -34,7 +34,7 @@ CONTINUUM_RUN = ["--dim", "2", "--length", "10", "--height", "3", "--dx", "0.3",
 
 
 def engine_runs(bin_dir):
-    return [(bin_dir / "granular-md", MD_RUN), (bin_dir / "granular-euler", CONTINUUM_RUN)]
+    return [(bin_dir / "granular-md", MD_RUN), (bin_dir / "granular-continuum", CONTINUUM_RUN)]
 
 
 def datasets(path):

@@ -180,7 +180,7 @@ def test_unwritable_output(bin_dir, tmp_path):
     assert r.returncode == 2 and "--out" in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
 
 
-@pytest.mark.parametrize("engine", ["granular-md", "granular-euler"])
+@pytest.mark.parametrize("engine", ["granular-md", "granular-continuum"])
 def test_an_output_path_that_is_no_regular_file_is_left_alone(bin_dir, tmp_path, engine):
     # The finished file is renamed over --out: it had replaced a FIFO, a symbolic link (not its
     # target), and as root /dev/null itself, with an HDF5 file.

@@ -118,7 +118,7 @@ def test_every_product_says_where_it_came_from(ci_run):
     assert md["engines"].startswith("granular-md ") and md["engine"] == "granular-md" and len(md["seeds"]) == 2
     assert "seed" not in md  # (the first member's)
     for path in (ci_run / "figures" / "fig2_xt_temperature.nc", ci_run / "claims.json", ci_run / "summary.json"):
-        assert "granular-md" in stamps[path]["engines"] and "granular-euler" in stamps[path]["engines"], path
+        assert "granular-md" in stamps[path]["engines"] and "granular-continuum" in stamps[path]["engines"], path
     for name in ("claims.md", "summary.md"):
         assert f"git commit {commit}" in (ci_run / name).read_text().splitlines()[-1], name
 

@@ -1,6 +1,6 @@
 # Build: the engines, rebuilt when a source of theirs changes (so their runs are redone).
 def engine_sources(engine):
-    part = {"granular-md": "md", "granular-euler": "continuum"}[engine]
+    part = {"granular-md": "md", "granular-continuum": "continuum"}[engine]
     files = ["CMakeLists.txt"] + glob("cmake/*") + glob("engines/common/*")
     files += glob(f"engines/{part}/**/*", recursive=True)
     # Only what the compiler reads: editing an engine's README reruns nothing.
@@ -13,7 +13,7 @@ rule build_engine:
     output:
         "build/bin/{engine}",
     wildcard_constraints:
-        engine="granular-md|granular-euler",
+        engine="granular-md|granular-continuum",
     log:
         "build/logs/{engine}.log",
     threads: workflow.cores

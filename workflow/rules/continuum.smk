@@ -20,7 +20,7 @@ def continuum_flags(wc):
 
 rule continuum:
     input:
-        engine="build/bin/granular-euler",
+        engine="build/bin/granular-continuum",
     output:
         f"{R}/runs/{{model}}/{{case}}.h5",
     wildcard_constraints:

@@ -1,4 +1,4 @@
-// Profiles and snapshots of granular-euler (see profiles.hpp).
+// Profiles and snapshots of granular-continuum (see profiles.hpp).
 #include "outputs/profiles.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The profile series of granular-euler (SPEC section 7): per output time and cell column, ρ, u_x,
+// The profile series of granular-continuum (SPEC section 7): per output time and cell column, ρ, u_x,
 // u_y, T, T_xx, T_yy, p, p_xx, c and (2D) the transverse density RMS. In 2D they are strip averages
 // as the MD engine's are over its disks: velocities mass-weighted, and temperatures and pressures
 // moments about that mean velocity, so that velocity differences across y count as the disks'

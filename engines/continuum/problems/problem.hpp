@@ -1,4 +1,4 @@
-// A problem of granular-euler: its boundaries, its initial state per cell, the units of its outputs,
+// A problem of granular-continuum: its boundaries, its initial state per cell, the units of its outputs,
 // and the check after each output time that the solution is still the problem's. Problems:
 // problems/piston.cpp (SPEC section 4, the paper's), problems/riemann.cpp (shock tubes, Toro's tests).
 // A new problem: a function returning one of these, and a --problem word in flags.cpp.
