@@ -96,3 +96,22 @@ def sound_speed(T_over_T1, density, eta1, eps=1.0, kind="eos"):
     if kind == "paper":
         return sound_speed_paper(T, eta)
     raise ValueError(f"sound speed kind must be 'eos' or 'paper', not {kind!r}")
+
+
+def enskog_transport(T, eta, eta1):
+    """Enskog transport coefficients (μ, μ_b, κ) of smooth elastic hard disks in code units (SPEC section 10).
+
+    Gass (1971), J. Chem. Phys. 54, 1898; Garzó & Dufty (1999), Phys. Rev. E 59, 5895, at d = 2, α = 1
+    (first Sonine approximation), χ = g2(η):
+    μ = μ0 [1/χ + 2η + (1 + 8/π) η² χ], μ_b = (16/π) μ0 η² χ, κ = κ0 [1/χ + 3η + (9/4 + 4/π) η² χ],
+    μ0 = (1/(2d)) √(mT/π), κ0 = (2/d) √(T/(πm)) = 4 μ0/m. In code units (ρ1 = m n1) μ0 = √(T/π)/(2 d n1)
+    with d, n1 of η1, and 1/(d n1) = √(2π) g2(η1). A mirror of engines/common/closures.hpp.
+    """
+    T = np.asarray(T, dtype=float)
+    mu0 = 0.5 * np.sqrt(2.0 * np.pi) * g2(eta1) * np.sqrt(T / np.pi)
+    chi = g2(eta)
+    e2chi = eta**2 * chi
+    mu = mu0 * (1.0 / chi + 2.0 * eta + (1.0 + 8.0 / np.pi) * e2chi)
+    mu_b = mu0 * (16.0 / np.pi) * e2chi
+    kappa = 4.0 * mu0 * (1.0 / chi + 3.0 * eta + (9.0 / 4.0 + 4.0 / np.pi) * e2chi)
+    return mu, mu_b, kappa

@@ -66,3 +66,30 @@ TEST(Closures, CoolingIsHaffRate) {
   EXPECT_LT(cooling_rate(kT1, eta, eps, 10.0, d), 0.0);
   EXPECT_EQ(cooling_rate(kT1, eta, 1.0, 0.0, d), 0.0);
 }
+
+// Enskog transport (SPEC section 10) at η1 = 0.012 in code units, against the table that
+// tests/python/test_analysis_closures.py computes from the d-dimensional Enskog formulas (checked there
+// against Chapman & Cowling's spheres at d = 3): the C++ closures and their Python mirror agree.
+TEST(Closures, EnskogTransportAgainstIndependentTable) {
+  struct Row { double T, eta, mu, mu_b, kappa; };
+  for (const Row& r : {Row{0.5, 0.012, 0.512493901985, 0.000380805071557, 2.07442611447},
+                       Row{0.5, 0.1, 0.554841351688, 0.0306356149399, 2.42261837892},
+                       Row{3.0, 0.3, 2.15910403972, 1.01427809233, 10.1156105125},
+                       Row{50.0, 0.4, 12.9254568033, 9.51506158134, 59.680641194}}) {
+    const Transport t = enskog_transport(r.T, r.eta, 0.012);
+    EXPECT_NEAR(t.shear, r.mu, 2e-10 * r.mu) << r.eta;
+    EXPECT_NEAR(t.bulk, r.mu_b, 2e-10 * r.mu_b) << r.eta;
+    EXPECT_NEAR(t.conductivity, r.kappa, 2e-10 * r.kappa) << r.eta;
+  }
+}
+
+TEST(Closures, EnskogDiluteLimitIsChapmanEnskogForDisks) {
+  // μ0 = (1/(2d)) √(mT/π), κ0 = (2/d) √(T/(πm)) per disk; code units divide by n1 (ρ1 = m n1).
+  const double eta1 = 0.012, d = diameter(eta1), n1 = number_density(eta1);
+  for (double T : {0.5, 7.0}) {
+    const Transport t = enskog_transport(T, 1e-12, eta1);
+    EXPECT_NEAR(t.shear, std::sqrt(T / M_PI) / (2 * d) / n1, 1e-10 * t.shear);
+    EXPECT_NEAR(t.conductivity, 2 / d * std::sqrt(T / M_PI) / n1, 1e-10 * t.conductivity);
+    EXPECT_LT(t.bulk, 1e-20);
+  }
+}

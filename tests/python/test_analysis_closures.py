@@ -81,3 +81,73 @@ def test_cooling_rate_hand_value_and_scalings():
     assert float(c.cooling_rate(1.0, eta, 0.5, 0.0, d) / c.cooling_rate(1.0, eta, 0.9, 0.0, d)) == pytest.approx(
         0.75 / 0.19, rel=1e-12)
     assert float(c.cooling_rate(0.0, eta, 0.9, 0.0, d)) == 0.0
+
+
+# Enskog transport, written independently of analysis.closures: the d-dimensional first-Sonine
+# Enskog coefficients of elastic hard spheres (Garzó & Dufty 1999 at α = 1, c* = 0) in units of the
+# dilute values, with φ the packing fraction and χ the contact value,
+#   μ/μ0 = [1 + 2^d φχ/(d+2)]²/χ + (d/(d+2)) μ_b/μ0,   μ_b/μ0 = 2^{2d+2} φ²χ / (π(d+2)),
+#   κ/κ0 = [1 + 3·2^{d-1} φχ/(d+2)]²/χ + 2^{2d+2} (d-1) φ²χ / (π(d+2)²),
+# and the dilute Chapman–Enskog values μ0 = ((d+2)/8) Γ(d/2) π^{-(d-1)/2} σ^{1-d} √(mT),
+# κ0 = d(d+2)/(2(d-1)) μ0/m (k_B = 1).
+def _enskog_d(d, phi, chi):
+    mu_b = 2 ** (2 * d + 2) * phi**2 * chi / (np.pi * (d + 2))
+    mu = (1 + 2**d * phi * chi / (d + 2)) ** 2 / chi + d / (d + 2) * mu_b
+    kappa = (1 + 3 * 2 ** (d - 1) * phi * chi / (d + 2)) ** 2 / chi + 2 ** (2 * d + 2) * (d - 1) * phi**2 * chi / (
+        np.pi * (d + 2) ** 2)
+    return mu, mu_b, kappa
+
+
+def _dilute_d(d, sigma, T, m=1.0):
+    from math import gamma
+    mu0 = (d + 2) / 8 * gamma(d / 2) * np.pi ** (-(d - 1) / 2) * sigma ** (1 - d) * np.sqrt(m * T)
+    return mu0, d * (d + 2) / (2 * (d - 1)) * mu0 / m
+
+
+def test_enskog_general_d_reproduces_chapman_cowling_spheres():
+    # The d-dimensional form at d = 3 is Chapman & Cowling's dense-sphere result in y = bρχ = 4φχ:
+    # μ/μ0 = (bρ/y)[1 + 4y/5 + (4/25)(1 + 12/π) y²], κ/κ0 = (bρ/y)[1 + 6y/5 + (9/25)(1 + 32/(9π)) y²],
+    # and the dilute μ0 = (5/(16σ²)) √(mT/π), κ0 = (15/4) μ0/m.
+    for phi, chi in [(0.1, 1.3), (0.3, 2.5)]:
+        y = 4 * phi * chi
+        mu, _, kappa = _enskog_d(3, phi, chi)
+        assert mu == pytest.approx((1 + 0.8 * y + 4 / 25 * (1 + 12 / np.pi) * y**2) / chi, rel=1e-12)
+        assert kappa == pytest.approx((1 + 1.2 * y + 9 / 25 * (1 + 32 / (9 * np.pi)) * y**2) / chi, rel=1e-12)
+    mu0, k0 = _dilute_d(3, 0.7, 2.0)
+    assert mu0 == pytest.approx(5 / (16 * 0.7**2) * np.sqrt(2.0 / np.pi), rel=1e-12)
+    assert k0 == pytest.approx(15 / 4 * mu0, rel=1e-12)
+
+
+# (T, η) → (μ, μ_b, κ) in code units at η1 = 0.012, from _enskog_d(2, ...) and _dilute_d(2, ...);
+# tests/common/test_closures.cpp checks the C++ closures against the same table.
+ENSKOG_TABLE = [
+    ((0.5, 0.012), (0.512493901985, 0.000380805071557, 2.07442611447)),
+    ((0.5, 0.1), (0.554841351688, 0.0306356149399, 2.42261837892)),
+    ((3.0, 0.3), (2.15910403972, 1.01427809233, 10.1156105125)),
+    ((50.0, 0.4), (12.9254568033, 9.51506158134, 59.680641194)),
+]
+
+
+def test_enskog_table_from_the_independent_formulas():
+    eta1 = 0.012
+    for (T, eta), expected in ENSKOG_TABLE:
+        # μ0 per disk in units m, λ1, u_rms1, converted to code units by dividing by n1 (ρ1 = m n1).
+        mu0, k0 = _dilute_d(2, c.diameter(eta1), T)
+        scale = np.array([mu0, mu0, k0]) / c.number_density(eta1)
+        ref = scale * np.array(_enskog_d(2, eta, c.g2(eta)))
+        np.testing.assert_allclose(ref, expected, rtol=2e-10)
+        np.testing.assert_allclose(c.enskog_transport(T, eta, eta1), ref, rtol=1e-13)
+
+
+def test_enskog_dilute_limit_is_chapman_enskog_for_disks():
+    # η → 0: μ → μ0 = (1/(2d)) √(mT/π), κ → κ0 = (2/d) √(T/(πm)) = 4 μ0 (per disk; divided by n1 in
+    # code units), μ_b → 0; at T1 and η1 = 0.012, μ0 = √(2π) g2(η1) √(T1/π)/2 = g2(η1)/2.
+    eta1, T = 0.012, 0.5
+    d, n1 = c.diameter(eta1), c.number_density(eta1)
+    mu, mu_b, kappa = c.enskog_transport(T, 1e-12, eta1)
+    assert mu == pytest.approx(np.sqrt(T / np.pi) / (2 * d) / n1, rel=1e-10)
+    assert kappa == pytest.approx(2 / d * np.sqrt(T / np.pi) / n1, rel=1e-10)
+    assert mu == pytest.approx(c.g2(eta1) / 2, rel=1e-10)
+    assert mu_b < 1e-20
+    # kinematic viscosity ν = μ/ρ of the initial gas, about half a mean free path times u_rms1
+    assert 0.4 < mu < 0.6
