@@ -1,6 +1,7 @@
 # Continuum engine granular-continuum (SPEC section 4): the solver as a library (used by the tests)
 # and the command-line program.
-add_library(granular_continuum_core STATIC simulation.cpp bvals/boundaries.cpp)
+add_library(granular_continuum_core STATIC simulation.cpp bvals/boundaries.cpp diffusion/viscous_flux.cpp
+            diffusion/rkl2.cpp)
 target_include_directories(granular_continuum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granular_continuum_core PUBLIC granular_common)
 

@@ -1,5 +1,5 @@
-// The run-time choices of granular-continuum (EOS, Riemann solver, slope limiter) as enums, each with the
-// one table of its flag names (--eos, --riemann, --limiter): the flags are read into these once, and
+// The run-time choices of granular-continuum (model, EOS, Riemann solver, slope limiter) as enums, each with the
+// one table of its flag names (--model, --eos, --riemann, --limiter): the flags are read into these once, and
 // the solver dispatches on them to templates instantiated per choice (simulation.cpp).
 #pragma once
 #include <array>
@@ -10,6 +10,7 @@
 
 namespace granular::euler {
 
+enum class ModelKind { euler, navier_stokes };  // navier_stokes: + viscosity and heat conduction (SPEC section 10)
 enum class EosKind { granular, ideal };
 enum class RiemannKind { hybrid, hllc, hlle };
 enum class LimiterKind { none, central, minmod, vanleer, mc, superbee };
@@ -17,6 +18,8 @@ enum class LimiterKind { none, central, minmod, vanleer, mc, superbee };
 template <class Kind, std::size_t N>
 using NameTable = std::array<std::pair<const char*, Kind>, N>;
 
+inline constexpr NameTable<ModelKind, 2> kModelNames{
+    {{"euler", ModelKind::euler}, {"navier-stokes", ModelKind::navier_stokes}}};
 inline constexpr NameTable<EosKind, 2> kEosNames{{{"granular", EosKind::granular}, {"ideal", EosKind::ideal}}};
 inline constexpr NameTable<RiemannKind, 3> kRiemannNames{
     {{"hybrid", RiemannKind::hybrid}, {"hllc", RiemannKind::hllc}, {"hlle", RiemannKind::hlle}}};

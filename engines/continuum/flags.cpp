@@ -33,6 +33,8 @@ std::string check_state(const Flags& f, const char* flag, const std::vector<doub
 std::string check_problem(const Flags& f) {
   if (!f.piston() && !(f.x0 > 0.0 && f.x0 < f.length)) return "--x0: expected 0 < x0 < length";
   if (f.piston() && f.eos_kind() != EosKind::granular) return "--eos: the piston problem needs --eos granular";
+  if (f.model_kind() == ModelKind::navier_stokes && f.eos_kind() != EosKind::granular)
+    return "--model: navier-stokes needs --eos granular (Enskog coefficients of hard disks)";
   // The perturbed densities are clipped at ±3σ: 1 - 3σ > 0, and (1 + 3σ) η below close packing.
   if (f.dim == 2 && f.perturb > 0 && !(3 * f.perturb < 1 && (1 + 3 * f.perturb) * f.eta < kCloseHexPacking))
     return "--perturb: the densities 1 ± 3 sigma must stay in (0, 0.9069 / eta)";
@@ -97,6 +99,8 @@ void declare_flags(Cli& cli, Flags& f) {
       .integer("--seed", f.seed, "seed of the perturbations", non_negative())
       .times("--snapshots", f.snapshots, "times of the full 2D fields")
       .word("--problem", f.problem, "problem", {"piston", "riemann"})
+      .word("--model", f.model, "continuum model (navier-stokes: Enskog viscosity and heat conduction)",
+            names(kModelNames))
       .word("--eos", f.eos, "equation of state", names(kEosNames))
       .real("--gamma", f.gamma, "ideal-gas ratio of specific heats", {1.0, 10.0, true, false})
       .reals("--left", f.left, "Riemann problem: left state rho,u,p", any(), 3)

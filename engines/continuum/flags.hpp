@@ -22,7 +22,7 @@ struct Flags {
   double t_end = 6.0, dt_out = 0.05, perturb = 0.10, perturb_cell = 0.5;
   long seed = 1;
   std::vector<double> snapshots{0.3, 1.5, 2.7, 3.9};
-  std::string problem = "piston", eos = "granular";
+  std::string problem = "piston", eos = "granular", model = "euler";
   double gamma = 1.4;
   std::vector<double> left{1.0, 0.0, 1.0}, right{0.125, 0.0, 0.1};
   double x0 = 0.5, cfl = 0.4, eta_elastic = 0.0;
@@ -30,6 +30,7 @@ struct Flags {
 
   bool piston() const { return problem == "piston"; }
   EosKind eos_kind() const { return from_name(kEosNames, eos); }
+  ModelKind model_kind() const { return from_name(kModelNames, model); }
   // Cells along x and y: nx from --cells or --dx (length/nx an integer), square cells in 2D (ny
   // rounded from height/dx); as doubles, so that absurd values are caught by the checks, not wrapped.
   std::pair<double, double> grid_cells() const;

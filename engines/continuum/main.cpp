@@ -113,6 +113,10 @@ int main(int argc, char** argv) {
                             {"perturbation_statistic", std::string("standard deviation")},
                             {"snapshots_written", snapshot_times(f)},  // (/snapshots/<i> in this order; none in 1D)
                             {"steps", static_cast<std::int64_t>(sim.steps())},
+                            {"transport", std::string(opt.model == ModelKind::navier_stokes
+                                                          ? "Enskog, smooth elastic hard disks (Gass 1971; Garzo & Dufty 1999, d = 2)"
+                                                          : "none")},
+                            {"diffusion_stages", static_cast<std::int64_t>(sim.diffusion_stages())},
                             {"cell_updates", updates},
                             {"wall_seconds", wall},
                             {"cell_updates_per_second", wall > 0 ? updates / wall : 0.0}});

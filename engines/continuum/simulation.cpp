@@ -108,6 +108,8 @@ HydroFn hydro_for(const Options& o) {
 
 Simulation::Simulation(const Grid& grid, const Options& options, Boundaries boundaries)
     : grid_(grid), options_(options), boundaries_(std::move(boundaries)) {
+  if (options_.model == ModelKind::navier_stokes && options_.eos != EosKind::granular)
+    throw std::invalid_argument("the Navier-Stokes model needs the granular EOS");
   fields_.allocate(grid_);
   switch (options_.eos) {
     case EosKind::granular:
@@ -146,6 +148,9 @@ double Simulation::step(double dt_max) {
   if (cooling) to_primitive(0.5 * dt);  // C(Δt/2); the CFL step of the uncooled state is safe
   boundaries_.apply(grid_, fields_, time_, cooling ? time_ + 0.5 * dt : time_);
   hydro_(options_, grid_, fields_, dt, row_);
+  if (options_.model == ModelKind::navier_stokes)
+    diffusion_.step(options_.granular, options_.transport, grid_, fields_, boundaries_, time_ + dt,
+                    cooling ? time_ + 0.5 * dt : time_ + dt, dt);
   time_ += dt;
   ++steps_;
   signal_ = to_primitive(cooling ? 0.5 * dt : 0.0);  // C(Δt/2) and the state of t^{n+1}

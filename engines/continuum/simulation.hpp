@@ -1,7 +1,9 @@
 // The finite-volume driver of granular-continuum (SPEC section 4): conserved (ρ, ρu, ρv, E) on a
 // uniform grid, second-order MUSCL-Hancock (muscl_hancock.hpp), Riemann solver, limiter and EOS
 // chosen at run time (choices.hpp: enums, dispatched once to templates), CFL time step, and the cooling source by Strang splitting:
-//   U^{n+1} = C(Δt/2) H(Δt) C(Δt/2) U^n   (C: cooling per cell, H: hydrodynamics).
+//   U^{n+1} = C(Δt/2) H(Δt) C(Δt/2) U^n   (C: cooling per cell, H: hydrodynamics),
+// and with the Navier–Stokes model the diffusive terms D(Δt) (diffusion/rkl2.hpp) after H:
+//   U^{n+1} = C(Δt/2) D(Δt) H(Δt) C(Δt/2) U^n.
 // A state that becomes non-finite, non-positive or beyond close packing stops the run with a
 // StateError naming the time, the cell and the variable.
 #pragma once
@@ -11,6 +13,8 @@
 
 #include "bvals/boundaries.hpp"
 #include "choices.hpp"
+#include "diffusion/rkl2.hpp"
+#include "diffusion/transport.hpp"
 #include "eos/granular.hpp"
 #include "eos/ideal.hpp"
 #include "grid.hpp"
@@ -31,6 +35,8 @@ struct Options {
   GranularEos granular;
   IdealEos ideal;
   Cooling cooling;                  // only with the granular EOS
+  ModelKind model = ModelKind::euler;  // navier_stokes: the diffusive step D after H (granular EOS only)
+  TransportModel transport;            // μ, μ_b, κ of the Navier–Stokes model
   bool cools() const { return eos == EosKind::granular && cooling.on; }
 };
 
@@ -45,6 +51,7 @@ class Simulation {
   double time() const { return time_; }
   long steps() const { return steps_; }
   long cell_updates() const { return steps_ * grid_.cells(); }
+  long diffusion_stages() const { return diffusion_.total_stages(); }  // RKL2 stages over the run
 
   // Initial condition cell by cell (interior indices), then initialise() before stepping.
   void set_primitive(int i, int j, const PrimState& w);
@@ -71,6 +78,7 @@ class Simulation {
   Boundaries boundaries_;
   Fields fields_;
   std::vector<Flux> row_;
+  Diffusion diffusion_;
   double time_ = 0.0, signal_ = 0.0;
   long steps_ = 0;
   using HydroFn = void (*)(const Options&, const Grid&, Fields&, double, std::vector<Flux>&);

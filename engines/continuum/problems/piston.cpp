@@ -18,6 +18,8 @@ Options solver_options(const Flags& f) {
   opt.cfl = f.cfl;
   opt.granular = {f.eta, f.eps};
   opt.ideal = {f.gamma};
+  opt.model = f.model_kind();
+  opt.transport = {true, f.eta, {0.0, 0.0, 0.0}};
   opt.cooling = {f.piston() && opt.eos == EosKind::granular && f.eps < 1.0, f.eta, f.eps, f.ustar, diameter(f.eta),
                  f.eta_elastic};
   return opt;
