@@ -1,6 +1,7 @@
-// The run-time choices of granular-continuum (EOS, Riemann solver, slope limiter) as enums, each with the
-// one table of its flag names (--eos, --riemann, --limiter): the flags are read into these once, and
-// the solver dispatches on them to templates instantiated per choice (simulation.cpp).
+// The run-time choices of granular-continuum (problem, EOS, Riemann solver, slope limiter, walls) as enums,
+// each with the one table of its flag names (--problem, --eos, --riemann, --limiter, --walls): the flags
+// are read into these once, and the solver dispatches on them to templates instantiated per choice
+// (simulation.cpp).
 #pragma once
 #include <array>
 #include <stdexcept>
@@ -10,13 +11,17 @@
 
 namespace granular::euler {
 
+enum class ProblemKind { piston, riemann };
 enum class EosKind { granular, ideal };
 enum class RiemannKind { hybrid, hllc, hlle };
 enum class LimiterKind { none, central, minmod, vanleer, mc, superbee };
+enum class WallKind { reflective, periodic };
 
 template <class Kind, std::size_t N>
 using NameTable = std::array<std::pair<const char*, Kind>, N>;
 
+inline constexpr NameTable<ProblemKind, 2> kProblemNames{
+    {{"piston", ProblemKind::piston}, {"riemann", ProblemKind::riemann}}};
 inline constexpr NameTable<EosKind, 2> kEosNames{{{"granular", EosKind::granular}, {"ideal", EosKind::ideal}}};
 inline constexpr NameTable<RiemannKind, 3> kRiemannNames{
     {{"hybrid", RiemannKind::hybrid}, {"hllc", RiemannKind::hllc}, {"hlle", RiemannKind::hlle}}};
@@ -26,6 +31,8 @@ inline constexpr NameTable<LimiterKind, 6> kLimiterNames{{{"none", LimiterKind::
                                                           {"vanleer", LimiterKind::vanleer},
                                                           {"mc", LimiterKind::mc},
                                                           {"superbee", LimiterKind::superbee}}};
+inline constexpr NameTable<WallKind, 2> kWallNames{
+    {{"reflective", WallKind::reflective}, {"periodic", WallKind::periodic}}};
 
 // The flag's accepted words, and the choice a word names (an unknown one throws: the flag parser
 // accepts only the table's words).

@@ -96,7 +96,7 @@ void declare_flags(Cli& cli, Flags& f) {
       .real("--perturb-cell", f.perturb_cell, "side of the perturbation cells (lambda1)", positive())
       .integer("--seed", f.seed, "seed of the perturbations", non_negative())
       .times("--snapshots", f.snapshots, "times of the full 2D fields")
-      .word("--problem", f.problem, "problem", {"piston", "riemann"})
+      .word("--problem", f.problem, "problem", names(kProblemNames))
       .word("--eos", f.eos, "equation of state", names(kEosNames))
       .real("--gamma", f.gamma, "ideal-gas ratio of specific heats", {1.0, 10.0, true, false})
       .reals("--left", f.left, "Riemann problem: left state rho,u,p", any(), 3)
@@ -107,7 +107,7 @@ void declare_flags(Cli& cli, Flags& f) {
       .word("--riemann", f.riemann, "Riemann solver (hybrid: HLLC, HLLE across strong shocks)", names(kRiemannNames))
       .real("--eta-elastic", f.eta_elastic, "no cooling above this packing fraction (0: off)",
             {0.0, kCloseHexPacking, false, true})
-      .word("--walls", f.walls, "top/bottom boundaries (2D)", {"reflective", "periodic"})
+      .word("--walls", f.walls, "top/bottom boundaries (2D)", names(kWallNames))
       .word("--timing", f.timing, "record wall-clock values (off: zeros, for byte-identical files)", {"on", "off"})
       .output("--out", f.out, "output HDF5 file");
   cli.rule([&f] { return check_state(f, "--left", f.left); })

@@ -28,8 +28,13 @@ struct Flags {
   double x0 = 0.5, cfl = 0.4, eta_elastic = 0.0;
   std::string limiter = "vanleer", riemann = "hybrid", walls = "reflective", out = "run.h5", timing = "on";
 
-  bool piston() const { return problem == "piston"; }
+  // The words as the choices they name (the parser accepted only the tables' words).
+  ProblemKind problem_kind() const { return from_name(kProblemNames, problem); }
+  bool piston() const { return problem_kind() == ProblemKind::piston; }
   EosKind eos_kind() const { return from_name(kEosNames, eos); }
+  RiemannKind riemann_kind() const { return from_name(kRiemannNames, riemann); }
+  LimiterKind limiter_kind() const { return from_name(kLimiterNames, limiter); }
+  WallKind wall_kind() const { return from_name(kWallNames, walls); }
   // Cells along x and y: nx from --cells or --dx (length/nx an integer), square cells in 2D (ny
   // rounded from height/dx); as doubles, so that absurd values are caught by the checks, not wrapped.
   std::pair<double, double> grid_cells() const;

@@ -13,8 +13,8 @@ namespace granular::euler {
 Options solver_options(const Flags& f) {
   Options opt;
   opt.eos = f.eos_kind();
-  opt.riemann = from_name(kRiemannNames, f.riemann);
-  opt.limiter = from_name(kLimiterNames, f.limiter);
+  opt.riemann = f.riemann_kind();
+  opt.limiter = f.limiter_kind();
   opt.cfl = f.cfl;
   opt.granular = {f.eta, f.eps};
   opt.ideal = {f.gamma};
@@ -36,7 +36,7 @@ Problem piston_problem(const Flags& f, const Grid& grid, const Options& opt) {
     return PrimState{rho, -up, 0.0, opt.granular.pressure(rho, T)};
   };
   Boundaries& bc = problem.boundaries;
-  bc.y_lo = bc.y_hi = f.walls == "periodic" ? Bc::periodic : Bc::reflective;
+  bc.y_lo = bc.y_hi = f.wall_kind() == WallKind::periodic ? Bc::periodic : Bc::reflective;
   bc.x_lo = Bc::reflective;  // the piston face
   bc.x_hi = Bc::inflow;
   bc.inflow = gas;

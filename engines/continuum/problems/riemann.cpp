@@ -8,7 +8,7 @@ namespace granular::euler {
 Problem riemann_problem(const Flags& f) {
   Problem problem;
   Boundaries& bc = problem.boundaries;
-  bc.y_lo = bc.y_hi = f.walls == "periodic" ? Bc::periodic : Bc::reflective;
+  bc.y_lo = bc.y_hi = f.wall_kind() == WallKind::periodic ? Bc::periodic : Bc::reflective;
   bc.x_lo = bc.x_hi = Bc::outflow;
   const std::vector<double> left = f.left, right = f.right;
   const double x0 = f.x0;
