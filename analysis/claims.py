@@ -25,7 +25,7 @@ import numpy as np
 import xarray as xr
 
 from . import manifest, structure
-from .diagnostics import case_diagnostics, tau_summary
+from .diagnostics import NEAR_PISTON, STABILITY_UNTIL, case_diagnostics, onset_near_piston, tau_summary
 from .io import write_text
 from .products import flag as _check, plain
 
@@ -36,8 +36,6 @@ PLATEAU_TOLERANCE = 0.25  # "tends to a constant": τ_R changes by at most 25 % 
 ONSET_TOLERANCE = 0.3  # "coincides": |onset - t_C-| within 0.3 time units
 WINDOW = (1.5, 2.7)  # "between t = 1.5 and t = 2.7"
 GROWTH_TIMES = (2.7, 3.9)  # "grow from there": the snapshots at 2.7 and 3.9
-NEAR_PISTON = 3.0  # bands within 3 λ1 of the piston
-STABILITY_UNTIL = 6.0
 RESOLUTION = 2.0  # the earlier criteria's resolution: two values differ beyond this many combined errors
 
 
@@ -412,21 +410,6 @@ def eval_continuum_tau_lower_early(cases: Cases, n=None, earlier=False):
 
 # ---- the instability ---------------------------------------------------------------------------------
 
-def _onset_near_piston(d, level="main"):
-    """The earliest onset among the bands within NEAR_PISTON of the piston: (onset, its error, band)."""
-    ins = d.get("instability")
-    if ins is None:
-        return np.nan, np.nan, None
-    onsets = ins["onset"] if level == "main" else ins.get("onset_at_level", {}).get(level, {})
-    near = [b for b, (lo, hi) in enumerate(ins["bands"]) if hi <= NEAR_PISTON + 1e-9 and b in onsets]
-    found = [(onsets[b], b) for b in near if _finite(onsets[b])]
-    if not found:
-        return np.nan, np.nan, None
-    t, b = min(found)
-    se = ins.get("onset_se", {}).get(b, np.nan)
-    return t, (se if level == "main" else np.nan), b
-
-
 def _band_index(ins, lo, hi):
     for b, (a, c) in enumerate(ins["bands"]):
         if math.isclose(a, lo) and math.isclose(c, hi):
@@ -471,7 +454,7 @@ def eval_instability_window(cases: Cases, level="main", earlier=False):
             verdicts[m] = grows if _finite(t) and WINDOW[0] - TIME_TOLERANCE <= t <= WINDOW[1] else False
             rows[m] = dict(onset=t, grows=grows)
             continue
-        t, se, band = _onset_near_piston(d, level)
+        t, se, band = onset_near_piston(d, level)
         delta = dt + (se if _finite(se) else 0.0)
         in_window = bool(WINDOW[0] - delta <= t <= WINDOW[1]) if _finite(t) else False
         grows, growth = _grows(d, dt)
@@ -501,7 +484,7 @@ def eval_onset_follows_c_minus(cases: Cases, tolerance=ONSET_TOLERANCE, sound_sp
         cm = d.get("c_minus_from_stop", {})
         if cm.get("stopped_by", "none") == "none":
             continue
-        onset, se, band = _onset_near_piston(d)
+        onset, se, band = onset_near_piston(d)
         t_c = cm.get(f"t_c_minus_{sound_speed}", np.nan)
         events = _event_evidence(d) or {}
         first_event = [t for t, e in zip(events.get("t_min", []), events.get("event", [])) if e]

@@ -26,6 +26,7 @@ from .statistics import jackknife_error
 N_PATHS = 16
 N_EARLY_PATHS = 3
 STABILITY_UNTIL = 6.0  # instability judged over t <= 6 in every case (SPEC section 8), whatever the run length
+NEAR_PISTON = 3.0  # bands within 3 λ1 of the piston: where the instability claims look for the onset
 LEVEL_FACTORS = {"half": 0.5, "double": 2.0}  # the onset level halved and doubled: robustness of the instability claims
 
 
@@ -190,6 +191,22 @@ def _instability(ds: xr.Dataset, name: str, until: float) -> dict:
     else:  # a deterministic run: no sampling error
         res["onset_se"] = {b: (0.0 if np.isfinite(res["onset"][b]) else np.nan) for b in bands}
     return res
+
+
+def onset_near_piston(d, level="main"):
+    """The earliest onset among the bands within NEAR_PISTON of the piston: (onset, its error, band); ``level``
+    "main" or a key of LEVEL_FACTORS (whose onsets have no error here). The instability claims and figure 8 read it."""
+    ins = d.get("instability")
+    if ins is None:
+        return np.nan, np.nan, None
+    onsets = ins["onset"] if level == "main" else ins.get("onset_at_level", {}).get(level, {})
+    near = [b for b, (lo, hi) in enumerate(ins["bands"]) if hi <= NEAR_PISTON + 1e-9 and b in onsets]
+    found = [(onsets[b], b) for b in near if np.isfinite(onsets[b])]
+    if not found:
+        return np.nan, np.nan, None
+    t, b = min(found)
+    se = ins.get("onset_se", {}).get(b, np.nan)
+    return t, (se if level == "main" else np.nan), b
 
 
 def tau_summary(relax: xr.Dataset, part: str = "all") -> dict:

@@ -26,7 +26,7 @@ from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
-from . import closures  # noqa: E402
+from . import closures, diagnostics  # noqa: E402
 from .instability import PLANAR_WINDOW  # noqa: E402
 from .io import replacing, write_netcdf  # noqa: E402
 
@@ -561,13 +561,12 @@ EVENT_MARKERS = {"t_c_minus": ("o", r"$t_{C-}$: the C- from the stopping front r
 def _onset_against_events(a, md_diags, colour_of) -> dict:
     """The MD onset (earliest band within 3 λ1 of the piston, with its jackknife error) against t_C-,
     t_stop and t_eq of every case whose front stops (the claim onset_follows_c_minus), identity line."""
-    from .claims import _onset_near_piston  # (the claim's own reading of the onset)
     rows = []
     for d in md_diags:
         cm = d.get("c_minus_from_stop") or {}
         if cm.get("stopped_by", "none") == "none" or "instability" not in d:
             continue
-        onset, se, _ = _onset_near_piston(d)
+        onset, se, _ = diagnostics.onset_near_piston(d)
         events = dict(t_c_minus=cm.get("t_c_minus", np.nan), t_stop=cm["t_stop"], t_eq=d["equilibrium"]["t_start"])
         for key, (marker, _) in EVENT_MARKERS.items():
             if np.isfinite(onset) and np.isfinite(events[key]):
