@@ -1,6 +1,7 @@
-// The run-time choices of granular-continuum (model, EOS, Riemann solver, slope limiter) as enums, each with the
-// one table of its flag names (--model, --eos, --riemann, --limiter): the flags are read into these once, and
-// the solver dispatches on them to templates instantiated per choice (simulation.cpp).
+// The run-time choices of granular-continuum (problem, model, EOS, Riemann solver, slope limiter, walls) as enums,
+// each with the one table of its flag names (--problem, --model, --eos, --riemann, --limiter, --walls): the flags
+// are read into these once, and the solver dispatches on them to templates instantiated per choice
+// (simulation.cpp).
 #pragma once
 #include <array>
 #include <stdexcept>
@@ -10,14 +11,18 @@
 
 namespace granular::euler {
 
+enum class ProblemKind { piston, riemann };
 enum class ModelKind { euler, navier_stokes };  // navier_stokes: + viscosity and heat conduction (SPEC section 10)
 enum class EosKind { granular, ideal };
 enum class RiemannKind { hybrid, hllc, hlle };
 enum class LimiterKind { none, central, minmod, vanleer, mc, superbee };
+enum class WallKind { reflective, periodic };
 
 template <class Kind, std::size_t N>
 using NameTable = std::array<std::pair<const char*, Kind>, N>;
 
+inline constexpr NameTable<ProblemKind, 2> kProblemNames{
+    {{"piston", ProblemKind::piston}, {"riemann", ProblemKind::riemann}}};
 inline constexpr NameTable<ModelKind, 2> kModelNames{
     {{"euler", ModelKind::euler}, {"navier-stokes", ModelKind::navier_stokes}}};
 inline constexpr NameTable<EosKind, 2> kEosNames{{{"granular", EosKind::granular}, {"ideal", EosKind::ideal}}};
@@ -29,6 +34,8 @@ inline constexpr NameTable<LimiterKind, 6> kLimiterNames{{{"none", LimiterKind::
                                                           {"vanleer", LimiterKind::vanleer},
                                                           {"mc", LimiterKind::mc},
                                                           {"superbee", LimiterKind::superbee}}};
+inline constexpr NameTable<WallKind, 2> kWallNames{
+    {{"reflective", WallKind::reflective}, {"periodic", WallKind::periodic}}};
 
 // The flag's accepted words, and the choice a word names (an unknown one throws: the flag parser
 // accepts only the table's words).
