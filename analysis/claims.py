@@ -510,6 +510,62 @@ def eval_onset_follows_c_minus(cases: Cases, tolerance=ONSET_TOLERANCE, sound_sp
     return all_of([all_of(r["holds"] for r in rows), best]), dict(cases=rows, rms=rival, c_minus_best=best)
 
 
+# ---- the Navier–Stokes model (SPEC section 10) ---------------------------------------------------------
+
+FRONT_WINDOW = (0.0, 6.0)  # x_s compared over t in [0, 6], the paper's window
+
+
+def _front_gap(md, cont, t_from=FRONT_WINDOW[0], stat="rms"):
+    """RMS (or max |.|) over t in [t_from, 6] of the model's x_s minus MD's, on MD's output times."""
+    a = md["shock_front"]
+    b = cont["shock_front"].interp(time=a.time)
+    window = (a.time >= t_from) & (a.time <= FRONT_WINDOW[1])
+    gap = (b - a).where(window, drop=True).dropna("time")
+    if not gap.sizes["time"]:
+        return np.nan
+    return float(np.sqrt(np.mean(np.square(gap.values)))) if stat == "rms" else float(np.abs(gap.values).max())
+
+
+def _pullback_depth(d):
+    """The front's retreat (λ1): MD by its smoothed drawdown, a continuum run by its 2-cell criterion; 0 if none."""
+    pb = d["pullback"] if d["model"] == "md" else d.get("pullback_cells", {}).get(f"cells{structure.PULLBACK_CELLS:g}", {})
+    return float(pb["drop"]) if pb and _check(pb.get("occurred")) else 0.0
+
+
+def _early_tau(md, cont):
+    """Mean τ_R over MD's early paths (as continuum_tau_lower_early), of MD and of the model."""
+    if "relaxation" not in md or "relaxation" not in cont:
+        return np.nan, np.nan
+    _, ev = _lower_early(md, cont)
+    if "md" not in ev:
+        return np.nan, np.nan
+    return float(np.mean(ev["md"])), float(np.mean(ev["cont"]))
+
+
+def eval_navier_stokes_closer(cases: Cases, t_from=FRONT_WINDOW[0], stat="rms", x_s_max=False):
+    rows = []
+    for md in cases.of_model("md"):
+        up, eps = md["up"], md["eps"]
+        euler, ns = cases.get("cont1d", up, eps), cases.get("cont1d_ns", up, eps)
+        if euler is None or ns is None:
+            continue
+        if x_s_max:  # the largest x_s nearer MD's
+            e, n = (abs(m["x_s_max"] - md["x_s_max"]) for m in (euler, ns))
+        else:
+            e, n = _front_gap(md, euler, t_from, stat), _front_gap(md, ns, t_from, stat)
+        tau_md, tau_e = _early_tau(md, euler)
+        _, tau_n = _early_tau(md, ns)
+        rows.append(dict(up=up, eps=eps, euler=e, navier_stokes=n, holds=bool(n < e) if _finite(e, n) else None,
+                         pullback_md=_pullback_depth(md), pullback_euler=_pullback_depth(euler),
+                         pullback_navier_stokes=_pullback_depth(ns), x_s_max_md=md["x_s_max"],
+                         x_s_max_euler=euler["x_s_max"], x_s_max_navier_stokes=ns["x_s_max"],
+                         tau_early_md=tau_md, tau_early_euler=tau_e, tau_early_navier_stokes=tau_n))
+    if not rows:
+        return _missing("MD case with both its Euler and its Navier-Stokes 1D twin")
+    return all_of(r["holds"] for r in rows), dict(cases=rows, statistic="max |gap|" if stat != "rms" else "rms",
+                                                  window=[t_from, FRONT_WINDOW[1]])
+
+
 # ---- the registry -------------------------------------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -521,6 +577,7 @@ class Claim:
     criterion: str
     evaluate: Callable
     robustness: tuple = field(default_factory=tuple)  # (criterion, options of evaluate)
+    post_hoc: bool = True  # written after earlier verdicts were seen (SPEC section 8); False: before its first run
 
 
 EARLIER = "the criterion used before SPEC section 8"
@@ -658,6 +715,21 @@ CLAIMS = (
           eval_onset_follows_c_minus,
           (("within 0.15", dict(tolerance=0.15)), ("within 0.5", dict(tolerance=0.5)),
            ("C- with the printed sound speed", dict(sound_speed="paper")))),
+    Claim("navier_stokes_closer",
+          "The Navier-Stokes continuum (Enskog viscosity and heat conduction, SPEC section 10) puts the front "
+          "nearer the MD front than the Euler continuum does.",
+          "For decreasing ε, discrepancies between the two models are more evident. This may be due to a "
+          "combination of the equation of state that was used in the continuum model, and an increasing role "
+          "that viscosity has for decreasing ε, with our continuum model unable to capture that.",
+          f"Per MD case with both 1D twins (Euler and Navier-Stokes, the same grid): the RMS over t in "
+          f"[{FRONT_WINDOW[0]:g}, {FRONT_WINDOW[1]:g}] (MD's output times, the model interpolated) of x_s - x_s,MD "
+          "is smaller for Navier-Stokes than for Euler, in every case; the evidence gives both RMS values, the "
+          "pullback depths and the early τ_R (MD's early paths, as continuum_tau_lower_early) of MD and both models.",
+          eval_navier_stokes_closer,
+          (("over t in [1, 6] (the first time unit left out)", dict(t_from=1.0)),
+           ("the largest |x_s - x_s,MD| over [0, 6] in place of the RMS", dict(stat="max")),
+           ("the largest x_s nearer MD's", dict(x_s_max=True))),
+          post_hoc=False),
 )
 CLAIM_IDS = tuple(c.id for c in CLAIMS)
 
@@ -691,7 +763,7 @@ def evaluate_claims(datasets, density_front=None, confirmation=None) -> list[dic
                                    holds=claim.evaluate(other)[0]))
         record = dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text, criterion=claim.criterion,
                       holds=_check(holds), evidence=_rounded(evidence), robustness=robustness,
-                      robust=all(r["holds"] == _check(holds) for r in robustness), post_hoc=True)
+                      robust=all(r["holds"] == _check(holds) for r in robustness), post_hoc=claim.post_hoc)
         if fresh is not None:
             f_holds, f_evidence = claim.evaluate(fresh)
             record["confirmation"] = dict(holds=_check(f_holds), evidence=_rounded(f_evidence))
@@ -741,7 +813,8 @@ def claims_markdown(claims: list[dict], superseded: dict | None = None) -> str:
                      + f"{robust} |")
     lines.append("")
     for c in claims:
-        lines += [f"## {c['id']}: {MARK[c['holds']]} (post hoc criterion)", "", c["statement"], "",
+        kind = "post hoc" if c.get("post_hoc", True) else "pre-registered"
+        lines += [f"## {c['id']}: {MARK[c['holds']]} ({kind} criterion)", "", c["statement"], "",
                   f"> {c['paper_text']}", "", f"**Criterion.** {c['criterion']}", "", "**Robustness.**", ""]
         lines += [f"- {r['criterion']}: {MARK[r['holds']]}" for r in c["robustness"]]
         if "confirmation" in c:
