@@ -71,6 +71,16 @@ std::string check_piston(const Flags& f) {
   return "";
 }
 
+// The transport modes (setup/modes.hpp) are imposed on the gas at rest, elastic, with y periodic.
+std::string check_mode(const Flags& f) {
+  if (f.mode == "none") return "";
+  if (f.up != 0 || f.eps != 1 || !f.periodic())
+    return "--mode: a transport mode needs --up 0, --eps 1 and --walls periodic (the gas at rest and elastic)";
+  if (f.mode == "thermal" && !(f.mode_amplitude < 1))
+    return "--mode-amplitude: a thermal mode needs an amplitude below 1 (T (1 + a cos kx) > 0)";
+  return "";
+}
+
 }  // namespace
 
 void declare_flags(Cli& cli, Flags& f) {
@@ -92,13 +102,17 @@ void declare_flags(Cli& cli, Flags& f) {
       .real("--tc", f.tc, "TC model: a collision within tc of a disk's previous one is elastic (0: off)", non_negative())
       .real("--cell-size", f.cell_size, "cell-grid side in lambda1, >= d (0: tuned to the density)", non_negative())
       .word("--timing", f.timing, "record wall-clock values (off: zeros, for byte-identical files)", {"on", "off"})
-      .word("--progress", f.progress, "progress line on stderr every 5 s", {"on", "off"});
+      .word("--progress", f.progress, "progress line on stderr every 5 s", {"on", "off"})
+      .word("--mode", f.mode, "hydrodynamic mode imposed at t = 0 (transport measurements, SPEC section 10)",
+            {"none", "shear", "thermal"})
+      .real("--mode-amplitude", f.mode_amplitude, "amplitude: shear A (u_rms1), thermal a (of T)", non_negative());
   // (evaluated after parsing: they depend on several flags)
   cli.rule([&f] { return check_box(f); })
       .rule([&f] { return check_cell_size(f); })
       .rule([&f] { return check_outputs(f); })
       .rule([&f] { return whole_output_intervals(f.t_end, f.dt_out); })
-      .rule([&f] { return check_piston(f); });
+      .rule([&f] { return check_piston(f); })
+      .rule([&f] { return check_mode(f); });
 }
 
 }  // namespace granular::md

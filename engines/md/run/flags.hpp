@@ -13,9 +13,9 @@ namespace granular::md {
 struct Flags {
   long n = 30000, seed = 1;
   double eta = 0.012, ly = 17.2, eps = 0.95, ustar = 10, up = 20, t_therm = 20, t_end = 6, dt_out = 0.05, dx = 0.5,
-         tc = 0, cell_size = 0;
+         tc = 0, cell_size = 0, mode_amplitude = 0.2;
   std::vector<double> snapshots{0.3, 1.5, 2.7, 3.9};
-  std::string walls = "reflective", out = "run.h5", timing = "on", progress = "on";
+  std::string walls = "reflective", out = "run.h5", timing = "on", progress = "on", mode = "none";
 
   bool periodic() const { return walls == "periodic"; }
   // The snapshot times within the run (those after t_end are skipped).

@@ -8,6 +8,7 @@
 
 #include "closures.hpp"
 #include "h5file.hpp"
+#include "setup/modes.hpp"
 #include "setup/setup.hpp"
 #include "support/cpu_time.hpp"
 
@@ -62,6 +63,7 @@ void PistonRun::run() {
       case Action::Record: record(s.t); break;
       case Action::Snapshot: sampler_.snapshot(sim_, s.t); break;
       case Action::StartPiston:
+        impose_mode(sim_, mode_from_name(f_.mode), f_.mode_amplitude);
         sim_.start_piston();
         sampler_.set_origin(sim_);
         break;
@@ -97,6 +99,7 @@ void PistonRun::write(const Cli& cli) const {
   const Counters& c = sim_.counters;
   root.attributes({{"d", box_.d},
                    {"lx", box_.lx},
+                   {"mode_wavenumber", mode_wavenumber(box_.lx)},
                    {"n1", n1},
                    {"p1", n1 * kT1 * z_henderson(f_.eta)},
                    {"cell_size_initial", cell_initial_},

@@ -60,6 +60,18 @@ class BasicSimulation {
   double kinetic_energy() const;
   // Rebuilds the cell grid with another side (>= d) at the current time and re-predicts every disk.
   void regrid(double cell_size);
+  // Sets every disk's velocity by f(x, y, vx, vy) (its position at the current time; f changes vx,
+  // vy), then re-predicts every disk (setup/modes.hpp).
+  template <class F>
+  void set_velocities(F&& f) {
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      Disk& di = s_[i];
+      di.advance(now_);
+      f(di.x, di.y, di.vx, di.vy);
+      ++di.count;  // (events predicted with the old velocity are stale)
+    }
+    regrid(cell_size());
+  }
   // Hysteresis of the cell crossings as a fraction of its largest value (w - d) / 2 (cells/cell_size.hpp;
   // default kCellHysteresis, 0: none, for benchmarks and tests; with periodic y and 5 rows the band
   // in y is smaller, see boundaries/edges.hpp). Takes effect at once: re-grids at the given side
