@@ -7,6 +7,7 @@ To add a figure: write its draw function in figures.py and append one `Figure` t
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Callable
 
@@ -83,6 +84,21 @@ def _figS1(x: dict, p: dict):
     shift = {k: float(characteristics.family_shift(eos[k], paper[k]).max()) for k in ("c_plus", "c_minus")}
     return figures.figS1_sound_speed_characteristics(x["reduced"][0], x["diagnostics"][0], eos, paper, shift,
                                                      style_name=p["style"])
+
+
+MODELS_1D = ("md", "cont1d", "cont1d_ns")  # MD, Euler and Navier-Stokes 1D: the order of figure 9's inputs
+
+
+def _fig9_inputs(c: Cases) -> dict[str, list[str]]:
+    return dict(diagnostics=_diags(c, (f"{m}_{n}" for n in [*c.up_series, *c.eps_series] for m in MODELS_1D)))
+
+
+def _fig9(x: dict, p: dict):
+    d = x["diagnostics"]
+    triples = [tuple(d[i:i + len(MODELS_1D)]) for i in range(0, len(d), len(MODELS_1D))]
+    # (the u_p series runs up to the main case u_p = 20, ε = 0.95, with which the ε series starts again)
+    n_up = next((i + 1 for i, t in enumerate(triples) if math.isclose(float(t[0]["up"]), 20.0)), len(triples))
+    return figures.fig9_navier_stokes(triples[:n_up], triples[n_up:], style_name=p["style"])
 
 
 # Captions written from the paper's, with the run's own parameters; figure 8 and S1 go beyond the paper.
@@ -180,6 +196,16 @@ FIGURES = (
         "Forward and backward characteristics of the MD case $u_p={up}$, $\\varepsilon={eps}$ with the sound "
         "speed consistent with the equation of state (solid) and with the paper's printed formula (dashed), which "
         "is $\\sqrt{{2}}$ faster in the dilute limit."),
+    Figure(
+        "fig9_navier_stokes",
+        _fig9_inputs,
+        _fig9,
+        "The Navier--Stokes continuum model (Enskog shear and bulk viscosity and heat conduction of elastic hard "
+        "disks, beyond the paper) against the Euler continuum and MD, all 1D continuum runs at "
+        "$\\Delta x={dx1}\\,\\lambda_1$: the shock front $x_s(t)$ (left) and the relaxation times $\\tau_R(\\xi)$ "
+        "(right) for varying $u_p/u^*$ at $\\varepsilon=0.95$ (top) and for varying $\\varepsilon$ at $u_p={up}$ "
+        "(bottom). MD solid (its $\\tau_R$ as points with fit errors), Euler dashed, Navier--Stokes dotted; "
+        "crosses and squares as in figure 6."),
 )
 
 BY_NAME = {f.name: f for f in FIGURES}

@@ -480,6 +480,58 @@ def fig7_front_relaxation_eps(md_diags, cont_diags, style_name="screen"):
     return fig, xr.Dataset(data)
 
 
+MODEL_LINES = {"MD": dict(ls="-"), "Euler": dict(ls="--"), "Navier-Stokes": dict(ls=":", lw=1.6)}
+
+
+def fig9_navier_stokes(up_series, eps_series, style_name="screen"):
+    """The Navier-Stokes continuum against Euler and MD (SPEC section 10): x_s(t) (left) and τ_R(ξ) (right)
+    for the u_p series at ε = 0.95 (top) and the ε series at u_p = 20 (bottom). Each series is a list of
+    (MD, Euler, Navier-Stokes) diagnostics per case; colour by case, line style by model (MD τ_R as points)."""
+    with style(style_name):
+        fig, ax = panels(2, 2, style_name)
+        data = {}
+        for row, (series, cmap, key_of, label_of, title) in enumerate((
+                (up_series, plt.cm.viridis, lambda d: f"up{d['up']:g}", lambda d: rf"$u_p/u^*={d['up_over_ustar']:g}$",
+                 r"$\varepsilon = 0.95$, by $u_p/u^*$"),
+                (eps_series, plt.cm.plasma, lambda d: f"eps{d['eps']:.2f}", lambda d: rf"$\varepsilon={d['eps']:g}$",
+                 rf"$u_p = 20\,{SPEED_UNIT}$, by $\varepsilon$"))):
+            colours = cmap(np.linspace(0.0, 0.8, max(len(series), 1)))
+            a_front, a_tau = ax[row, 0], ax[row, 1]
+            case_handles = []
+            for colour, models in zip(colours, series):
+                d_md = models[0]
+                case_handles.append(Line2D([], [], color=colour, label=label_of(d_md)))
+                for name, d in zip(MODEL_LINES, models):
+                    if d is None:
+                        continue
+                    tag = f"{name.lower().replace('-', '_')}_{key_of(d_md)}_{'up' if row == 0 else 'eps'}"
+                    front = paper_window(d["shock_front"])
+                    a_front.plot(front, front.time, color=colour, **MODEL_LINES[name])
+                    data[f"front_{tag}"] = front.rename(time=f"time_{tag}")
+                    if "relaxation" in d:
+                        r = d["relaxation"]
+                        if name == "MD":
+                            _tau_points(a_tau, r, None, "o", colour)
+                        else:
+                            good = r.where(~r.ill_posed.astype(bool), drop=True)
+                            a_tau.plot(good.xi, good.tau_R, color=colour, **MODEL_LINES[name])
+                        data[f"tau_{tag}"] = r["tau_R"].rename(xi=f"xi_{tag}")
+            a_front.set_xlabel(r"$x_s/\lambda_1$ (piston frame)")
+            a_front.set_ylabel(r"$t\,u_{rms,1}/\lambda_1$")
+            a_front.set_xlim(left=0)
+            a_front.set_title(f"({'ac'[row]}) shock front, " + title)
+            a_tau.set_xlabel(r"$\xi = x(t=0)$ [$\lambda_1$]")
+            a_tau.set_ylabel(r"$\tau_R$ [$\lambda_1/u_{rms,1}$]")
+            a_tau.set_ylim(bottom=0)
+            a_tau.set_title(f"({'bd'[row]}) relaxation time")
+            model_handles = [Line2D([], [], color="grey", **MODEL_LINES[m], label=m) for m in MODEL_LINES]
+            legend_below(a_front, ncol=2, handles=case_handles + model_handles, fontsize="small")
+            legend_below(a_tau, ncol=2, handles=[Line2D([], [], color="grey", marker="o", ls="none", ms=3,
+                                                        label="MD (fit errors)")] + model_handles[1:] + _tau_key(),
+                         fontsize="small")
+    return fig, xr.Dataset(data)
+
+
 def fig8_instability(md_diags, cont_diags, style_name="screen"):
     """Instability measure near the piston versus time for every case, per band: MD long/short-mode power
     ratio with its standard error (left), continuum 2D RMS growth (right); onsets marked. A case has the

@@ -11,7 +11,8 @@ N disks. Per member, the mode's amplitude is the cosine projection of the strip 
   (∂p/∂T)_ρ = ρZ: sound is isentropic and leaves it), which decays at Γ = κ k²/(ρ c_p),
   c_p = 1 + Z²/(Z + ηZ') (Z = Z_H, elastic).
 Γ is fitted (A0 e^{-Γt}, least squares) to the members' mean over t in [0, t_fit], with t_fit = 1.2/Γ_Enskog,
-its error by the jackknife over members. The Enskog rate uses μ, κ (analysis.closures.enskog_transport)
+its error by the jackknife over members. Ŝ keeps a damped sound oscillation (the mode is not exactly
+adiabatic at kλ = 0.2): the thermal fit is A e^{-Γt} + B e^{-γt} cos(ωt + φ) over t_fit = 2.5/Γ_Enskog. The Enskog rate uses μ, κ (analysis.closures.enskog_transport)
 at the mean temperature over the fit window (the viscous heating raises it by a few per cent).
 Writes RESULTS.md beside this script. Usage: nice -n 10 benchmarks/transport/measure.py [--members M] [--n N]
 """
@@ -83,23 +84,32 @@ def run(binary, mode, eta, n, seed, t_end, work):
     return t, amp, mean_T, k
 
 
-def fit_rate(t, amp, t_fit):
+def fit_rate(t, amp, t_fit, omega=None):
+    """Γ of A e^{-Γt} fitted over [0, t_fit]; with omega (the thermal mode), of A e^{-Γt} + B e^{-γt} cos(ωt + φ),
+    the sound left in Ŝ by a mode that is not exactly adiabatic at this kλ (ω starting at c k)."""
     m = (t >= 0) & (t <= t_fit)
-    (a0, g), _ = curve_fit(lambda s, a, g: a * np.exp(-g * s), t[m], amp[m], p0=(amp[m][0], 1.0 / t_fit))
-    return g
+    if omega is None:
+        (a0, g), _ = curve_fit(lambda s, a, g: a * np.exp(-g * s), t[m], amp[m], p0=(amp[m][0], 1.0 / t_fit))
+        return g
+    f = lambda s, a, g, b, gs, w, ph: a * np.exp(-g * s) + b * np.exp(-gs * s) * np.cos(w * s + ph)  # noqa: E731
+    p, _ = curve_fit(f, t[m], amp[m], p0=(amp[m][0], 2.5 / t_fit, 0.1 * amp[m][0], 2.5 / t_fit, omega, 0.0),
+                     maxfev=20000)
+    return p[1]
 
 
 def measure(binary, mode, eta, n, members, work):
     lx, ly, d = box(eta, n)
     k = np.pi / lx
     guess = enskog_rate(mode, eta, cl.T1, k)
-    t_fit = 1.2 / guess
+    # (the thermal fit also resolves the sound left in Ŝ: a few of its periods)
+    t_fit = (1.2 if mode == "shear" else 2.5) / guess
+    omega = None if mode == "shear" else float(cl.sound_speed_eos(cl.T1, eta, 1.0)) * k
     series = [run(binary, mode, eta, n, 1000 + s, t_fit, work) for s in range(members)]
     t = series[0][0]
     amps = np.array([s[1] for s in series])
     temps = np.array([s[2] for s in series])
-    rate = fit_rate(t, amps.mean(0), t_fit)
-    jack = np.array([fit_rate(t, np.delete(amps, i, 0).mean(0), t_fit) for i in range(members)])
+    rate = fit_rate(t, amps.mean(0), t_fit, omega)
+    jack = np.array([fit_rate(t, np.delete(amps, i, 0).mean(0), t_fit, omega) for i in range(members)])
     se = np.sqrt((members - 1) / members * np.sum((jack - jack.mean()) ** 2))
     window = (t >= 0) & (t <= t_fit)
     T_mean = float(temps[:, window].mean())
@@ -128,8 +138,9 @@ def main():
              f"Written by `nice -n 10 benchmarks/transport/measure.py --members {args.members} --n {args.n}` on "
              f"{datetime.date.today()} at commit {commit}. Elastic gas at rest, y periodic, thermalised for 20 "
              "collision times; at t = 0 a shear mode (A = 0.25 u_rms1) or a temperature mode (a = 0.2); the decay "
-             "rate Γ fitted to the members' mean amplitude over t in [0, 1.2/Γ_Enskog], jackknife errors over "
-             "members; Enskog at the mean measured temperature of that window (T/T1 column).", "",
+             "rate Γ fitted to the members' mean amplitude over t in [0, 1.2/Γ_Enskog] (shear: A e^{-Γt}) or "
+             "[0, 2.5/Γ_Enskog] (thermal, the entropy part Ŝ: A e^{-Γt} + B e^{-γt} cos(ωt + φ)), jackknife errors "
+             "over members; Enskog at the mean measured temperature of that window (T/T1 column).", "",
              "| η | mode | N | members | L_x (λ1) | kλ1 | kd | T/T1 | Γ measured | Γ Enskog | measured/Enskog |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:

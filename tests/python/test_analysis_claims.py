@@ -371,3 +371,42 @@ def test_claims_markdown_says_which_claims_another_profile_decides(tmp_path):
     assert "The `extended` profile decides tau_plateau: the developed stage needs longer runs" in text
     assert "post hoc" in text and all(r["post_hoc"] for r in claims.read_claims(tmp_path / "c.json"))
     assert "decides" not in claims.claims_markdown(records)
+
+
+def _front_of(x_of_t):
+    t = np.round(np.arange(0.0, 6.0001, 0.05), 10)
+    return xr.DataArray(np.where(t > 0, x_of_t(t), np.nan), coords={"time": t}, dims="time")
+
+
+def _three_models(gap_euler, gap_ns, eps=0.95, up=20.0):
+    """MD front x = 2 t^0.5 + 3 and its two 1D twins off by the given gaps (constants or functions of t)."""
+    md = lambda t: 2 * np.sqrt(t) + 3  # noqa: E731
+    as_f = lambda g: g if callable(g) else (lambda t: g + 0 * t)  # noqa: E731
+    out = []
+    for model, gap in (("md", None), ("cont1d", gap_euler), ("cont1d_ns", gap_ns)):
+        front = _front_of(md if gap is None else (lambda t, g=as_f(gap): md(t) + g(t)))
+        out.append(_diag(model, eps=eps, up=up, shock_front=front, x_s_max=float(front.max()),
+                         pullback=dict(occurred=False)))
+    return out
+
+
+def test_navier_stokes_closer_compares_the_rms_front_gaps_in_every_case():
+    # Euler 1.3 λ1 behind MD, NS 0.4 behind: holds, with the RMS values in the evidence; NS further off
+    # in one of two cases: does not hold; no NS twin: not decided.
+    holds = claims.evaluate_one("navier_stokes_closer", claims.Cases(_three_models(-1.3, -0.4)))
+    assert holds["holds"] is True
+    row = holds["evidence"]["cases"][0]
+    assert row["euler"] == pytest.approx(1.3, abs=1e-4) and row["navier_stokes"] == pytest.approx(0.4, abs=1e-4)
+    two = _three_models(-1.3, -0.4) + _three_models(-0.5, 0.9, eps=0.8)
+    assert _verdict("navier_stokes_closer", two) is False
+    assert _verdict("navier_stokes_closer", _three_models(-1.3, -0.4)[:2]) is None
+
+
+def test_navier_stokes_closer_robustness_reads_other_windows_and_statistics():
+    # NS far off only during the first time unit (a gap of 3 before t = 1, 0.1 after), Euler 0.5 off
+    # throughout: the RMS over [0, 6] favours Euler, the window [1, 6] NS.
+    ns_gap = lambda t: np.where(t < 1.0, 3.0, 0.1)  # noqa: E731
+    cases = _three_models(0.5, ns_gap)
+    assert _verdict("navier_stokes_closer", cases) is False
+    assert _verdict("navier_stokes_closer", cases, t_from=1.0) is True
+    assert _verdict("navier_stokes_closer", cases, stat="max") is False

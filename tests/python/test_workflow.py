@@ -20,7 +20,7 @@ from analysis import figure_registry
 from conftest import ROOT
 
 FIGURES = figure_registry.NAMES
-CLAIM_IDS = 13
+CLAIM_IDS = 14
 SNAKEMAKE = ["snakemake", "--cores", "2", "--config", "profile=ci"]
 
 
@@ -57,7 +57,7 @@ def test_every_figure_and_artifact_exists(ci_run):
     for name in ("claims.json", "claims.md", "summary.json", "summary.md", "manifest.json",
                  "manuscript/reproduction.pdf", "manuscript/numbers.tex", "manuscript/claims.tex"):
         assert (ci_run / name).is_file(), name
-    for case in ("md_up20_eps0.95", "cont1d_up20_eps0.95", "cont2d_up20_eps0.95"):
+    for case in ("md_up20_eps0.95", "cont1d_up20_eps0.95", "cont2d_up20_eps0.95", "cont1d_ns_up20_eps0.95"):
         assert (ci_run / "reduced" / f"{case}.nc").is_file()
 
 

@@ -18,7 +18,7 @@ rule diagnose:
         json=f"{R}/analysis/{{model}}_{{case}}.json",
         nc=f"{R}/analysis/{{model}}_{{case}}.nc",
     wildcard_constraints:
-        model="|".join([*ENSEMBLES, "cont1d", "cont2d", "inelastic1d"]),
+        model="|".join([*ENSEMBLES, "cont1d", "cont2d", "inelastic1d", "cont1d_ns"]),
     params:
         sound_speed=AN["sound_speed"],
         n_paths=AN["relaxation_paths"],
@@ -50,7 +50,7 @@ rule characteristics:
     output:
         f"{R}/analysis/{{model}}_{{case}}_characteristics_{{sound_speed}}.nc",
     wildcard_constraints:
-        model="md|cont1d|cont2d|inelastic1d",
+        model="md|cont1d|cont2d|inelastic1d|cont1d_ns",
         sound_speed="eos|paper",
     params:
         xi=xi_paths(),

@@ -1,7 +1,9 @@
 # Continuum model (SPEC section 4): 1D for every case (cont1d), 2D with perturbations (cont2d), and
-# the purely inelastic 1D comparison of figure 1 (inelastic1d, u* = 0).
+# the purely inelastic 1D comparison of figure 1 (inelastic1d, u* = 0); the Navier-Stokes model of
+# SPEC section 10 on the 1D grid for every 1D case (cont1d_ns).
 C1, C2, CI = config["continuum_1d"], config["continuum_2d"], config["inelastic_1d"]
-CONTINUUM_CASES = {"cont1d": CONT1D_CASES, "cont2d": CONT2D_CASES, "inelastic1d": INELASTIC_CASES}
+CONTINUUM_CASES = {"cont1d": CONT1D_CASES, "cont2d": CONT2D_CASES, "inelastic1d": INELASTIC_CASES,
+                   "cont1d_ns": CONT1D_CASES}
 
 
 def continuum_flags(wc):
@@ -12,6 +14,8 @@ def continuum_flags(wc):
     if wc.model == "cont2d":
         values.update({k: C2[k] for k in ("length", "height", "dx", "t_end", "dt_out", "perturb", "perturb_cell",
                                           "seed", "snapshots")}, dim=2)
+    elif wc.model == "cont1d_ns":
+        values.update(model="navier-stokes")
     elif wc.model == "inelastic1d":
         values.update(ustar=0, eta_elastic=CI["eta_elastic"], t_end=CI["t_end"])
     values["t_end"] = case.get("t_end", values["t_end"])
@@ -24,7 +28,7 @@ rule continuum:
     output:
         f"{R}/runs/{{model}}/{{case}}.h5",
     wildcard_constraints:
-        model="cont1d|cont2d|inelastic1d",
+        model="cont1d|cont2d|inelastic1d|cont1d_ns",
     params:
         flags=continuum_flags,
     log:

@@ -15,7 +15,7 @@ rule reduce:
     output:
         f"{R}/reduced/{{model}}_{{case}}.nc",
     wildcard_constraints:
-        model="|".join([*ENSEMBLES, "cont1d", "cont2d", "inelastic1d"]),
+        model="|".join([*ENSEMBLES, "cont1d", "cont2d", "inelastic1d", "cont1d_ns"]),
     params:
         bands=BANDS,
         threshold=config["analysis"]["instability_threshold"],
