@@ -796,7 +796,7 @@ def claims_markdown(claims: list[dict], superseded: dict | None = None) -> str:
     confirmed = all("confirmation" in c for c in claims)
     lines = ["# Claims of the paper, evaluated from the data", "",
              "Every criterion below was written after the verdicts of earlier criteria had been seen (post hoc, "
-             "SPEC section 8)" + ("; the confirmation column is the same test on MD ensembles with a fresh "
+             "SPEC section 8), except those marked pre-registered, written before their first run" + ("; the confirmation column is the same test on MD ensembles with a fresh "
                                   "seed base." if confirmed else "."), ""]
     if superseded:
         lines += [f"The `{superseded['profile']}` profile decides {', '.join(superseded['claims'])}: "

@@ -369,7 +369,11 @@ def test_claims_markdown_says_which_claims_another_profile_decides(tmp_path):
     claims.write_claims(records, tmp_path / "c.json", tmp_path / "c.md", superseded=note)
     text = (tmp_path / "c.md").read_text()
     assert "The `extended` profile decides tau_plateau: the developed stage needs longer runs" in text
-    assert "post hoc" in text and all(r["post_hoc"] for r in claims.read_claims(tmp_path / "c.json"))
+    read = claims.read_claims(tmp_path / "c.json")
+    assert "post hoc" in text and all(r["post_hoc"] for r in read if r["id"] != "navier_stokes_closer")
+    # (the Navier-Stokes claim's criterion was written before its first run: pre-registered)
+    assert not next(r for r in read if r["id"] == "navier_stokes_closer")["post_hoc"]
+    assert "## navier_stokes_closer: not decided (pre-registered criterion)" in text
     assert "decides" not in claims.claims_markdown(records)
 
 
