@@ -25,6 +25,7 @@ sys.path.insert(0, str(ROOT))
 from analysis import closures as cl  # noqa: E402
 
 UP, T_FROM, T_END = 5.0, 4.0, 8.0
+PROFILES = {}  # the profiles at T_END, drawn in shock_width.png
 
 
 def width(x, T):
@@ -75,9 +76,10 @@ def md_widths(files):
         with np.errstate(invalid="ignore", divide="ignore"):
             n = s["count"]
             T = 0.5 * ((s["sum_vxx"] - s["sum_vx"] ** 2 / n) + (s["sum_vyy"] - s["sum_vy"] ** 2 / n)) / n
-        return np.mean([width(x, T[i] / cl.T1)[0] for i in range(T.shape[0])])
-    w = of(data)
-    jack = np.array([of(data[:i] + data[i + 1:]) for i in range(len(data))])
+        return np.mean([width(x, T[i] / cl.T1)[0] for i in range(T.shape[0])]), T[-1] / cl.T1
+    w, last = of(data)
+    PROFILES["MD"] = (x, last)
+    jack = np.array([of(data[:i] + data[i + 1:])[0] for i in range(len(data))])
     m = len(data)
     return w, float(np.sqrt((m - 1) / m * np.sum((jack - jack.mean()) ** 2)))
 
@@ -90,6 +92,7 @@ def continuum_width(binary, model, dx, work):
     with h5py.File(out) as h:
         t, x, T = h["profiles/time"][:], h["profiles/x"][:], h["profiles/T"][:]
     sel = (t >= T_FROM - 1e-9) & (t <= T_END + 1e-9)
+    PROFILES[f"{model}, dx = {dx:.4f}"] = (x, T[-1])
     return float(np.mean([width(x, Tk)[0] for Tk in T[sel]]))
 
 
@@ -115,7 +118,25 @@ def main():
              f"{w_md:.3f} ± {se_md:.3f} | 1 |"]
     for (m, dx), w in cont.items():
         lines.append(f"| {m} | Δx = {dx:.4f} λ1 | {w:.3f} | **{w / w_md:.3f} ± {w * se_md / w_md ** 2:.3f}** |")
+    lines += ["", "`shock_width.png`: the temperature profiles at t = 8 (MD: the ensemble's), each shifted to put its "
+              "half-way point at 0."]
     (HERE / "SHOCK_WIDTH.md").write_text("\n".join(lines) + "\n")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    for name, (x, T) in PROFILES.items():
+        ok = np.isfinite(T)
+        T1, T2 = np.median(T[ok][x[ok] > x[ok].max() - 10]), np.max(T[ok])
+        half = x[ok][np.where(T[ok] >= 0.5 * (T1 + T2))[0].max()]
+        ax.plot(x - half, T, "o" if name == "MD" else "-", ms=3, label=name)
+    ax.set_xlim(-8, 8)
+    ax.set_xlabel(r"$x - x_{1/2}$ [$\lambda_1$]")
+    ax.set_ylabel(r"$T/T_1$")
+    ax.set_title(r"elastic piston shock, $u_p = 5$, $t = 8$")
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    fig.savefig(HERE / "shock_width.png", dpi=120)
     print("\n".join(lines))
 
 
