@@ -37,9 +37,12 @@ AMPLITUDE = {"shear": 0.25, "thermal": 0.2}
 N_STRIPS = 64
 
 
+K_LAMBDA = 0.2  # the largest kλ1 (--k-lambda)
+
+
 def box(eta, n):
     d, n1 = cl.diameter(eta), cl.number_density(eta)
-    lx = max(np.pi / 0.2, np.pi / 0.1 * d)
+    lx = max(np.pi / K_LAMBDA, np.pi / 0.1 * d)
     return lx, n / (n1 * lx), d
 
 
@@ -124,18 +127,23 @@ def main():
     ap.add_argument("--members", type=int, default=6)
     ap.add_argument("--n", type=int, default=10000)
     ap.add_argument("--binary", default=str(ROOT / "build/bin/granular-md"))
+    ap.add_argument("--k-lambda", type=float, default=K_LAMBDA, help="the largest k lambda1 (the box length)")
+    ap.add_argument("--etas", type=float, nargs="+", default=ETAS)
+    ap.add_argument("--modes", nargs="+", default=["shear", "thermal"])
+    ap.add_argument("--out", default=str(HERE / "RESULTS.md"))
     args = ap.parse_args()
+    globals()["K_LAMBDA"] = args.k_lambda
     rows = []
     with tempfile.TemporaryDirectory() as work:
-        for eta in ETAS:
-            for mode in ("shear", "thermal"):
+        for eta in args.etas:
+            for mode in args.modes:
                 r = measure(args.binary, mode, eta, args.n, args.members, work)
                 print(r, flush=True)
                 rows.append(r)
     commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
     lines = ["# MD-measured transport coefficients against Enskog", "",
-             f"Written by `nice -n 10 benchmarks/transport/measure.py --members {args.members} --n {args.n}` on "
+             f"Written by `nice -n 10 benchmarks/transport/measure.py {' '.join(sys.argv[1:])}` on "
              f"{datetime.date.today()} at commit {commit}. Elastic gas at rest, y periodic, thermalised for 20 "
              "collision times; at t = 0 a shear mode (A = 0.25 u_rms1) or a temperature mode (a = 0.2); the decay "
              "rate Γ fitted to the members' mean amplitude over t in [0, 1.2/Γ_Enskog] (shear: A e^{-Γt}) or "
@@ -148,7 +156,7 @@ def main():
                      f"{r['members']} | {r['lx']:.1f} | {r['k_lambda']:.3f} | {r['k_d']:.3f} | {r['T_over_T1']:.3f} | "
                      f"{r['rate']:.4g} ± {r['rate_se']:.2g} | {r['enskog']:.4g} | "
                      f"**{r['ratio']:.3f} ± {r['ratio_se']:.3f}** |")
-    (HERE / "RESULTS.md").write_text("\n".join(lines) + "\n")
+    Path(args.out).write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
 

@@ -137,6 +137,8 @@ def test_planar_piston_shock_stays_planar_in_2d(bin_dir, tmp_path, riemann, plan
     (["--length", "5", "--dx", "0.1", "--t-end", "6", "--dt-out", "1e10"], "--dt-out"),  # no interval
     (["--eta", "1e-310"], "--eta: value 1e-310 is out of range"),  # (a subnormal: was "not a number")
     (["--dim", "2", "--snapshots", "1e400"], "--snapshots: value 1e400 is out of range"),
+    (["--model", "stokes"], "--model"),
+    (["--problem", "riemann", "--eos", "ideal", "--model", "navier-stokes"], "--model: navier-stokes needs --eos granular"),
 ])
 def test_bad_flags_stop_with_one_line(bin_dir, tmp_path, args, pattern):
     r = run([euler(bin_dir), *args], cwd=tmp_path)
@@ -343,3 +345,30 @@ def test_2d_profiles_are_strip_moments_of_the_cells(bin_dir, tmp_path):
     np.testing.assert_allclose(prof["T"], 0.5 * (prof["Txx"] + prof["Tyy"]), rtol=1e-12)
     # behind the shock the perturbed gas moves across y: the variance is there and counts
     assert float((syy / m).isel(x=slice(0, 8)).max()) > 1e-4 * float((T * rho).sum("y").isel(x=0) / m.isel(x=0))
+
+
+def test_navier_stokes_run_records_its_model_and_widens_the_front(bin_dir, tmp_path):
+    # The same elastic piston shock (u_p = 5) by both models: the root says which model and which
+    # coefficients; Euler's front is a few cells, Navier-Stokes' tens of cells (its 10-90 % temperature
+    # width, about 2.3 lambda1 = 60 cells at dx = d: benchmarks/continuum/SHOCK_WIDTH.md).
+    width = {}
+    for model in ("euler", "navier-stokes"):
+        out = tmp_path / f"{model}.h5"
+        r = run([euler(bin_dir), "--eps", "1", "--up", "5", "--length", "20", "--dx", "0.039", "--t-end", "3",
+                 "--dt-out", "0.5", "--model", model, "--out", out])
+        assert r.returncode == 0, r.stderr
+        with h5py.File(out) as h:
+            assert provenance_word(h.attrs["model"]) == model
+            assert ("Enskog" in provenance_word(h.attrs["transport"])) == (model == "navier-stokes")
+            assert (h.attrs["diffusion_stages"] >= 3 * h.attrs["steps"]) == (model == "navier-stokes")
+            x, T = h["profiles/x"][:], h["profiles/T"][-1]
+        T1 = T[-1]
+        T2 = np.median(T[T > 0.5 * (T1 + T.max())])  # the plateau behind the front (not the wall's start-up peak)
+        lo, hi = T1 + 0.1 * (T2 - T1), T1 + 0.9 * (T2 - T1)
+        width[model] = x[np.where(T >= lo)[0].max()] - x[np.where(T >= hi)[0].max()]
+    assert width["euler"] < 5 * 0.039
+    assert 1.5 < width["navier-stokes"] < 3.5
+
+
+def provenance_word(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
