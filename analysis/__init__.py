@@ -8,7 +8,8 @@ Modules (one concept each): ``io`` (engine outputs), ``closures`` (SPEC section 
 (member reduction, reduced files), ``shock`` (front x_s(t), dx_s/dt), ``characteristics`` (P, C+, C-),
 ``relaxation`` (τ_R fits), ``structure`` (pullback, stall, re-pressurisation, equilibrium zone,
 developed speed), ``instability`` (transverse power ratio, density-RMS growth, onset),
-``diagnostics`` (all of these for one case) and ``claims`` (SPEC section 6).
+``diagnostics`` (all of these for one case, as the typed records of ``records``, written and read back by
+``products``) and ``claims`` (SPEC sections 6 and 8).
 """
 from .io import open_group, open_members, open_snapshots, provenance
 

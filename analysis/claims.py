@@ -27,7 +27,7 @@ import xarray as xr
 from . import manifest, structure
 from .diagnostics import NEAR_PISTON, STABILITY_UNTIL, case_diagnostics, onset_near_piston, tau_summary
 from .io import write_text
-from .products import flag as _check, plain
+from .records import flag as _check, plain
 
 TIME_TOLERANCE = 0.5
 ERRORS = 2.0  # differences are read at twice their standard error
@@ -88,18 +88,19 @@ def _near(t, target, tol=TIME_TOLERANCE):
 class _Diagnosed:
     """A case known by its diagnostics alone (analysis.products.load_diagnostics), with the attrs of a Dataset."""
 
-    def __init__(self, diag: dict):
+    def __init__(self, diag):
         self.attrs = {k: diag[k] for k in ("model", "up", "eps", "ustar")}
 
 
 class Cases:
     """Diagnostics of the cases, looked up by (model, u_p, ε): given as reduced Datasets (diagnostics
-    computed on first use) or as diagnostics dicts already computed."""
+    computed on first use) or as diagnostics already computed (analysis.records.CaseDiagnostics, or a
+    mapping of the same keys)."""
 
     def __init__(self, datasets: Iterable[xr.Dataset | dict] | Mapping[str, xr.Dataset | dict]):
         values = list(datasets.values() if isinstance(datasets, Mapping) else datasets)
-        self.datasets = [_Diagnosed(v) if isinstance(v, dict) else v for v in values]
-        self._diag = {i: v for i, v in enumerate(values) if isinstance(v, dict)}
+        self.datasets = [v if isinstance(v, xr.Dataset) else _Diagnosed(v) for v in values]
+        self._diag = {i: v for i, v in enumerate(values) if not isinstance(v, xr.Dataset)}
 
     def _find(self, match) -> dict | None:
         for i, ds in enumerate(self.datasets):
@@ -670,7 +671,7 @@ def evaluate_one(claim_id: str, cases, **options) -> dict:
     """One claim's {id, holds, evidence} under its criterion, or under ``options`` (a robustness entry's)."""
     claim = next(c for c in CLAIMS if c.id == claim_id)
     holds, evidence = claim.evaluate(_as_cases(cases), **options)
-    return dict(id=claim_id, holds=_check(holds), evidence=_rounded(evidence))
+    return dict(id=claim_id, holds=_check(holds), evidence=plain(evidence, digits=4))
 
 
 def evaluate_claims(datasets, density_front=None, confirmation=None) -> list[dict]:
@@ -690,22 +691,13 @@ def evaluate_claims(datasets, density_front=None, confirmation=None) -> list[dic
             robustness.append(dict(criterion="the density front (ρ/ρ1 ≥ 2) in place of the temperature front",
                                    holds=claim.evaluate(other)[0]))
         record = dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text, criterion=claim.criterion,
-                      holds=_check(holds), evidence=_rounded(evidence), robustness=robustness,
+                      holds=_check(holds), evidence=plain(evidence, digits=4), robustness=robustness,
                       robust=all(r["holds"] == _check(holds) for r in robustness), post_hoc=True)
         if fresh is not None:
             f_holds, f_evidence = claim.evaluate(fresh)
-            record["confirmation"] = dict(holds=_check(f_holds), evidence=_rounded(f_evidence))
+            record["confirmation"] = dict(holds=_check(f_holds), evidence=plain(f_evidence, digits=4))
         out.append(record)
     return out
-
-
-def _rounded(v):
-    v = plain(v)
-    if isinstance(v, dict):
-        return {k: _rounded(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [_rounded(x) for x in v]
-    return round(v, 4) if isinstance(v, float) else v
 
 
 MARK = {True: "holds", False: "does not hold", None: "not decided"}

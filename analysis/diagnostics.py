@@ -21,6 +21,7 @@ import numpy as np
 import xarray as xr
 
 from . import characteristics, instability, products, relaxation, shock, structure
+from .records import CaseDiagnostics, CMinusFromStop, DevelopedStage, Instability
 from .statistics import jackknife_error
 
 N_PATHS = 16
@@ -53,8 +54,8 @@ def default_xi(x_s: xr.DataArray, up: float, fit_time: float = 1.0, n: int = N_P
 
 
 def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths: int = N_PATHS,
-                     front_criterion: str = "temperature", stability_until: float = STABILITY_UNTIL) -> dict:
-    """All diagnostics of one case as a dict of plain numbers, dicts and xarray objects.
+                     front_criterion: str = "temperature", stability_until: float = STABILITY_UNTIL) -> CaseDiagnostics:
+    """All diagnostics of one case: its numbers, records (analysis.records) and curves.
 
     Particle paths (for τ_R) start at ``xi``, or by default at ``n_paths`` values from default_xi.
     ``front_criterion`` (analysis.shock) is the front everything else is read off: the temperature
@@ -78,11 +79,11 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
     out["developed_speed"] = structure.developed_front_speed(x_s, replicates=replicates)
     out["equilibrium"] = structure.equilibrium_zone_start(ds)
 
-    out["developed_stage"] = dict(t_start=structure.developed_stage_start(x_s, out["developed_speed"]["speed"]),
-                                  tolerance=structure.DEVELOPED_TOLERANCE, window=structure.SPEED_WINDOW)
+    out["developed_stage"] = DevelopedStage(t_start=structure.developed_stage_start(x_s, out["developed_speed"].speed),
+                                            tolerance=structure.DEVELOPED_TOLERANCE, window=structure.SPEED_WINDOW)
     dev = out["developed_speed"]
-    out["late_speed"] = (structure.late_speed_halves(x_s, dev["t_from"], dev["t_to"], replicates)
-                         if np.isfinite(dev["t_from"]) else {})
+    out["late_speed"] = (structure.late_speed_halves(x_s, dev.t_from, dev.t_to, replicates)
+                         if np.isfinite(dev.t_from) else None)
     out["front_half_speed_time"] = _half_speed_time(out["front_velocity"])
     if out["model"] != "md":  # deterministic fronts: a retreat counted in grid cells (SPEC section 8)
         cell = float(ds.attrs.get("dx", np.nan))
@@ -120,7 +121,7 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
     for name in ("instability_ratio", "instability_growth"):
         if name in ds:
             out["instability"] = _instability(ds, name, stability_until)
-    return out
+    return CaseDiagnostics(**out)
 
 
 def _half_speed_time(v: xr.DataArray) -> float:
@@ -134,7 +135,7 @@ def _half_speed_time(v: xr.DataArray) -> float:
 
 
 def _c_minus_from_stop(ds: xr.Dataset, out: dict, x_s: xr.DataArray, field: characteristics.FlowField,
-                       sound_speed: str) -> dict:
+                       sound_speed: str) -> CMinusFromStop:
     """t_stop (the front stops: the pullback's start, else the stall's), and t_C-, the time the C-
     launched from the front at t_stop reaches the piston, with either sound speed (SPEC section 8;
     ``field`` is the case's own, of ``sound_speed``)."""
@@ -151,10 +152,10 @@ def _c_minus_from_stop(ds: xr.Dataset, out: dict, x_s: xr.DataArray, field: char
                 t_c = float(curve["t_stop"].values[0])
         res[f"t_c_minus_{kind}"] = t_c
     res["t_c_minus"] = res[f"t_c_minus_{sound_speed}"]
-    return res
+    return CMinusFromStop(**res)
 
 
-def _instability(ds: xr.Dataset, name: str, until: float) -> dict:
+def _instability(ds: xr.Dataset, name: str, until: float) -> Instability:
     """Onsets per band over t ≤ ``until`` (after the planar window's start: the first compression is no
     instability), their jackknife errors (MD: the onsets of the leave-one-out ensembles) and the onsets
     at the level halved and doubled."""
@@ -170,7 +171,7 @@ def _instability(ds: xr.Dataset, name: str, until: float) -> dict:
         return {b: instability.onset_time(s.sel(band=b), threshold=lvl, after=after) for b in bands}
 
     res = dict(measure=name, threshold=level, persist=instability.PERSIST, until=until, onset=onsets(series, level),
-               bands=[(float(lo), float(hi)) for lo, hi in zip(series.band_lo.values, series.band_hi.values)],
+               bands=[[float(lo), float(hi)] for lo, hi in zip(series.band_lo.values, series.band_hi.values)],
                series=series)
     floor = 0.0
     if "dof_long" in series.attrs:  # MD: the no-structure quantile bounds any level from below
@@ -190,7 +191,7 @@ def _instability(ds: xr.Dataset, name: str, until: float) -> dict:
             res["onset_se"][b] = float(jackknife_error(t)) if bool(np.isfinite(t).all()) else np.nan
     else:  # a deterministic run: no sampling error
         res["onset_se"] = {b: (0.0 if np.isfinite(res["onset"][b]) else np.nan) for b in bands}
-    return res
+    return Instability(**res)
 
 
 def onset_near_piston(d, level="main"):

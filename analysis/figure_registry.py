@@ -71,11 +71,9 @@ def _fig4(x: dict, p: dict):
 
 
 def _fig8(x: dict, p: dict):
-    reduced, diags = x["reduced"], x["diagnostics"]
-    md = diags[:len(reduced)]
-    for d, r in zip(md, reduced):
-        d["instability_se"] = r.get("instability_ratio_se")
-    return figures.fig8_instability(md, diags[len(reduced):], style_name=p["style"])
+    diags = x["diagnostics"]
+    return figures.fig8_instability([d for d in diags if d["model"] == "md"], [d for d in diags if d["model"] != "md"],
+                                    style_name=p["style"])
 
 
 def _figS1(x: dict, p: dict):
@@ -161,8 +159,7 @@ FIGURES = (
         "particle path (right), where $\\xi=x(t=0)$; crosses and squares as in figure 6."),
     Figure(
         "fig8_instability",
-        lambda c: dict(reduced=[c.reduced(f"md_{n}") for n in c.md_cases],
-                       diagnostics=_diags(c, (f"md_{n}" for n in c.md_cases)) +
+        lambda c: dict(diagnostics=_diags(c, (f"md_{n}" for n in c.md_cases)) +
                        _diags(c, (f"cont2d_{n}" for n in c.cont2d_cases))),
         _fig8,
         "Instability measure near the piston face versus time for every case (beyond the paper, which shows the "

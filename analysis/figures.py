@@ -26,7 +26,7 @@ from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
-from . import closures, diagnostics  # noqa: E402
+from . import closures, diagnostics, records  # noqa: E402
 from .instability import PLANAR_WINDOW  # noqa: E402
 from .io import replacing, write_netcdf  # noqa: E402
 
@@ -63,7 +63,10 @@ PAPER_WINDOW = 6.0  # the paper's figures end at t = 6; longer runs (SPEC sectio
 
 
 def paper_window(obj, t_max: float = PAPER_WINDOW):
-    """``obj`` (a Dataset, DataArray, or a diagnostics dict of them) cut to time ≤ t_max."""
+    """``obj`` (a Dataset, DataArray, or a diagnostics record or dict of them) cut to time ≤ t_max."""
+    if isinstance(obj, records.Record):
+        return records.updated(obj, **{k: paper_window(v, t_max) for k, v in obj.items()
+                                        if isinstance(v, (xr.Dataset, xr.DataArray, records.Record))})
     if isinstance(obj, dict):
         return {k: paper_window(v, t_max) for k, v in obj.items()}
     if isinstance(obj, (xr.Dataset, xr.DataArray)) and "time" in obj.dims:
@@ -515,7 +518,7 @@ def fig8_instability(md_diags, cont_diags, style_name="screen"):
                     a = ax[row, col]
                     s = series.sel(band=b).where(series.time > start, drop=True)
                     a.plot(s.time, s, color=colour, label=case_label(d))
-                    se = d.get("instability_se")
+                    se = inst["series_se"]  # (MD: the jackknife error of the pooled ratio)
                     if se is not None:
                         e = se.sel(band=b).sel(time=s.time)
                         a.fill_between(s.time, (s - e).clip(min=0.5 * s), s + e, color=colour, alpha=0.25, lw=0)
@@ -535,8 +538,8 @@ def fig8_instability(md_diags, cont_diags, style_name="screen"):
                     a.yaxis.set_minor_formatter(NullFormatter())
                 key = f"{d['model']}_up{d['up']:g}_eps{d['eps']:.2f}"
                 data[key] = series.rename(time=f"time_{d['model']}")
-                if d.get("instability_se") is not None:
-                    data[key + "_se"] = d["instability_se"].rename(time=f"time_{d['model']}")
+                if inst["series_se"] is not None:
+                    data[key + "_se"] = inst["series_se"].rename(time=f"time_{d['model']}")
         for (row, col), values in levels.items():  # one onset level per measure (per panel)
             for v in sorted(values):
                 ax[row, col].axhline(v, color="grey", ls="--", lw=0.8)

@@ -21,10 +21,13 @@ Criteria (all lengths λ1, times λ1/u_rms1, stated so the claims can quote them
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import xarray as xr
 from scipy import stats
 
+from .records import DevelopedSpeed, Equilibrium, LateSpeed, Pullback, Stall
 from .shock import front_velocity
 from .statistics import jackknife_error
 
@@ -47,14 +50,14 @@ def front_jitter(x_s: xr.DataArray) -> float:
     return float(np.sqrt(((s - _median5(s)) ** 2).mean())) if s.sizes["time"] else np.nan
 
 
-def pullback(x_s: xr.DataArray, min_drop: float | None = None) -> dict:
+def pullback(x_s: xr.DataArray, min_drop: float | None = None) -> Pullback:
     """Did the front move back toward the piston: occurred, t_start, t_end, drop, x_peak, x_min.
 
     ``min_drop`` defaults to max(MIN_DROP_FLOOR, JITTER_FACTOR × front_jitter): a fixed fraction of a
     λ1 for the noiseless continuum, several times the front noise for MD ensembles."""
     valid = x_s.dropna("time")
     if valid.sizes["time"] < 3:
-        return dict(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan)
+        return Pullback(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan)
     if min_drop is None:
         min_drop = max(MIN_DROP_FLOOR, JITTER_FACTOR * front_jitter(x_s))
     s = _median5(valid)
@@ -65,12 +68,12 @@ def pullback(x_s: xr.DataArray, min_drop: float | None = None) -> dict:
     i_start = int(np.argmax(v[: i_end + 1])) if i_end > 0 else 0
     drop = float(drawdown[i_end])
     t = s.time.values
-    return dict(occurred=bool(drop >= min_drop), t_start=float(t[i_start]), t_end=float(t[i_end]),
+    return Pullback(occurred=bool(drop >= min_drop), t_start=float(t[i_start]), t_end=float(t[i_end]),
                 drop=drop, x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=min_drop)
 
 
 def stall(x_s: xr.DataArray, speed: float = STALL_SPEED, min_duration: float = STALL_DURATION,
-          window: float = 0.5) -> dict:
+          window: float = 0.5) -> Stall:
     """Did the front stop (velocity in the piston frame ≤ ``speed`` for ≥ min_duration after its
     maximum): stalled, t_start, t_end, v_min.
 
@@ -78,7 +81,7 @@ def stall(x_s: xr.DataArray, speed: float = STALL_SPEED, min_duration: float = S
     above the developed speeds and call a steadily running front stalled."""
     v = front_velocity(x_s, window=window).dropna("time")
     if v.sizes["time"] < 3:
-        return dict(stalled=None, t_start=np.nan, t_end=np.nan, v_min=np.nan, v_max=np.nan)
+        return Stall(stalled=None, t_start=np.nan, t_end=np.nan, v_min=np.nan, v_max=np.nan)
     i_max = int(v.argmax("time"))
     after = v.isel(time=slice(i_max, None))
     slow = (after <= speed).values
@@ -95,12 +98,12 @@ def stall(x_s: xr.DataArray, speed: float = STALL_SPEED, min_duration: float = S
             i = j + 1
         else:
             i += 1
-    return dict(stalled=bool(best[0] >= min_duration), t_start=float(best[1]), t_end=float(best[2]),
+    return Stall(stalled=bool(best[0] >= min_duration), t_start=float(best[1]), t_end=float(best[2]),
                 v_min=float(after.min()), v_max=float(v.max()), speed=speed, min_duration=min_duration)
 
 
 def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_fraction: float = 1 / 3,
-                          replicates: xr.DataArray | None = None) -> dict:
+                          replicates: xr.DataArray | None = None) -> DevelopedSpeed:
     """Slope of x_s at late times with its standard error: speed, speed_se, t_from, t_to.
 
     With ``replicates`` (jackknife replicates of x_s on (member, time): the fronts of the
@@ -111,15 +114,15 @@ def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_f
     """
     s = x_s.dropna("time")
     if s.sizes["time"] < 3:
-        return dict(speed=np.nan, speed_se=np.nan, t_from=np.nan, t_to=np.nan)
+        return DevelopedSpeed()
     t_to = float(s.time[-1])
     if t_from is None:
         t_from = t_to - last_fraction * (t_to - float(s.time[0]))
     late = s.where(s.time >= t_from, drop=True)
     if late.sizes["time"] < 3:
-        return dict(speed=np.nan, speed_se=np.nan, t_from=t_from, t_to=t_to)
+        return DevelopedSpeed(t_from=t_from, t_to=t_to)
     fit = stats.linregress(late.time.values, late.values)
-    out = dict(speed=float(fit.slope), speed_se=float(fit.stderr), t_from=float(t_from), t_to=t_to,
+    out = DevelopedSpeed(speed=float(fit.slope), speed_se=float(fit.stderr), t_from=float(t_from), t_to=t_to,
                r_squared=float(fit.rvalue**2), speed_se_kind="fit", speed_se_fit=float(fit.stderr))
     if replicates is not None:
         window = replicates.sel(time=late.time)
@@ -128,8 +131,7 @@ def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_f
                               dims="member")
         m = slopes.sizes["member"]
         if m >= 3:
-            out["speed_se"] = float(jackknife_error(slopes))
-            out["speed_se_kind"] = f"jackknife over {m} members"
+            out = dataclasses.replace(out, speed_se=float(jackknife_error(slopes)), speed_se_kind=f"jackknife over {m} members")
     return out
 
 
@@ -200,11 +202,11 @@ def repressurisation(p_along: xr.DataArray, rise_fraction: float = RISE_FRACTION
     return out
 
 
-def equilibrium_zone_start(ds: xr.Dataset, band=(0.0, 1.0), fraction: float = EQUILIBRIUM_FRACTION) -> dict:
+def equilibrium_zone_start(ds: xr.Dataset, band=(0.0, 1.0), fraction: float = EQUILIBRIUM_FRACTION) -> Equilibrium:
     """Time the equilibrium zone starts at the piston: t_start, T_peak, T_eq (T/T1 in the band)."""
     T = ds["T"].where((ds.x >= band[0]) & (ds.x < band[1])).mean("x", skipna=True).dropna("time")
     if T.sizes["time"] < 5:
-        return dict(t_start=np.nan, T_peak=np.nan, T_eq=np.nan)
+        return Equilibrium()
     t = T.time.values
     t_peak = float(T.idxmax("time"))
     T_eq = float(T.where(T.time >= t[0] + 0.8 * (t[-1] - t[0])).mean())
@@ -214,7 +216,7 @@ def equilibrium_zone_start(ds: xr.Dataset, band=(0.0, 1.0), fraction: float = EQ
     # no heating peak above the late level (e.g. no shock): nothing relaxes, the start is undefined
     peaked = T_peak - T_eq > 0.01 * abs(T_eq)
     t_start = float(reached.time[0]) if peaked and reached.sizes["time"] else np.nan
-    return dict(t_start=t_start, T_peak=T_peak, T_eq=T_eq, t_peak=t_peak, band=list(band), fraction=fraction)
+    return Equilibrium(t_start=t_start, T_peak=T_peak, T_eq=T_eq, t_peak=t_peak, band=list(band), fraction=fraction)
 
 
 # ---- Stated tests of SPEC section 8 -------------------------------------------------------------------
@@ -316,13 +318,13 @@ def event_verdicts(event: xr.Dataset, errors: float | None = None) -> list:
 
 
 def pullback_deterministic(x_s: xr.DataArray, cell: float, cells: float = PULLBACK_CELLS,
-                           samples: int = PULLBACK_SAMPLES) -> dict:
+                           samples: int = PULLBACK_SAMPLES) -> Pullback:
     """A retreat of the front (no smoothing) by at least ``cells`` grid cells below its running maximum,
     sustained over at least ``samples`` consecutive output samples: occurred, t_start (the running
     maximum before it), t_end (the deepest point), drop (the deepest retreat, λ1), x_peak, x_min."""
     s = x_s.dropna("time")
     if s.sizes["time"] < samples:
-        return dict(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan,
+        return Pullback(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan,
                     min_drop=cells * cell, samples=samples)
     v, t = s.values, s.time.values
     runmax = np.maximum.accumulate(v)
@@ -333,7 +335,7 @@ def pullback_deterministic(x_s: xr.DataArray, cell: float, cells: float = PULLBA
     if hits.size == 0:
         i_end = int(np.argmax(drawdown))
         i_start = int(np.argmax(v[: i_end + 1]))
-        return dict(occurred=False, t_start=float(t[i_start]), t_end=float(t[i_end]), drop=float(drawdown[i_end]),
+        return Pullback(occurred=False, t_start=float(t[i_start]), t_end=float(t[i_end]), drop=float(drawdown[i_end]),
                     x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=cells * cell, samples=samples)
     first = int(hits[0])
     i_start = int(np.argmax(v[: first + 1]))
@@ -341,7 +343,7 @@ def pullback_deterministic(x_s: xr.DataArray, cell: float, cells: float = PULLBA
     below = np.flatnonzero(v[first:] >= runmax[i_start])
     stop = first + (int(below[0]) if below.size else v.size - first)
     i_end = first + int(np.argmax(drawdown[first:stop]))
-    return dict(occurred=True, t_start=float(t[i_start]), t_end=float(t[i_end]), drop=float(drawdown[i_end]),
+    return Pullback(occurred=True, t_start=float(t[i_start]), t_end=float(t[i_end]), drop=float(drawdown[i_end]),
                 x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=cells * cell, samples=samples)
 
 
@@ -375,7 +377,7 @@ def developed_stage_start(x_s: xr.DataArray, developed_speed: float, tolerance: 
 
 
 def late_speed_halves(x_s: xr.DataArray, t_from: float, t_to: float,
-                      replicates: xr.DataArray | None = None) -> dict:
+                      replicates: xr.DataArray | None = None) -> LateSpeed:
     """Slopes of x_s over the two halves of [t_from, t_to] and their difference with its error (the
     jackknife over members with ``replicates``, else the two fits' errors in quadrature)."""
     s = x_s.dropna("time")
@@ -391,7 +393,7 @@ def late_speed_halves(x_s: xr.DataArray, t_from: float, t_to: float,
 
     first, second = slopes(s)
     if first is None or second is None:
-        return dict(speed_first=np.nan, speed_second=np.nan, difference=np.nan, difference_se=np.nan,
+        return LateSpeed(speed_first=np.nan, speed_second=np.nan, difference=np.nan, difference_se=np.nan,
                     halves=halves)
     diff = float(second.slope - first.slope)
     se, kind = float(np.hypot(first.stderr, second.stderr)), "fits"
@@ -403,5 +405,5 @@ def late_speed_halves(x_s: xr.DataArray, t_from: float, t_to: float,
                 reps.append(b.slope - a.slope)
         if len(reps) >= 3:
             se, kind = float(jackknife_error(xr.DataArray(reps, dims="member"))), f"jackknife over {len(reps)} members"
-    return dict(speed_first=float(first.slope), speed_second=float(second.slope), difference=diff,
+    return LateSpeed(speed_first=float(first.slope), speed_second=float(second.slope), difference=diff,
                 difference_se=se, difference_se_kind=kind, halves=halves)

@@ -33,7 +33,7 @@ def test_series_figures_take_every_case_of_their_series_md_then_continuum():
     fig7 = figure_registry.BY_NAME["fig7_front_relaxation_eps"].inputs(CASES)["diagnostics"][::2]
     assert fig7 == [f"R/analysis/{m}_{c}.json" for m in ("md", "cont1d") for c in CASES.eps_series]
     fig8 = figure_registry.BY_NAME["fig8_instability"].inputs(CASES)
-    assert len(fig8["reduced"]) == 3 and len(fig8["diagnostics"]) == 2 * (3 + 1)
+    assert "reduced" not in fig8 and len(fig8["diagnostics"]) == 2 * (3 + 1)  # (MD errors: the diagnostics' series_se)
 
 
 def test_captions_quote_the_run_parameters_in_balanced_latex():
