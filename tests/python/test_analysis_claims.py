@@ -280,6 +280,17 @@ def test_strong_pullback_needs_a_constant_late_speed():
     assert all(v for k, v in checks.items() if k != "constant_late_speed") and out["holds"] is False
 
 
+def test_the_late_speed_is_constant_within_ten_per_cent_of_the_developed_speed():
+    # Developed speed 0.6: halves 0.03 apart (5 %, error 0.005) are constant; 0.09 apart (15 %) are not.
+    def strong(difference):
+        return [_diag(up=20.0, pullback=dict(occurred=True, t_start=1.5, t_end=2.5, drop=1.0),
+                      developed_speed=dict(speed=0.6, speed_se=0.02, r_squared=0.99), equilibrium=dict(t_start=2.0),
+                      stall=dict(stalled=True), x_s_max=6.0, t_x_s_max=1.5,
+                      late_speed=dict(difference=difference, difference_se=0.005))]
+    assert _verdict("strong_pullback", strong(0.03)) is True
+    assert _verdict("strong_pullback", strong(0.09)) is False
+
+
 def test_undefined_diagnostics_leave_claims_undecided_unless_another_check_fails():
     # A three-valued "and": an undefined diagnostic (None, NaN) leaves a claim undecided, but a check
     # that fails refutes it whatever the others are.
