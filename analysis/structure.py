@@ -57,7 +57,7 @@ def pullback(x_s: xr.DataArray, min_drop: float | None = None) -> Pullback:
     λ1 for the noiseless continuum, several times the front noise for MD ensembles."""
     valid = x_s.dropna("time")
     if valid.sizes["time"] < 3:
-        return Pullback(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan)
+        return Pullback()
     if min_drop is None:
         min_drop = max(MIN_DROP_FLOOR, JITTER_FACTOR * front_jitter(x_s))
     s = _median5(valid)
@@ -69,7 +69,7 @@ def pullback(x_s: xr.DataArray, min_drop: float | None = None) -> Pullback:
     drop = float(drawdown[i_end])
     t = s.time.values
     return Pullback(occurred=bool(drop >= min_drop), t_start=float(t[i_start]), t_end=float(t[i_end]),
-                drop=drop, x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=min_drop)
+                    drop=drop, x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=min_drop)
 
 
 def stall(x_s: xr.DataArray, speed: float = STALL_SPEED, min_duration: float = STALL_DURATION,
@@ -81,7 +81,7 @@ def stall(x_s: xr.DataArray, speed: float = STALL_SPEED, min_duration: float = S
     above the developed speeds and call a steadily running front stalled."""
     v = front_velocity(x_s, window=window).dropna("time")
     if v.sizes["time"] < 3:
-        return Stall(stalled=None, t_start=np.nan, t_end=np.nan, v_min=np.nan, v_max=np.nan)
+        return Stall()
     i_max = int(v.argmax("time"))
     after = v.isel(time=slice(i_max, None))
     slow = (after <= speed).values
@@ -99,7 +99,7 @@ def stall(x_s: xr.DataArray, speed: float = STALL_SPEED, min_duration: float = S
         else:
             i += 1
     return Stall(stalled=bool(best[0] >= min_duration), t_start=float(best[1]), t_end=float(best[2]),
-                v_min=float(after.min()), v_max=float(v.max()), speed=speed, min_duration=min_duration)
+                 v_min=float(after.min()), v_max=float(v.max()), speed=speed, min_duration=min_duration)
 
 
 def developed_front_speed(x_s: xr.DataArray, t_from: float | None = None, last_fraction: float = 1 / 3,
@@ -324,8 +324,7 @@ def pullback_deterministic(x_s: xr.DataArray, cell: float, cells: float = PULLBA
     maximum before it), t_end (the deepest point), drop (the deepest retreat, λ1), x_peak, x_min."""
     s = x_s.dropna("time")
     if s.sizes["time"] < samples:
-        return Pullback(occurred=None, t_start=np.nan, t_end=np.nan, drop=np.nan, x_peak=np.nan, x_min=np.nan,
-                    min_drop=cells * cell, samples=samples)
+        return Pullback(min_drop=cells * cell, samples=samples)
     v, t = s.values, s.time.values
     runmax = np.maximum.accumulate(v)
     drawdown = runmax - v
@@ -336,7 +335,7 @@ def pullback_deterministic(x_s: xr.DataArray, cell: float, cells: float = PULLBA
         i_end = int(np.argmax(drawdown))
         i_start = int(np.argmax(v[: i_end + 1]))
         return Pullback(occurred=False, t_start=float(t[i_start]), t_end=float(t[i_end]), drop=float(drawdown[i_end]),
-                    x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=cells * cell, samples=samples)
+                        x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=cells * cell, samples=samples)
     first = int(hits[0])
     i_start = int(np.argmax(v[: first + 1]))
     # the retreat lasts while the front stays below that maximum; its depth is the deepest point then
@@ -344,7 +343,7 @@ def pullback_deterministic(x_s: xr.DataArray, cell: float, cells: float = PULLBA
     stop = first + (int(below[0]) if below.size else v.size - first)
     i_end = first + int(np.argmax(drawdown[first:stop]))
     return Pullback(occurred=True, t_start=float(t[i_start]), t_end=float(t[i_end]), drop=float(drawdown[i_end]),
-                x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=cells * cell, samples=samples)
+                    x_peak=float(v[i_start]), x_min=float(v[i_end]), min_drop=cells * cell, samples=samples)
 
 
 def windowed_speed(x_s: xr.DataArray, window: float = SPEED_WINDOW) -> xr.Dataset:
@@ -393,8 +392,7 @@ def late_speed_halves(x_s: xr.DataArray, t_from: float, t_to: float,
 
     first, second = slopes(s)
     if first is None or second is None:
-        return LateSpeed(speed_first=np.nan, speed_second=np.nan, difference=np.nan, difference_se=np.nan,
-                    halves=halves)
+        return LateSpeed(halves=halves)
     diff = float(second.slope - first.slope)
     se, kind = float(np.hypot(first.stderr, second.stderr)), "fits"
     if replicates is not None and replicates.sizes.get("member", 0) >= 3:
@@ -406,4 +404,4 @@ def late_speed_halves(x_s: xr.DataArray, t_from: float, t_to: float,
         if len(reps) >= 3:
             se, kind = float(jackknife_error(xr.DataArray(reps, dims="member"))), f"jackknife over {len(reps)} members"
     return LateSpeed(speed_first=float(first.slope), speed_second=float(second.slope), difference=diff,
-                difference_se=se, difference_se_kind=kind, halves=halves)
+                     difference_se=se, difference_se_kind=kind, halves=halves)

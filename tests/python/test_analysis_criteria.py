@@ -58,6 +58,7 @@ def test_a_retreat_of_one_cell_is_no_deterministic_pullback():
         x = np.where(T < 1.5, 4 * T, 6 - depth * np.clip((T - 1.5) / 0.3, 0, 1) + 0.6 * np.clip(T - 2.5, 0, None))
         return xr.DataArray(x, dims="time", coords={"time": T})
     assert structure.pullback_deterministic(front(1.0 * cell), cell)["occurred"] is False
+    assert structure.pullback_deterministic(front(1.5 * cell), cell)["occurred"] is False  # (two cells count)
     pb = structure.pullback_deterministic(front(3.0 * cell), cell)
     assert pb["occurred"] is True and pb["t_start"] == pytest.approx(1.5) and pb["drop"] == pytest.approx(0.3, abs=1e-9)
     # two cells for only two samples is no sustained retreat
