@@ -84,7 +84,7 @@ M = [
 ("K2","structure.py","out[\"rebound_fraction_se\"] = jackknife_error(fractions)","out[\"rebound_fraction_se\"] = fractions.std(\"member\")","rebound error as the replicates' spread (not the jackknife)"),
 ("K3","structure.py","out.append(bool(o >= k * e and o > 0))","out.append(bool(o > 0))","re-pressurisation event without its error"),
 ("K4","claims.py","se = r[\"rebound_fraction_se\"].values if \"rebound_fraction_se\" in r else np.full(r.sizes[\"xi\"], np.nan)","se = np.nan_to_num(r[\"rebound_fraction_se\"].values) if \"rebound_fraction_se\" in r else np.zeros(r.sizes[\"xi\"])","an unknown error taken as none"),
-("K5","products.py","if value is None or (np.ndim(value) == 0 and isinstance(value, (float, np.floating)) and not np.isfinite(value)):","if value is None:","a NaN flag counts as a pass"),
+("K5","records.py","if value is None or (np.ndim(value) == 0 and isinstance(value, (float, np.floating)) and not np.isfinite(value)):","if value is None:","a NaN flag counts as a pass"),
 ("K6","diagnostics.py","if out[\"model\"] != \"md\":  # (deterministic: its rebound","if False:  # (deterministic: its rebound","the continuum's rebound without its zero error"),
 ("K7","characteristics.py","vals[ok] = self._cache[name](np.column_stack([tt[ok], xv[ok]]))","vals[ok] = self._cache[name](np.column_stack([tt[ok], xv[ok]]))[..., ::-1] if extra else self._cache[name](np.column_stack([tt[ok], xv[ok]]))","replicates sampled in the wrong order"),
 ]
