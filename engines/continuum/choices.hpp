@@ -1,5 +1,5 @@
-// The run-time choices of granular-continuum (problem, EOS, Riemann solver, slope limiter, walls) as enums,
-// each with the one table of its flag names (--problem, --eos, --riemann, --limiter, --walls): the flags
+// The run-time choices of granular-continuum (problem, model, EOS, Riemann solver, slope limiter, walls) as enums,
+// each with the one table of its flag names (--problem, --model, --eos, --riemann, --limiter, --walls): the flags
 // are read into these once, and the solver dispatches on them to templates instantiated per choice
 // (simulation.cpp).
 #pragma once
@@ -12,6 +12,7 @@
 namespace granular::euler {
 
 enum class ProblemKind { piston, riemann };
+enum class ModelKind { euler, navier_stokes };  // navier_stokes: + viscosity and heat conduction (SPEC section 10)
 enum class EosKind { granular, ideal };
 enum class RiemannKind { hybrid, hllc, hlle };
 enum class LimiterKind { none, central, minmod, vanleer, mc, superbee };
@@ -22,6 +23,8 @@ using NameTable = std::array<std::pair<const char*, Kind>, N>;
 
 inline constexpr NameTable<ProblemKind, 2> kProblemNames{
     {{"piston", ProblemKind::piston}, {"riemann", ProblemKind::riemann}}};
+inline constexpr NameTable<ModelKind, 2> kModelNames{
+    {{"euler", ModelKind::euler}, {"navier-stokes", ModelKind::navier_stokes}}};
 inline constexpr NameTable<EosKind, 2> kEosNames{{{"granular", EosKind::granular}, {"ideal", EosKind::ideal}}};
 inline constexpr NameTable<RiemannKind, 3> kRiemannNames{
     {{"hybrid", RiemannKind::hybrid}, {"hllc", RiemannKind::hllc}, {"hlle", RiemannKind::hlle}}};
