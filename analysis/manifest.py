@@ -55,7 +55,7 @@ RUN_STATISTICS = ("source", "out", "counts_note", "progress", "timing", "wall_se
                   "collisions_per_cpu_second", "n_events", "n_collisions", "n_inelastic_collisions",
                   "n_cell_crossings", "n_piston_hits", "n_wall_hits", "n_stale_events", "regrids", "cell_size_initial",
                   "cell_size_final", "cells_x", "cells_y",
-                  "max_overlap", "steps", "cell_updates", "cell_updates_per_second")
+                  "max_overlap", "steps", "cell_updates", "cell_updates_per_second", "threads", "threads_used")
 DATA_SUFFIXES = (".h5", ".nc", ".json", ".tsv")
 
 

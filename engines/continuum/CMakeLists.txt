@@ -2,7 +2,9 @@
 # and the command-line program.
 add_library(granular_continuum_core STATIC simulation.cpp bvals/boundaries.cpp)
 target_include_directories(granular_continuum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(granular_continuum_core PUBLIC granular_common)
+# OpenMP threads over the grid (parallel.hpp): the results do not depend on the thread count.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(granular_continuum_core PUBLIC granular_common OpenMP::OpenMP_CXX)
 
 add_executable(granular-continuum main.cpp flags.cpp problems/piston.cpp problems/riemann.cpp outputs/profiles.cpp)
 target_link_libraries(granular-continuum PRIVATE granular_continuum_core granular_common)

@@ -93,6 +93,9 @@ void declare_flags(Cli& cli, Flags& f) {
       .real("--t-end", f.t_end, "final time (lambda1/u_rms1)", non_negative())
       .real("--dt-out", f.dt_out, "interval of the profile output", positive())
       .real("--perturb", f.perturb, "standard deviation of the 2D density perturbations", non_negative())
+      .word("--perturb-mode", f.perturb_mode,
+            "2D perturbations: density (rho x (1 + delta) at fixed T) or entropy (and T so that p is unchanged)",
+            {"entropy", "density"})
       .real("--perturb-cell", f.perturb_cell, "side of the perturbation cells (lambda1)", positive())
       .integer("--seed", f.seed, "seed of the perturbations", non_negative())
       .times("--snapshots", f.snapshots, "times of the full 2D fields")
@@ -108,6 +111,8 @@ void declare_flags(Cli& cli, Flags& f) {
       .real("--eta-elastic", f.eta_elastic, "no cooling above this packing fraction (0: off)",
             {0.0, kCloseHexPacking, false, true})
       .word("--walls", f.walls, "top/bottom boundaries (2D)", {"reflective", "periodic"})
+      .integer("--threads", f.threads, "OpenMP threads over the grid (0: all cores; results identical for any)",
+               {0.0, 4096.0, false, false})
       .word("--timing", f.timing, "record wall-clock values (off: zeros, for byte-identical files)", {"on", "off"})
       .output("--out", f.out, "output HDF5 file");
   cli.rule([&f] { return check_state(f, "--left", f.left); })

@@ -27,6 +27,8 @@ struct Flags {
   std::vector<double> left{1.0, 0.0, 1.0}, right{0.125, 0.0, 0.1};
   double x0 = 0.5, cfl = 0.4, eta_elastic = 0.0;
   std::string limiter = "vanleer", riemann = "hybrid", walls = "reflective", out = "run.h5", timing = "on";
+  std::string perturb_mode = "entropy";
+  long threads = 0;  // 0: all cores
 
   bool piston() const { return problem == "piston"; }
   EosKind eos_kind() const { return from_name(kEosNames, eos); }

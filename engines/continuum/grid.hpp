@@ -45,8 +45,9 @@ struct Fields {
   std::array<std::vector<double>, 4> Wh;       // MUSCL-Hancock half-step cell-centre states
   std::array<std::vector<double>, 4> Sx, Sy;   // limited slopes (differences per cell)
   std::vector<std::uint8_t> shock_x, shock_y;  // cell in a strong shock along x, y (hybrid solver)
-  // Memory per cell (ghosts included) of what allocate() makes: U, W, Wh, Sx, Sy and the two flags.
-  static constexpr double kBytesPerCell = 5 * 4 * sizeof(double) + 2 * sizeof(std::uint8_t);
+  // Memory per cell (ghosts included) of what allocate() makes: U, W, Wh, Sx, Sy and the two flags,
+  // and the x and y face fluxes of a step (muscl_hancock.hpp, 4 doubles each).
+  static constexpr double kBytesPerCell = 7 * 4 * sizeof(double) + 2 * sizeof(std::uint8_t);
   void allocate(const Grid& g) {
     for (auto* set : {&U, &W, &Wh, &Sx, &Sy})
       for (auto& v : *set) v.assign(g.size(), 0.0);

@@ -15,6 +15,7 @@
 #include "flags.hpp"
 #include "h5file.hpp"
 #include "outputs/profiles.hpp"
+#include "parallel.hpp"
 #include "problems/problem.hpp"
 #include "simulation.hpp"
 
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
   declare_flags(cli, f);
   cli.parse(argc, argv);
   try {
+    set_threads(static_cast<int>(f.threads));
     const Grid grid = make_grid(f);
     const Options opt = solver_options(f);
     const Problem problem = f.piston() ? piston_problem(f, grid, opt) : riemann_problem(f);
@@ -111,8 +113,10 @@ int main(int argc, char** argv) {
                             {"T1_code", kT1},
                             {"cooling", std::string(opt.cooling.on ? "on" : "off")},
                             {"perturbation_statistic", std::string("standard deviation")},
+                            {"seeded_rms", grid.dim == 2 ? profiles.seeded_rms : 0.0},  // (SPEC section 9)
                             {"snapshots_written", snapshot_times(f)},  // (/snapshots/<i> in this order; none in 1D)
                             {"steps", static_cast<std::int64_t>(sim.steps())},
+                            {"threads_used", static_cast<std::int64_t>(threads())},
                             {"cell_updates", updates},
                             {"wall_seconds", wall},
                             {"cell_updates_per_second", wall > 0 ? updates / wall : 0.0}});

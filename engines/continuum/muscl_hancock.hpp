@@ -7,7 +7,8 @@
 //     p_t + u·∇p + ρc²∇·u = 0 (c² the EOS sound speed, valid for any EOS);
 //     a cell whose predicted face values are not physical falls back to first order;
 //  3. face states W^{n+1/2} ± Δ/2, a Riemann flux per face, one pencil (row of faces) at a time,
-//     the same routine for x and y faces (the y pencil runs along x with stride NX); a solver with
+//     the same routine for x and y faces (the y pencil runs along x with stride NX), tiles of
+//     pencils on the threads (parallel.hpp); a solver with
 //     a shock sensor (rsolvers/hybrid.hpp, set by Solver::prepare) also learns whether a face runs
 //     across a strong shock;
 //  4. conservative update of U from both directions' fluxes.
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "grid.hpp"
+#include "parallel.hpp"
 #include "rsolvers/state.hpp"
 
 namespace granular::euler {
@@ -33,9 +35,9 @@ void predict(const Eos& eos, const Grid& g, Fields& f, double dt) {
   double* Wh[4] = {f.Wh[0].data(), f.Wh[1].data(), f.Wh[2].data(), f.Wh[3].data()};
   double* Sx[4] = {f.Sx[0].data(), f.Sx[1].data(), f.Sx[2].data(), f.Sx[3].data()};
   double* Sy[4] = {f.Sy[0].data(), f.Sy[1].data(), f.Sy[2].data(), f.Sy[3].data()};
-  for (int j = -jx; j < g.ny + jx; ++j) {
+  Tiles(-jx, g.ny + jx, -1, g.nx + 1).run([&](long, int j, int a, int b) {
     const int k0 = g.index(0, j);
-    for (int i = -1; i <= g.nx; ++i) {
+    for (int i = a; i < b; ++i) {
       const int k = k0 + i;
       double sx[4], sy[4] = {0, 0, 0, 0};
       for (int q = 0; q < 4; ++q) sx[q] = Limiter::slope(W[q][k] - W[q][k - 1], W[q][k + 1] - W[q][k]);
@@ -58,7 +60,7 @@ void predict(const Eos& eos, const Grid& g, Fields& f, double dt) {
         Sy[q][k] = ok ? sy[q] : 0.0;
       }
     }
-  }
+  });
 }
 
 // Fluxes through n faces of one pencil: face m lies between cells k0 + m - stride and k0 + m.
@@ -81,52 +83,59 @@ void pencil_fluxes(const Eos& eos, const Fields& f, const std::array<std::vector
   }
 }
 
+// Faces of the step: x faces (i, j) between cells i-1 and i, (nx + 1) per row; y faces (i, j)
+// between rows j-1 and j, ny + 1 rows of nx. All fluxes are computed first, then the cells updated.
+struct FaceFluxes {
+  std::vector<Flux> x, y;
+};
+
 template <class Eos, class Solver, class Limiter>
-void muscl_hancock_step(const Eos& eos, const Grid& g, Fields& f, double dt, std::vector<Flux>& row) {
+void muscl_hancock_step(const Eos& eos, const Grid& g, Fields& f, double dt, FaceFluxes& faces) {
   predict<Eos, Limiter>(eos, g, f, dt);
   Solver::prepare(eos, g, f);  // (the hybrid's shock sensor; nothing for the others)
-  row.resize(static_cast<std::size_t>(g.NX()) + 1);
+  const int nfx = g.nx + 1;
+  faces.x.resize(static_cast<std::size_t>(nfx) * g.ny);
   double* U[4] = {f.U[0].data(), f.U[1].data(), f.U[2].data(), f.U[3].data()};
-  // x faces: pencil j, faces i = 0..nx (face i between cells i-1 and i).
+  Flux* Fx = faces.x.data();
+  Tiles(0, g.ny, 0, nfx).run([&](long, int j, int a, int b) {
+    pencil_fluxes<Eos, Solver>(eos, f, f.Sx, g.index(a, j), b - a, 1, PU, f.shock_y, Fx + j * nfx + a);
+  });
   const double ax = dt / g.dx;
-  for (int j = 0; j < g.ny; ++j) {
+  Tiles(0, g.ny, 0, g.nx).run([&](long, int j, int a, int b) {
     const int k0 = g.index(0, j);
-    pencil_fluxes<Eos, Solver>(eos, f, f.Sx, k0, g.nx + 1, 1, PU, f.shock_y, row.data());
-    for (int i = 0; i < g.nx; ++i) {
-      const Flux &a = row[i], &b = row[i + 1];
-      U[RHO][k0 + i] -= ax * (b.mass - a.mass);
-      U[MX][k0 + i] -= ax * (b.mom_n - a.mom_n);
-      U[MY][k0 + i] -= ax * (b.mom_t - a.mom_t);
-      U[EN][k0 + i] -= ax * (b.energy - a.energy);
+    const Flux* row = Fx + j * nfx;
+    for (int i = a; i < b; ++i) {
+      const Flux &l = row[i], &r = row[i + 1];
+      U[RHO][k0 + i] -= ax * (r.mass - l.mass);
+      U[MX][k0 + i] -= ax * (r.mom_n - l.mom_n);
+      U[MY][k0 + i] -= ax * (r.mom_t - l.mom_t);
+      U[EN][k0 + i] -= ax * (r.energy - l.energy);
     }
-  }
+  });
   if (g.dim != 2) return;
-  // y faces: pencil of faces between rows j-1 and j, j = 0..ny, running along x.
-  const double ay = dt / g.dy;
+  // y faces: the pencil of faces between rows j-1 and j, j = 0..ny, runs along x (stride NX).
   const int NX = g.NX();
-  for (int j = 0; j <= g.ny; ++j) {
+  faces.y.resize(static_cast<std::size_t>(g.nx) * (g.ny + 1));
+  Flux* Fy = faces.y.data();
+  Tiles(0, g.ny + 1, 0, g.nx).run([&](long, int j, int a, int b) {
+    pencil_fluxes<Eos, Solver>(eos, f, f.Sy, g.index(a, j), b - a, NX, PV, f.shock_x, Fy + j * g.nx + a);
+  });
+  // A cell gains its lower face's flux, then loses its upper face's (y normal: mom_n is ρv).
+  const double ay = dt / g.dy;
+  Tiles(0, g.ny, 0, g.nx).run([&](long, int j, int a, int b) {
     const int k0 = g.index(0, j);
-    pencil_fluxes<Eos, Solver>(eos, f, f.Sy, k0, g.nx, NX, PV, f.shock_x, row.data());
-    if (j > 0) {
-      const int kb = k0 - NX;
-      for (int i = 0; i < g.nx; ++i) {
-        const Flux& a = row[i];
-        U[RHO][kb + i] -= ay * a.mass;
-        U[MY][kb + i] -= ay * a.mom_n;
-        U[MX][kb + i] -= ay * a.mom_t;
-        U[EN][kb + i] -= ay * a.energy;
-      }
+    const Flux *lo = Fy + j * g.nx, *hi = lo + g.nx;
+    for (int i = a; i < b; ++i) {
+      U[RHO][k0 + i] += ay * lo[i].mass;
+      U[MY][k0 + i] += ay * lo[i].mom_n;
+      U[MX][k0 + i] += ay * lo[i].mom_t;
+      U[EN][k0 + i] += ay * lo[i].energy;
+      U[RHO][k0 + i] -= ay * hi[i].mass;
+      U[MY][k0 + i] -= ay * hi[i].mom_n;
+      U[MX][k0 + i] -= ay * hi[i].mom_t;
+      U[EN][k0 + i] -= ay * hi[i].energy;
     }
-    if (j < g.ny) {
-      for (int i = 0; i < g.nx; ++i) {
-        const Flux& a = row[i];
-        U[RHO][k0 + i] += ay * a.mass;
-        U[MY][k0 + i] += ay * a.mom_n;
-        U[MX][k0 + i] += ay * a.mom_t;
-        U[EN][k0 + i] += ay * a.energy;
-      }
-    }
-  }
+  });
 }
 
 }  // namespace granular::euler

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "muscl_hancock.hpp"
+#include "parallel.hpp"
 #include "reconstruct/limiters.hpp"
 #include "rsolvers/hllc.hpp"
 #include "rsolvers/hlle.hpp"
@@ -25,8 +26,8 @@ template <>
 const IdealEos& eos_of<IdealEos>(const Options& o) { return o.ideal; }
 
 template <EquationOfState Eos, RiemannSolver<Eos> Solver, SlopeLimiter Limiter>
-void hydro(const Options& o, const Grid& g, Fields& f, double dt, std::vector<Flux>& row) {
-  muscl_hancock_step<Eos, Solver, Limiter>(eos_of<Eos>(o), g, f, dt, row);
+void hydro(const Options& o, const Grid& g, Fields& f, double dt, FaceFluxes& faces) {
+  muscl_hancock_step<Eos, Solver, Limiter>(eos_of<Eos>(o), g, f, dt, faces);
 }
 
 [[noreturn]] void bad_state(const Grid& g, double t, int k, const char* variable, double value) {
@@ -42,7 +43,9 @@ void hydro(const Options& o, const Grid& g, Fields& f, double dt, std::vector<Fl
   throw StateError(msg);
 }
 
-// Cooling of U by cool_dt (granular EOS only), conversion to W, state checks, CFL signal speed.
+// Cooling of U by cool_dt (granular EOS only), conversion to W, state checks, CFL signal speed: per
+// tile its signal speed and its first non-physical cell, combined in tile order (the first such cell
+// in row-major order is the one reported, for any number of threads).
 template <class Eos>
 double primitive_pass(const Options& o, const Grid& g, Fields& f, double cool_dt, double t) {
   const Eos& eos = eos_of<Eos>(o);
@@ -50,18 +53,27 @@ double primitive_pass(const Options& o, const Grid& g, Fields& f, double cool_dt
   const bool cool = granular && o.cooling.on && cool_dt > 0.0;
   const bool two_d = g.dim == 2;
   const double idx = 1.0 / g.dx, idy = 1.0 / g.dy;
-  double signal = 0.0;
-  for (int j = 0; j < g.ny; ++j) {
+  struct Bad { int k = -1; const char* variable = nullptr; double value = 0.0; };
+  const Tiles tiles(0, g.ny, 0, g.nx);
+  std::vector<double> signal(tiles.count(), 0.0);
+  std::vector<Bad> bad(tiles.count());
+  tiles.run([&](long tile, int j, int a, int b) {
     const int k0 = g.index(0, j);
-    for (int k = k0; k < k0 + g.nx; ++k) {
+    double s_max = 0.0;
+    for (int k = k0 + a; k < k0 + b; ++k) {
       const double rho = f.U[RHO][k];
-      if (!(rho > 0.0) || !std::isfinite(rho)) bad_state(g, t, k, "density", rho);
-      if (!eos.admissible(rho)) bad_state(g, t, k, "packing fraction (beyond close packing)", o.granular.eta1 * rho);
+      if (!(rho > 0.0) || !std::isfinite(rho)) { bad[tile] = {k, "density", rho}; return; }
+      if (!eos.admissible(rho)) {
+        bad[tile] = {k, "packing fraction (beyond close packing)", o.granular.eta1 * rho};
+        return;
+      }
       const double irho = 1.0 / rho, u = f.U[MX][k] * irho, v = f.U[MY][k] * irho;
       const double kinetic = 0.5 * rho * (u * u + v * v);
       double e = (f.U[EN][k] - kinetic) * irho;
-      if (!(e > 0.0) || !std::isfinite(e) || !std::isfinite(kinetic))
-        bad_state(g, t, k, "internal energy (temperature)", e);
+      if (!(e > 0.0) || !std::isfinite(e) || !std::isfinite(kinetic)) {
+        bad[tile] = {k, "internal energy (temperature)", e};
+        return;
+      }
       if (cool) {
         e = o.cooling.cool(e, rho, cool_dt);  // granular: e = T
         f.U[EN][k] = kinetic + rho * e;       // energy removed from E only
@@ -73,13 +85,19 @@ double primitive_pass(const Options& o, const Grid& g, Fields& f, double cool_dt
       f.W[PP][k] = p;
       const double c = std::sqrt(eos.sound_speed2(rho, p));
       const double s = two_d ? (std::fabs(u) + c) * idx + (std::fabs(v) + c) * idy : (std::fabs(u) + c) * idx;
-      signal = std::max(signal, s);
+      s_max = std::max(s_max, s);
     }
+    signal[tile] = s_max;
+  });
+  double s = 0.0;
+  for (long tile = 0; tile < tiles.count(); ++tile) {
+    if (bad[tile].k >= 0) bad_state(g, t, bad[tile].k, bad[tile].variable, bad[tile].value);
+    s = std::max(s, signal[tile]);
   }
-  return signal;
+  return s;
 }
 
-using HydroFn = void (*)(const Options&, const Grid&, Fields&, double, std::vector<Flux>&);
+using HydroFn = void (*)(const Options&, const Grid&, Fields&, double, FaceFluxes&);
 
 template <class Eos, class Solver>
 HydroFn hydro_for_limiter(LimiterKind limiter) {
@@ -145,7 +163,7 @@ double Simulation::step(double dt_max) {
   const bool cooling = options_.cools();
   if (cooling) to_primitive(0.5 * dt);  // C(Δt/2); the CFL step of the uncooled state is safe
   boundaries_.apply(grid_, fields_, time_, cooling ? time_ + 0.5 * dt : time_);
-  hydro_(options_, grid_, fields_, dt, row_);
+  hydro_(options_, grid_, fields_, dt, faces_);
   time_ += dt;
   ++steps_;
   signal_ = to_primitive(cooling ? 0.5 * dt : 0.0);  // C(Δt/2) and the state of t^{n+1}

@@ -14,6 +14,7 @@
 #include "eos/granular.hpp"
 #include "eos/ideal.hpp"
 #include "grid.hpp"
+#include "muscl_hancock.hpp"
 #include "rsolvers/state.hpp"
 #include "sources/cooling.hpp"
 
@@ -70,10 +71,10 @@ class Simulation {
   Options options_;
   Boundaries boundaries_;
   Fields fields_;
-  std::vector<Flux> row_;
+  FaceFluxes faces_;
   double time_ = 0.0, signal_ = 0.0;
   long steps_ = 0;
-  using HydroFn = void (*)(const Options&, const Grid&, Fields&, double, std::vector<Flux>&);
+  using HydroFn = void (*)(const Options&, const Grid&, Fields&, double, FaceFluxes&);
   using PrimFn = double (*)(const Options&, const Grid&, Fields&, double, double);
   HydroFn hydro_ = nullptr;
   PrimFn prim_ = nullptr;

@@ -1,6 +1,7 @@
 // Profiles and snapshots of granular-continuum (see profiles.hpp).
 #include "outputs/profiles.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -40,6 +41,26 @@ void Profiles::sample(const Simulation& s, double t, const Units& units) {
     c.push_back(sc / g.ny);
     density_rms.push_back(std::sqrt(var / g.ny));
   }
+  if (g.dim != 2) return;
+  const std::size_t row = density.size() - g.nx;  // this sample's first column
+  int i_s = -1;
+  for (int i = g.nx - 1; i >= 0 && i_s < 0; --i)
+    if (ux[row + i] > 0.5 * ux[row + g.nx - 1]) i_s = i;
+  const double x_s = i_s < 0 ? 0.0 : g.xc(i_s);
+  const double gap = std::max(kAheadGap, kAheadCells * g.dx), width = std::max(kAheadWidth, kAheadCells * g.dx);
+  double sum = 0.0, all = 0.0;
+  int n = 0;
+  for (int i = 0; i < g.nx; ++i) {
+    const double r = density_rms[row + i], d = g.xc(i) - x_s;
+    all += r * r;
+    if (d >= gap && d < gap + width) {
+      sum += r * r;
+      ++n;
+    }
+  }
+  front.push_back(x_s);
+  incoming_rms.push_back(n > 0 ? std::sqrt(sum / n) : std::nan(""));
+  if (time.size() == 1) seeded_rms = std::sqrt(all / g.nx);
 }
 
 void Profiles::write(H5Group& root, const Grid& grid, const Units& units) const {
@@ -58,7 +79,12 @@ void Profiles::write(H5Group& root, const Grid& grid, const Units& units) const 
   g.variable("p", tx, p, units.of("p1"), "pressure from the EOS (2D: + the half trace of the Reynolds stress across y)");
   g.variable("pxx", tx, pxx, units.of("p1"), "p_xx (EOS + Reynolds stress across y; 1D: p)");
   g.variable("c", tx, c, units.of("u_rms1"), "EOS sound speed c^2 = T[Z + eta Z' + Z^2]");
-  if (grid.dim == 2) g.variable("density_rms", tx, density_rms, "1", "RMS over y of rho/mean_y(rho) - 1");
+  if (grid.dim != 2) return;
+  g.variable("density_rms", tx, density_rms, "1", "RMS over y of rho/mean_y(rho) - 1");
+  g.variable("front", {"time"}, front, units.of("lambda1"),
+             "front: the column nearest the inflow with mean u_x above half the inflow's (0: none)");
+  g.variable("incoming_rms", {"time"}, incoming_rms, "1",
+             "RMS of rho/mean_y(rho) - 1 of the incoming gas 1-3 lambda1 ahead of the front (x-mean of squares)");
 }
 
 void write_snapshot(H5Group& snapshots, std::size_t index, double t, const Simulation& sim, const Units& units) {

@@ -12,9 +12,19 @@
 
 namespace granular::euler {
 
+// The seed diagnostic of SPEC section 9 (2D): per output time the front x_s (the cell column nearest
+// the inflow whose mean u_x is above half the inflow's, i.e. the gas has been slowed by the shock;
+// 0 before there is one) and the RMS of the incoming gas just ahead of it, the x-mean of
+// density_rms² over kAheadGap <= x - x_s < kAheadGap + kAheadWidth (at least kAheadCells cells each),
+// square-rooted. The seeded RMS is the same over the whole grid at t = 0: the field the inflow feeds.
+inline constexpr double kAheadGap = 1.0, kAheadWidth = 2.0;  // λ1
+inline constexpr int kAheadCells = 2;
+
 struct Profiles {
   std::vector<double> time;
   std::vector<double> density, ux, uy, T, Txx, Tyy, p, pxx, c, density_rms;
+  std::vector<double> front, incoming_rms;  // 2D: per output time
+  double seeded_rms = 0.0;                  // 2D: of the t = 0 sample
 
   void sample(const Simulation& s, double t, const Units& units);
   // /profiles with its coordinates

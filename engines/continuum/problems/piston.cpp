@@ -1,6 +1,7 @@
 // The piston problem of SPEC section 4, in the piston frame: a reflective wall (the piston face) at
 // x = 0, the gas entering at x = L with ρ1, T1, u = -u_p; in 2D seeded density perturbations fixed in
-// the gas (perturbation.hpp) and top/bottom walls. Outputs in the units of SPEC section 1.
+// the gas (perturbation.hpp; at fixed T, or pressure-balanced entropy perturbations, SPEC section 9)
+// and top/bottom walls. Outputs in the units of SPEC section 1.
 #include <algorithm>
 #include <cstdio>
 
@@ -30,10 +31,15 @@ Problem piston_problem(const Flags& f, const Grid& grid, const Options& opt) {
   // entering has cooled homogeneously since t = 0 (to cooled_to), as the gas upstream of the shock
   // does in an unbounded box (at u* = 0 Haff's law), not a heat bath at fixed T1.
   const double dx = grid.dx, dy = grid.dy, up = f.up;
-  auto gas = [perturbation, opt, dx, dy, up](double x, double y, double t, double cooled_to) {
+  // Entropy mode (SPEC section 9): T0 = T1 Z(η1) / (ρ Z(η1 ρ)), so that p = ρ T0 Z(η1 ρ) = p1 in
+  // every cell (a pure entropy wave, advected without an acoustic part); density mode: T0 = T1.
+  const bool entropy = f.perturb_mode == "entropy";
+  const GranularEos eos = opt.granular;
+  auto gas = [perturbation, opt, eos, entropy, dx, dy, up](double x, double y, double t, double cooled_to) {
     const double rho = perturbation.factor(x - 0.5 * dx + up * t, x + 0.5 * dx + up * t, y - 0.5 * dy, y + 0.5 * dy);
-    const double T = opt.cooling.on ? opt.cooling.cool(kT1, rho, std::max(cooled_to, 0.0)) : kT1;
-    return PrimState{rho, -up, 0.0, opt.granular.pressure(rho, T)};
+    const double T0 = entropy ? kT1 * eos.compressibility(1.0).z / (rho * eos.compressibility(rho).z) : kT1;
+    const double T = opt.cooling.on ? opt.cooling.cool(T0, rho, std::max(cooled_to, 0.0)) : T0;
+    return PrimState{rho, -up, 0.0, eos.pressure(rho, T)};
   };
   Boundaries& bc = problem.boundaries;
   bc.y_lo = bc.y_hi = f.walls == "periodic" ? Bc::periodic : Bc::reflective;

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "grid.hpp"
+#include "parallel.hpp"
 #include "rsolvers/hllc.hpp"
 #include "rsolvers/hlle.hpp"
 
@@ -37,13 +38,13 @@ void mark_strong_shocks(const Eos& eos, const Grid& g, Fields& f) {
     return std::max(p[a], p[b]) > kStrongShock * std::min(p[a], p[b]) && compression > 0.0 &&
            compression * compression > std::min(c2(a), c2(b));
   };
-  for (int j = -1; j <= g.ny; ++j) {
+  Tiles(-1, g.ny + 1, -1, g.nx + 1).run([&](long, int j, int a, int b) {
     const int k0 = g.index(0, j);
-    for (int k = k0 - 1; k <= k0 + g.nx; ++k) {
+    for (int k = k0 + a; k < k0 + b; ++k) {
       f.shock_x[k] = shocked(k - 1, k + 1, u[k - 1], u[k + 1]);
       f.shock_y[k] = shocked(k - NX, k + NX, v[k - NX], v[k + NX]);
     }
-  }
+  });
 }
 
 struct SolverHybrid {
