@@ -2,7 +2,9 @@
 // cut into tiles, at most kTileCells cells of one row each (so a 1D row is cut too: one code path for
 // 1D and 2D), run in parallel. Each tile does its own cells' work and writes only its own cells, so
 // the results are the same for any number of threads; a reduction (the CFL signal speed, the first
-// non-physical cell) keeps one partial result per tile and combines them in tile order.
+// non-physical cell) keeps one partial result per tile and combines them in tile order. A loop over
+// fewer than kParallelCells cells runs on one thread: the threads' start and barriers, and a sibling
+// thread waiting for a core on a shared machine, would cost more than its work.
 #pragma once
 #include <algorithm>
 
@@ -13,6 +15,7 @@
 namespace granular::euler {
 
 inline constexpr int kTileCells = 512;
+inline constexpr long kParallelCells = 16384;
 
 struct Tiles {
   int j0, j1, i0, i1, per_row, width;
@@ -26,7 +29,8 @@ struct Tiles {
   template <class F>
   void run(F&& f) const {
     const long n = count();
-#pragma omp parallel for schedule(static)
+    [[maybe_unused]] const bool parallel = n * width >= kParallelCells;
+#pragma omp parallel for schedule(static) if (parallel)
     for (long t = 0; t < n; ++t) {
       const int j = j0 + static_cast<int>(t / per_row), a = i0 + static_cast<int>(t % per_row) * width;
       f(t, j, a, std::min(i1, a + width));

@@ -11,6 +11,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from analysis import open_group, provenance
+from analysis.closures import z_granular
 from conftest import run
 
 
@@ -46,16 +47,17 @@ def test_riemann_output_layout_and_provenance(bin_dir, tmp_path):
 def test_piston_2d_profiles_and_snapshots(bin_dir, tmp_path):
     out = tmp_path / "p2.h5"
     r = run([euler(bin_dir), "--dim", "2", "--length", "12", "--height", "4", "--dx", "0.25", "--t-end", "0.6",
-             "--dt-out", "0.1", "--snapshots", "0.5,0.3,2", "--perturb", "0.1", "--seed", "3", "--out", out])
+             "--dt-out", "0.1", "--snapshots", "0.5,0.3,2", "--perturb", "0.1", "--seed", "3", "--perturb-mode", "density",
+             "--out", out])
     assert r.returncode == 0, r.stderr
     ds = open_group(out, "profiles")
     assert ds["density_rms"].dims == ("time", "x")
-    # Initial state: ρ/ρ1 = 1 ± the perturbations (below), T = T1, u = -u_p (p = ρ T Z: not isobaric).
+    # Initial state (density mode): ρ/ρ1 = 1 ± the perturbations (below), T = T1, u = -u_p (p = ρ T Z: not isobaric).
     first = ds.isel(time=0)
     np.testing.assert_allclose(first["T"], 1.0, rtol=1e-12)
     np.testing.assert_allclose(first["ux"], -20.0, rtol=1e-12)
     a = provenance(out)
-    assert a["ny"] == 16 and a["nx"] == 48 and abs(a["d"] - 0.039028) < 1e-5
+    assert a["ny"] == 16 and a["nx"] == 48 and abs(a["d"] - 0.039028) < 1e-5 and a["perturb_mode"] == "density"
     # given out of order, one after t_end: the groups in time order, and the list of those written
     np.testing.assert_allclose(a["snapshots_written"], [0.3, 0.5])
     for i, t in enumerate((0.3, 0.5)):
@@ -299,12 +301,14 @@ def test_upstream_gas_cools_by_haffs_law_up_to_the_inflow_end(bin_dir, tmp_path)
     assert haff < 0.96  # (the cooling is resolved: a fixed T1 at the inflow had been off by 4 %)
 
 
-def test_inflowing_perturbations_are_those_of_the_gas_advected_at_u_p(bin_dir, tmp_path):
+@pytest.mark.parametrize("mode", ["entropy", "density"])
+def test_inflowing_perturbations_are_those_of_the_gas_advected_at_u_p(bin_dir, tmp_path, mode):
     # SPEC section 4: the perturbation cells are fixed in the gas, which enters at x = L and moves at
     # -u_p (piston frame), so ahead of the shock ρ(x, y, t) = ρ(x + u_p t, y, 0) of an (unbounded)
     # initial field: read off a longer domain at t = 0. Numerical diffusion blurs the advected
     # field, so the test asks for a clear correlation with the right shift and none with the wrong ones.
-    args = ["--dim", "2", "--height", "4", "--dx", "0.25", "--perturb", "0.1", "--seed", "7", "--eps", "1"]
+    args = ["--dim", "2", "--height", "4", "--dx", "0.25", "--perturb", "0.1", "--seed", "7", "--eps", "1",
+            "--perturb-mode", mode]
     field0 = tmp_path / "t0.h5"
     run([euler(bin_dir), *args, "--length", "40", "--t-end", "0", "--snapshots", "0", "--out", field0])
     moved = tmp_path / "t05.h5"
@@ -343,3 +347,95 @@ def test_2d_profiles_are_strip_moments_of_the_cells(bin_dir, tmp_path):
     np.testing.assert_allclose(prof["T"], 0.5 * (prof["Txx"] + prof["Tyy"]), rtol=1e-12)
     # behind the shock the perturbed gas moves across y: the variance is there and counts
     assert float((syy / m).isel(x=slice(0, 8)).max()) > 1e-4 * float((T * rho).sum("y").isel(x=0) / m.isel(x=0))
+
+
+def _pressure(snap, eta1=0.012, eps=1.0):
+    """p/p1 of a piston run's snapshot from its ρ/ρ1 and T/T1 (SPEC section 2: p = ρ T Z(η))."""
+    rho, T = snap["density"], snap["T"]
+    return rho * T * z_granular(eta1 * rho, eps) / z_granular(eta1, eps)
+
+
+@pytest.mark.parametrize("mode", ["entropy", "density"])
+def test_entropy_perturbations_are_isobaric_and_advected_without_sound(bin_dir, tmp_path, mode):
+    # SPEC section 9: the entropy mode sets T = T1 Z(η1)/((1 + δ) Z(η1 (1 + δ))), so p = ρ T Z is
+    # p1 in every cell (round-off), and the field is a pure entropy wave: in a uniform Mach-14 stream
+    # (ε = 1, no cooling) the pressure ahead of the shock stays uniform to 1e-5 after 0.5 time units
+    # (the scheme's mixing of cells of another Z leaves 3.5e-7). The density mode (T = T1) starts
+    # with pressure differences of the seed's order (σ = 0.1: 60 % peak to peak) that travel as sound.
+    args = ["--dim", "2", "--height", "4", "--dx", "0.25", "--perturb", "0.1", "--seed", "7", "--eps", "1",
+            "--perturb-mode", mode, "--length", "20", "--up", "20", "--dt-out", "0.5", "--snapshots", "0,0.5"]
+    out = tmp_path / "mode.h5"
+    r = run([euler(bin_dir), *args, "--t-end", "0.5", "--out", out])
+    assert r.returncode == 0, r.stderr
+    assert provenance(out)["perturb_mode"] == mode
+    p0 = _pressure(open_group(out, "snapshots/0")).values
+    ahead = open_group(out, "snapshots/1").sel(x=slice(10, 18))  # ahead of the shock (x_s ≈ 5)
+    p = _pressure(ahead).values
+    uy = ahead["uy"].values
+    if mode == "entropy":
+        assert np.ptp(p0) < 1e-12
+        assert p.std() / p.mean() < 1e-5 and np.abs(uy).max() < 1e-4
+    else:
+        assert np.ptp(p0) > 0.3
+        assert p.std() / p.mean() > 1e-2 and np.abs(uy).max() > 0.05
+
+
+@pytest.mark.parametrize("sigma", [0.05, 0.15])
+def test_seeded_rms_is_the_imposed_standard_deviation(bin_dir, tmp_path, sigma):
+    # The seeded RMS (root attribute, SPEC section 9): the grid RMS over y of ρ/ρ̄ - 1 of the t = 0
+    # field. With 0.5 λ1 cells on a 0.25 λ1 grid each column holds n = 34 independent δ of the clipped
+    # Gaussian (standard deviation 0.9866 σ at ±3σ), so its expected RMS is 0.9866 σ √(1 - 1/n) = 0.972 σ;
+    # 80 x 34 independent cells: 1.4 % standard error, tolerance 5 %.
+    out = tmp_path / "seed.h5"
+    r = run([euler(bin_dir), "--dim", "2", "--length", "40", "--height", "17", "--dx", "0.25", "--t-end", "0",
+             "--perturb", sigma, "--seed", "5", "--out", out])
+    assert r.returncode == 0, r.stderr
+    assert provenance(out)["seeded_rms"] == pytest.approx(0.972 * sigma, rel=0.05)
+
+
+def test_incoming_rms_is_the_seed_reaching_the_front(bin_dir, tmp_path):
+    # The incoming-RMS series: the x-mean of density_rms² over 1 <= x - x_s < 3 λ1 ahead of the front
+    # x_s, square-rooted (rebuilt here from the run's own profiles, to round-off). Its gas was at
+    # x + u_p t at t = 0, so it must recover the RMS the imposed field has there (read off a longer
+    # domain at t = 0) as far as the scheme keeps it: perturbation cells of 4 λ1 = 16 grid cells
+    # (entropy mode, ε = 1) keep 0.83-1.00 of it over 0.6 time units (tolerance 25 %).
+    args = ["--dim", "2", "--height", "64", "--dx", "0.25", "--perturb", "0.1", "--perturb-cell", "4", "--seed", "11",
+            "--eps", "1"]
+    field0, moved = tmp_path / "t0.h5", tmp_path / "moved.h5"
+    run([euler(bin_dir), *args, "--length", "40", "--t-end", "0", "--out", field0])
+    r = run([euler(bin_dir), *args, "--length", "20", "--up", "20", "--t-end", "0.6", "--dt-out", "0.1", "--out", moved])
+    assert r.returncode == 0, r.stderr
+    rms0 = open_group(field0, "profiles")["density_rms"].isel(time=0)
+    prof = open_group(moved, "profiles")
+    for t in prof.time.values[1:]:
+        at = prof.sel(time=t)
+        xs = float(at["front"])
+        assert 0.5 < xs < 8  # the shock, off the piston
+        d = at.x - xs
+        rebuilt = float(np.sqrt((at["density_rms"].where((d >= 1) & (d < 3)) ** 2).mean()))
+        assert float(at["incoming_rms"]) == pytest.approx(rebuilt, rel=1e-12)
+        d0 = rms0.x - 20 * t - xs
+        imposed = float(np.sqrt((rms0.where((d0 >= 1) & (d0 < 3)) ** 2).mean()))
+        assert float(at["incoming_rms"]) == pytest.approx(imposed, rel=0.25), t
+
+
+@pytest.mark.parametrize("dim_args", [["--dim", "1", "--length", "800", "--dx", "0.039", "--t-end", "0.3"],
+                                      ["--dim", "2", "--length", "25", "--height", "17.2", "--dx", "0.12",
+                                       "--perturb", "0.1", "--snapshots", "1", "--t-end", "1.2"]])
+def test_results_do_not_depend_on_the_thread_count(bin_dir, tmp_path, dim_args):
+    # SPEC section 9: tiles of the grid on the threads, reductions in tile order: every dataset of
+    # the file is bit for bit the same with 1 and 2 threads (the attributes differ only in threads).
+    # The grids (20,500 and 29,700 cells) are above the size below which a loop stays on one thread.
+    outs = []
+    for n in (1, 2):
+        outs.append(tmp_path / f"threads{n}.h5")
+        r = run([euler(bin_dir), *dim_args, "--eps", "0.8", "--dt-out", "0.1", "--threads", n,
+                 "--timing", "off", "--out", outs[-1]])
+        assert r.returncode == 0, r.stderr
+    with h5py.File(outs[0]) as a, h5py.File(outs[1]) as b:
+        names = []
+        a.visititems(lambda name, obj: names.append(name) if isinstance(obj, h5py.Dataset) else None)
+        assert len(names) >= 10
+        for name in names:
+            np.testing.assert_array_equal(a[name][()], b[name][()], err_msg=name)
+        assert a.attrs["threads_used"] == 1 and b.attrs["threads_used"] == 2
