@@ -18,7 +18,8 @@ class Cases:
     """The workflow's case names and path helpers (rules/common.smk, rules/figures.smk) the inputs are built from.
 
     main: the paper's main case (u_p = 20, ε = 0.95); up_series: the MD cases at ε = 0.95 by u_p;
-    eps_series: the MD cases at u_p = 20 by ε; md_cases, cont2d_cases: every case of those models.
+    eps_series: the MD cases at u_p = 20 by ε; md_cases, cont2d_cases: every case of those models;
+    study, study_runs: the 2D continuum's resolution study (rules/resolution.smk), if the profile has one.
     diag(name) -> [json, nc] of a diagnose product; reduced(name) -> its reduced fields;
     families(name, kind) -> its characteristic families; run(path) -> an engine run below runs/.
     """
@@ -31,6 +32,10 @@ class Cases:
     reduced: Callable[[str], str]
     families: Callable[..., str]
     run: Callable[[str], str]
+    # The resolution study's products (study.nc, convergence.json) and the runs whose snapshots figure S2
+    # shows; empty where the profile has no study (the figure is then not drawn).
+    study: tuple = ()
+    study_runs: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -83,6 +88,19 @@ def _figS1(x: dict, p: dict):
     shift = {k: float(characteristics.family_shift(eos[k], paper[k]).max()) for k in ("c_plus", "c_minus")}
     return figures.figS1_sound_speed_characteristics(x["reduced"][0], x["diagnostics"][0], eos, paper, shift,
                                                      style_name=p["style"])
+
+
+def _figS2(x: dict, p: dict):
+    study, convergence = x["study"]
+    snaps = []
+    for path in x["runs"]:
+        a = io.provenance(path)
+        snaps.append((f"Δx = {float(a['dx_cell']):.3g}, {a['riemann']}", io.open_snapshots(path)))
+    return figures.figS2_resolution(study, convergence, snaps, style_name=p["style"])
+
+
+def _study_inputs(c: Cases) -> dict[str, list[str]]:
+    return dict(study=list(c.study), runs=list(c.study_runs)) if c.study else {}
 
 
 # Captions written from the paper's, with the run's own parameters; figure 8 and S1 go beyond the paper.
@@ -180,6 +198,17 @@ FIGURES = (
         "Forward and backward characteristics of the MD case $u_p={up}$, $\\varepsilon={eps}$ with the sound "
         "speed consistent with the equation of state (solid) and with the paper's printed formula (dashed), which "
         "is $\\sqrt{{2}}$ faster in the dilute limit."),
+    Figure(
+        "figS2_resolution",
+        _study_inputs,
+        _figS2,
+        "Resolution and solver study of the continuum 2D model (beyond the paper): the growth of the transverse "
+        "density RMS against time in the bands nearest the piston for every grid and seed (top), the onset against "
+        "the cell size per Riemann solver with its seed-to-seed standard error, the dominant transverse wavelength "
+        "within $5\\,\\lambda_1$ of the piston, and the seed reaching the front (middle), and the density relative "
+        "to its mean across the strip near the piston at $t = 2.7$ and $3.9$ (bottom). The continuum model enters "
+        "the instability claims only if its onset changes by less than its seed-to-seed uncertainty between the "
+        "two finest grids."),
 )
 
 BY_NAME = {f.name: f for f in FIGURES}

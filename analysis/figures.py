@@ -611,3 +611,116 @@ def figS1_sound_speed_characteristics(md, d_md, fam_eos, fam_paper, shift, style
     data = xr.merge([_prefixed(fam_eos, "eos"), _prefixed(fam_paper, "paper")])
     data.attrs.update({f"max_shift_{k}": v for k, v in shift.items()})
     return fig, data
+
+
+def figS2_resolution(study: xr.Dataset, convergence: dict, morphology_snapshots, x_max=10.0, style_name="screen"):
+    """The resolution and solver study of the 2D continuum (SPEC section 9; analysis.resolution).
+
+    Top: the instability measure (band RMS growth) against time in the three bands nearest the piston,
+    first case (u_p = 20), default solver, one line per grid and seed (the seeds of a grid in one
+    colour). Middle: the onset (earliest among the bands within 3 λ1) against Δx per solver and case,
+    mean ± seed standard error; the dominant transverse wavelength against time (default solver); the
+    seed reaching the front over the seeded RMS. Bottom: ρ/⟨ρ⟩_y near the piston of the
+    ``morphology_snapshots`` (a list of (label, [snapshots at the study's times])) at t = 2.7 and 3.9."""
+    default = convergence.get("default_solver", str(study.solver.values[0]))
+    cases = list(dict.fromkeys(study.case.values.tolist()))
+    grids = sorted({float(v) for v in study.dx.values}, reverse=True)
+    colour = {g: plt.cm.viridis(i / max(len(grids) - 1, 1)) for i, g in enumerate(grids)}
+    marker = {"hybrid": "o", "hllc": "s", "hlle": "^"}
+    times = (2.7, 3.9)
+    n_morph = max(len(morphology_snapshots), 1)
+    data = {}
+    with style(style_name):
+        w, h = STYLES[style_name]["panel"]
+        ncol = max(3, n_morph)
+        scale = min(1.0, LINE_WIDTH_IN / (w * 3)) if style_name == "manuscript" else 1.0
+        fig = plt.figure(figsize=(w * 3 * scale, h * scale * 2 + 2 * (w * 3 * scale / ncol) * 1.0 + 0.8),
+                         constrained_layout=True)
+        top, bottom = fig.subfigures(2, 1, height_ratios=[2 * h * scale, 2 * (w * 3 * scale / ncol) + 0.8])
+        ax = top.subplots(2, 3, squeeze=False)
+        first = cases[0]
+        bands = [b for b in range(study.sizes["band"]) if float(study.band_hi[b]) <= 5.0 and
+                 not (float(study.band_lo[b]) == 0.0 and float(study.band_hi[b]) == 5.0)][:3]
+        for k, b in enumerate(bands):
+            a = ax[0, k]
+            for r in range(study.sizes["run"]):
+                if study.case.values[r] != first or study.solver.values[r] != default:
+                    continue
+                g = study.growth.isel(run=r, band=b)
+                g = g.where(g.time > PLANAR_START, drop=True)
+                a.plot(g.time, g, color=colour[float(study.dx[r])], lw=1.0,
+                       label=rf"$\Delta x={float(study.dx[r]):g}$" if int(study.seed[r]) == int(study.seed.min()) else None)
+            a.axhline(float(study.attrs.get("threshold", 2.0)), color="k", ls="--", lw=0.8, label="onset level")
+            a.set_yscale("log")
+            a.set_xlabel(rf"$t\ [{TIME_UNIT}]$")
+            a.set_title(rf"{first}: $x\in[{float(study.band_lo[b]):g}, {float(study.band_hi[b]):g})\,\lambda_1$")
+        ax[0, 0].set_ylabel("RMS growth")
+        ax[0, 0].legend(fontsize="small")
+        data["growth"] = study.growth
+        # onset against Δx
+        a = ax[1, 0]
+        for case, ls in zip(cases, ("-", ":", "--")):
+            for solver in dict.fromkeys(study.solver.values.tolist()):
+                xs, ys, es = [], [], []
+                for g in grids:
+                    sel = study.onset_near.where((study.case == case) & (study.solver == solver) &
+                                                 np.isclose(study.dx, g), drop=True).values
+                    if sel.size == 0:
+                        continue
+                    xs.append(g)
+                    ys.append(float(np.mean(sel)) if np.isfinite(sel).all() else np.nan)
+                    es.append(float(np.std(sel, ddof=1) / np.sqrt(sel.size)) if sel.size > 1 and np.isfinite(sel).all() else 0.0)
+                if any(np.isfinite(ys)):
+                    a.errorbar(xs, ys, yerr=es, marker=marker.get(solver, "o"), ls=ls if solver == default else "none",
+                               capsize=2, label=f"{case}, {solver}")
+        a.set_xscale("log")
+        a.set_xlabel(r"$\Delta x/\lambda_1$")
+        a.set_ylabel(rf"onset $[{TIME_UNIT}]$")
+        a.set_title({True: "onset converges", False: "onset does not converge", None: "convergence not decided"}[
+            convergence.get("converged")])
+        a.legend(fontsize="x-small")
+        data["onset_near"] = study.onset_near
+        # dominant wavelength against time
+        a = ax[1, 1]
+        for r in range(study.sizes["run"]):
+            if study.case.values[r] != first or study.solver.values[r] != default:
+                continue
+            a.plot(study.snapshot_time, study.dominant_wavelength.isel(run=r), marker="o", ms=3,
+                   color=colour[float(study.dx[r])], lw=0.8)
+        a.set_xlabel(rf"$t\ [{TIME_UNIT}]$")
+        a.set_ylabel(r"dominant transverse wavelength $/\lambda_1$")
+        a.set_title(r"$x\in[0, 5)\,\lambda_1$, " + first)
+        data["dominant_wavelength"] = study.dominant_wavelength
+        # seed reaching the front
+        a = ax[1, 2]
+        for r in range(study.sizes["run"]):
+            a.plot(float(study.dx[r]), float(study.seed_reached[r]), marker=marker.get(str(study.solver.values[r]), "o"),
+                   color="C0" if study.case.values[r] == first else "C1", ls="none")
+        a.axhline(0.5, color="k", ls="--", lw=0.8)
+        a.set_xscale("log")
+        a.set_ylim(0, 1.05)
+        a.set_xlabel(r"$\Delta x/\lambda_1$")
+        a.set_ylabel("incoming RMS / seeded RMS")
+        a.set_title("seed reaching the front (C0: " + first + ")")
+        data["seed_reached"] = study.seed_reached
+        # morphology
+        axm = bottom.subplots(2, n_morph, squeeze=False)
+        mesh = None
+        for j, (label, snaps) in enumerate(morphology_snapshots):
+            for i, t in enumerate(times):
+                a = axm[i, j]
+                match = [s for s in snaps if abs(float(s.attrs["time"]) - t) < 1e-6]
+                if not match:
+                    a.set_axis_off()
+                    continue
+                f = (match[0]["density"] / match[0]["density"].mean("y")).sel(x=slice(None, x_max)).transpose("y", "x")
+                mesh = a.pcolormesh(f.x, f.y, f.values, shading="nearest", cmap="RdBu_r", vmin=0.5, vmax=1.5,
+                                    rasterized=True)
+                a.set_aspect("equal")
+                a.set_xlim(0, x_max)
+                a.set_title(f"{label}, t = {t:g}", fontsize="small")
+                a.tick_params(labelsize="x-small")
+                data[f"morphology_{j}_{i}"] = f.rename(x=f"x_{j}_{i}", y=f"y_{j}_{i}")
+        if mesh is not None:
+            bottom.colorbar(mesh, ax=axm.ravel().tolist(), label=r"$\rho/\langle\rho\rangle_y$", shrink=0.8)
+    return fig, xr.Dataset(data)

@@ -108,6 +108,10 @@ def analysis_code(*modules):
 
 
 def final_targets():
-    """Everything `snakemake` with no target builds: figures, claims, summary, manifest, manuscript."""
+    """Everything `snakemake` with no target builds: figures, claims, summary, manifest, manuscript; with a
+    resolution study (rules/resolution.smk) its products too, or those alone (resolution.only)."""
+    if config.get("resolution", {}).get("only"):
+        return RESOLUTION_PRODUCTS + [f"{R}/figures/figS2_resolution.{ext}" for ext in ("png", "pdf", "nc")]
     return all_figures() + [f"{R}/{name}" for name in ("claims.json", "claims.md", "summary.json", "manifest.json",
-                                                       "manuscript/reproduction.pdf", "report/claims.html")]
+                                                       "manuscript/reproduction.pdf", "report/claims.html")] + (
+        RESOLUTION_PRODUCTS if config.get("resolution") else [])

@@ -11,7 +11,7 @@ def continuum_flags(wc):
               "timing": "off"}  # (wall-clock times go to the job's benchmark file: the run's bytes stay its own)
     if wc.model == "cont2d":
         values.update({k: C2[k] for k in ("length", "height", "dx", "t_end", "dt_out", "perturb", "perturb_cell",
-                                          "seed", "snapshots")}, dim=2)
+                                          "seed", "snapshots")}, dim=2, perturb_mode=C2.get("perturb_mode", "entropy"))
     elif wc.model == "inelastic1d":
         values.update(ustar=0, eta_elastic=CI["eta_elastic"], t_end=CI["t_end"])
     values["t_end"] = case.get("t_end", values["t_end"])
@@ -31,6 +31,6 @@ rule continuum:
         f"{R}/logs/{{model}}/{{case}}.log",
     benchmark:
         f"{R}/benchmarks/{{model}}/{{case}}.tsv"
-    threads: 1
+    threads: lambda wc: C2.get("threads", 1) if wc.model == "cont2d" else 1
     shell:
-        "rm -f {output:q}.tmp-*; {input.engine:q} {params.flags} --out {output:q} 2> {log:q}"
+        "rm -f {output:q}.tmp-*; {input.engine:q} {params.flags} --threads {threads} --out {output:q} 2> {log:q}"

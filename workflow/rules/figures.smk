@@ -24,10 +24,16 @@ def run(path):
     return f"{R}/runs/{path}"
 
 
+# Figure S2's inputs: the resolution study (rules/resolution.smk) and the runs it shows, the default
+# solver's first seed on every grid of the first case, then the other solvers' on the finest grid.
+STUDY_RUNS = [r for r in RESOLUTION_PLAN if r["case"] == RESOLUTION_PLAN[0]["case"] and r["seed"] == RS["seeds"][0] and
+              (r["solver"] == RS["solvers"][0] or r["dx"] == min(RS["grids"]))] if RS else []
 FIGURE_CASES = figure_registry.Cases(main=MAIN, up_series=UP_SERIES, eps_series=EPS_SERIES, md_cases=list(MD_CASES),
                                      cont2d_cases=list(CONT2D_CASES), diag=diag, reduced=reduced, families=families,
-                                     run=run)
-FIGURE_INPUTS = {f.name: f.inputs(FIGURE_CASES) for f in figure_registry.FIGURES}
+                                     run=run, study=tuple(RESOLUTION_PRODUCTS[:2]) if RS else (),
+                                     study_runs=tuple(run(f"res2d/{r['name']}.h5") for r in STUDY_RUNS))
+# (a figure without inputs in this profile, as S2 without a resolution study, is not drawn)
+FIGURE_INPUTS = {f.name: ins for f in figure_registry.FIGURES if (ins := f.inputs(FIGURE_CASES))}
 
 
 def all_figures():

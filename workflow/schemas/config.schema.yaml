@@ -145,9 +145,66 @@ properties:
         maximum: 0.3333333333333333
         exclusiveMaximum: true
       perturb_cell: {description: side of the perturbation cells in lambda1, $ref: "#/definitions/positive"}
+      perturb_mode:
+        description: "SPEC section 9: entropy (pressure-balanced, the engine's default) or density (at fixed T)"
+        enum: [entropy, density]
+      threads: {description: OpenMP threads of each 2D run (the job's threads; at most the workflow's cores), $ref: "#/definitions/count"}
       seed: {description: seed of the perturbations, type: integer, minimum: 0}
       snapshots: {$ref: "#/definitions/times"}
       cases: {$ref: "#/definitions/cases"}
+
+  resolution:
+    description: "the resolution and solver study of the 2D continuum (SPEC section 9; analysis/resolution.py): grids, solvers and seeds"
+    type: object
+    additionalProperties: false
+    required: [length, height, dt_out, perturb, perturb_cell, perturb_mode, snapshots, threads, grids, solvers,
+               solver_grids, solver_up, seeds, seed_grids, cases]
+    properties:
+      only:
+        description: the profile's targets are the study's products alone (its other sections are not run)
+        type: boolean
+      length: {description: domain length in lambda1, $ref: "#/definitions/positive"}
+      height: {description: domain height in lambda1, $ref: "#/definitions/positive"}
+      dt_out: {$ref: "#/definitions/positive"}
+      perturb:
+        type: number
+        minimum: 0
+        maximum: 0.3333333333333333
+        exclusiveMaximum: true
+      perturb_cell: {$ref: "#/definitions/positive"}
+      perturb_mode: {enum: [entropy, density]}
+      snapshots: {$ref: "#/definitions/times"}
+      threads: {$ref: "#/definitions/count"}
+      grids:
+        description: cell sizes in lambda1 (at least two)
+        type: array
+        minItems: 2
+        items: {$ref: "#/definitions/positive"}
+      solvers:
+        description: Riemann solvers, the default first; the others run at the finest solver_grids grids for up = solver_up
+        type: array
+        minItems: 1
+        items: {enum: [hybrid, hllc, hlle]}
+      solver_grids: {$ref: "#/definitions/count"}
+      solver_up: {$ref: "#/definitions/positive"}
+      seeds:
+        description: perturbation seeds at the finest seed_grids grids (the first one on the others)
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 0}
+      seed_grids: {$ref: "#/definitions/count"}
+      cases:
+        description: the cases, each with its t_end
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [up, eps, t_end]
+          properties:
+            up: {$ref: "#/definitions/positive"}
+            eps: {type: number, minimum: 0, exclusiveMinimum: true, maximum: 1}
+            t_end: {$ref: "#/definitions/positive"}
 
   inelastic_1d:
     description: the purely inelastic 1D comparison of figure 1 (u* = 0)

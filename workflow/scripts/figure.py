@@ -1,5 +1,6 @@
 """Draw one figure of SPEC section 6 from its inputs (rules/figures.smk) at screen or manuscript size, through
 its entry in analysis/figure_registry.py."""
+import json
 import sys
 from pathlib import Path
 
@@ -14,7 +15,8 @@ loaded = dict(
     diagnostics=[figures.paper_window(products.load_diagnostics(Path(p).with_suffix("")))
                  for p in sm.input.get("diagnostics", [])[::2]],
     families=[figures.paper_window(io.open_netcdf(p)) for p in sm.input.get("families", [])],
-    runs=list(sm.input.get("runs", [])))
+    runs=list(sm.input.get("runs", [])),
+    study=[io.open_netcdf(p) if p.endswith(".nc") else json.loads(Path(p).read_text()) for p in sm.input.get("study", [])])
 if name not in figure_registry.BY_NAME:
     raise SystemExit(f"figure.py: unknown figure {name}")
 fig, data = figure_registry.BY_NAME[name].draw(loaded, dict(style=style, ly=sm.params.ly, gas=sm.config["gas"]))

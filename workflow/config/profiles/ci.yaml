@@ -34,6 +34,8 @@ continuum_2d:
   dt_out: 0.1
   perturb: 0.10
   perturb_cell: 0.5
+  perturb_mode: entropy
+  threads: 2
   seed: 1
   snapshots: [0.3, 1.5]
   cases:
@@ -51,3 +53,23 @@ analysis:
   characteristic_interval: 0.25
   instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0], [0.0, 5.0]]   # [0, 5): the growth test of SPEC section 8
   instability_threshold: 2.0  # onset level: the MD power ratio (at least its no-structure 99.9 % quantile for the member count: 7.1 for 4 members, 1.55 for 25) or the continuum RMS growth
+# The resolution study of SPEC section 9 on tiny grids (every rule and figure S2; the paper's study:
+# profiles/resolution.yaml).
+resolution:
+  length: 12
+  height: 4.0
+  dt_out: 0.1
+  perturb: 0.10
+  perturb_cell: 0.5
+  perturb_mode: entropy
+  snapshots: [1.5, 2.0]
+  threads: 2
+  grids: [0.5, 0.25]
+  solvers: [hybrid, hllc, hlle]
+  solver_grids: 1
+  solver_up: 20
+  seeds: [1, 2, 3]
+  seed_grids: 2
+  cases:
+    - {up: 20, eps: 0.95, t_end: 2}
+    - {up: 10, eps: 0.95, t_end: 2}

@@ -26,13 +26,18 @@ continuum_1d:
   dt_out: 0.05
   cases: *cases
 continuum_2d:
-  length: 60
+  # SPEC section 9: a short domain fed by the inflow (the front stays within 8 λ1 of the piston to
+  # t = 6), pressure-balanced (entropy) seeds, and the finest grid of the resolution study that fits
+  # the profile's budget (0.039 λ1 would add about 6 minutes on 2 cores; 0.086 adds about half a minute).
+  length: 20
   height: 17.2
-  dx: 0.343
+  dx: 0.086
   t_end: 6
   dt_out: 0.05
   perturb: 0.10
   perturb_cell: 0.5
+  perturb_mode: entropy
+  threads: 2
   seed: 1
   snapshots: [0.3, 1.5, 2.7, 3.9]
   cases:
