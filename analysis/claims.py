@@ -98,7 +98,10 @@ class Cases:
     """Diagnostics of the cases, looked up by (model, u_p, ε): given as reduced Datasets (diagnostics
     computed on first use) or as diagnostics dicts already computed."""
 
-    def __init__(self, datasets: Iterable[xr.Dataset | dict] | Mapping[str, xr.Dataset | dict]):
+    def __init__(self, datasets: Iterable[xr.Dataset | dict] | Mapping[str, xr.Dataset | dict],
+                 continuum_gate: dict | None = None):
+        # continuum_gate: the 2D continuum's onset convergence (continuum_gate below)
+        self.continuum_gate = continuum_gate
         values = list(datasets.values() if isinstance(datasets, Mapping) else datasets)
         self.datasets = [_Diagnosed(v) if isinstance(v, dict) else v for v in values]
         self._diag = {i: v for i, v in enumerate(values) if isinstance(v, dict)}
@@ -412,6 +415,39 @@ def eval_continuum_tau_lower_early(cases: Cases, n=None, earlier=False):
 
 # ---- the instability ---------------------------------------------------------------------------------
 
+# SPEC section 9: the 2D continuum enters the instability claims only if its onset converges (changes
+# by less than its seed-to-seed uncertainty between the two finest grids of the resolution study,
+# analysis.resolution.convergence); otherwise its verdict is null, with the reason.
+GATE_UNDECIDED = ("the resolution study (profile resolution, results/resolution/convergence.md) decides: the 2D "
+                  "continuum enters when its onset changes by less than its seed-to-seed uncertainty between the "
+                  "two finest grids (Δx = 0.086 and 0.039 λ1); no study result was given to this profile")
+
+
+def continuum_gate(cases) -> dict:
+    """{enters, reason} of the 2D continuum in the instability claims."""
+    gate = getattr(cases, "continuum_gate", None)
+    if gate is None:
+        return dict(enters=False, reason=GATE_UNDECIDED)
+    converged = gate.get("converged")
+    mark = {True: "its onset converges", False: "its onset does not converge", None: "its convergence is not decided"}
+    return dict(enters=converged is True, reason=f"resolution study: {mark[converged]} ({gate.get('reason', '')})")
+
+
+def _gate_model(m, verdict, row, cases):
+    """A model's verdict after the gate: the 2D continuum's is None unless its onset converges."""
+    if m != "cont2d":
+        return verdict
+    gate = continuum_gate(cases)
+    row["gate"] = gate
+    row["ungated_verdict"] = verdict
+    return verdict if gate["enters"] else None
+
+
+def _entering(verdicts: dict, cases) -> dict:
+    """The verdicts that decide a claim: the 2D continuum's only where it enters (continuum_gate)."""
+    return {m: v for m, v in verdicts.items() if m != "cont2d" or continuum_gate(cases)["enters"]}
+
+
 def _onset_near_piston(d, level="main"):
     """The earliest onset among the bands within NEAR_PISTON of the piston: (onset, its error, band)."""
     ins = d.get("instability")
@@ -468,29 +504,33 @@ def eval_instability_window(cases: Cases, level="main", earlier=False):
             s = d["instability"]["series"].sel(band=0)
             late = s.where(s.time >= t, drop=True) if _finite(t) else None
             grows = None if late is None or late.sizes["time"] < 2 else bool(float(late[-1]) > float(late[0]))
-            verdicts[m] = grows if _finite(t) and WINDOW[0] - TIME_TOLERANCE <= t <= WINDOW[1] else False
             rows[m] = dict(onset=t, grows=grows)
+            verdicts[m] = _gate_model(m, grows if _finite(t) and WINDOW[0] - TIME_TOLERANCE <= t <= WINDOW[1] else False,
+                                      rows[m], cases)
             continue
         t, se, band = _onset_near_piston(d, level)
         delta = dt + (se if _finite(se) else 0.0)
         in_window = bool(WINDOW[0] - delta <= t <= WINDOW[1]) if _finite(t) else False
         grows, growth = _grows(d, dt)
-        verdicts[m] = all_of([in_window, grows])
         rows[m] = dict(onset=t, onset_se=se, band=band, delta=delta, in_window=in_window, grows=grows, growth=growth,
                        threshold=d["instability"]["threshold"])
-    return (all_of(verdicts) if verdicts else None), dict(verdicts=verdicts, cases=rows)
+        verdicts[m] = _gate_model(m, all_of([in_window, grows]), rows[m], cases)
+    deciding = _entering(verdicts, cases)
+    return (all_of(deciding) if deciding else None), dict(verdicts=verdicts, cases=rows)
 
 
 def eval_weak_stable(cases: Cases, level="main"):
-    rows = {}
+    rows, verdicts = {}, {}
     for m in ("md", "cont2d"):
         d = cases.ratio(m, 1.0, 0.95)
         if d is not None and d.get("instability") is not None:
             ins = d["instability"]
             onsets = ins["onset"] if level == "main" else ins["onset_at_level"][level]
             rows[m] = dict(onset=onsets, until=ins.get("until"))
-    holds = all(all(not _finite(t) for t in r["onset"].values()) for r in rows.values()) if rows else None
-    return holds, dict(cases=rows)
+            verdicts[m] = _gate_model(m, all(not _finite(t) for t in onsets.values()), rows[m], cases)
+    deciding = _entering(verdicts, cases)
+    holds = all(deciding.values()) if deciding else None
+    return holds, dict(verdicts=verdicts, cases=rows)
 
 
 def eval_onset_follows_c_minus(cases: Cases, tolerance=ONSET_TOLERANCE, sound_speed="eos"):
@@ -652,7 +692,8 @@ CLAIMS = (
           "enters to the developed stage, the clusters begin growing from the piston",
           "MD and continuum 2D: the earliest onset among the bands within 3 λ1 of the piston lies in "
           "[1.5 - δ, 2.7] (δ: one output interval plus the onset's jackknife error); and from 2.7 to 3.9 the "
-          f"measure over [0, 5) λ1 grows by more than {ERRORS:g} errors, or the onset spreads to [3, 5) λ1.",
+          f"measure over [0, 5) λ1 grows by more than {ERRORS:g} errors, or the onset spreads to [3, 5) λ1. "
+          "The 2D continuum enters only if its onset converges (SPEC section 9); else its verdict is null.",
           eval_instability_window,
           (("the onset level halved", dict(level="half")), ("the onset level doubled", dict(level="double")),
            (EARLIER + ": band [0, 1.5) onset in [1.0, 2.7], the measure higher at the end", dict(earlier=True)))),
@@ -660,7 +701,8 @@ CLAIMS = (
           "u_p/u* ≤ 1 stays stable (no onset of transverse non-uniformity at the piston).",
           "Previous results have shown that for decreasing u_p the shocks become stable in the MD simulations "
           "for u_p/u* ≲ 1.",
-          f"MD and continuum 2D at u_p/u* = 1: no onset in any band over t ≤ {STABILITY_UNTIL:g}.",
+          f"MD and continuum 2D at u_p/u* = 1: no onset in any band over t ≤ {STABILITY_UNTIL:g}. The 2D "
+          "continuum enters only if its onset converges (SPEC section 9); else its verdict is null.",
           eval_weak_stable,
           (("the onset level halved", dict(level="half")), ("the onset level doubled", dict(level="double")))),
     Claim("onset_follows_c_minus",
@@ -679,8 +721,8 @@ CLAIMS = (
 CLAIM_IDS = tuple(c.id for c in CLAIMS)
 
 
-def _as_cases(x):
-    return x if hasattr(x, "ratio") else Cases(x)
+def _as_cases(x, continuum_gate=None):
+    return x if hasattr(x, "ratio") else Cases(x, continuum_gate)
 
 
 def evaluate_one(claim_id: str, cases, **options) -> dict:
@@ -690,15 +732,16 @@ def evaluate_one(claim_id: str, cases, **options) -> dict:
     return dict(id=claim_id, holds=_check(holds), evidence=_rounded(evidence))
 
 
-def evaluate_claims(datasets, density_front=None, confirmation=None) -> list[dict]:
+def evaluate_claims(datasets, density_front=None, confirmation=None, continuum_convergence=None) -> list[dict]:
     """Every claim as {id, statement, paper_text, criterion, holds, evidence, robustness, robust, post_hoc}.
 
     ``density_front``: the same cases diagnosed from the density criterion's front (a robustness entry
     of every claim). ``confirmation``: the cases with the MD ensembles of a fresh seed base; each record
-    gains ``confirmation`` {holds, evidence}."""
-    cases = _as_cases(datasets)
-    other = _as_cases(density_front) if density_front is not None else None
-    fresh = _as_cases(confirmation) if confirmation is not None else None
+    gains ``confirmation`` {holds, evidence}. ``continuum_convergence``: the resolution study's verdict
+    (analysis.resolution.convergence), the gate of the 2D continuum in the instability claims."""
+    cases = _as_cases(datasets, continuum_convergence)
+    other = _as_cases(density_front, continuum_convergence) if density_front is not None else None
+    fresh = _as_cases(confirmation, continuum_convergence) if confirmation is not None else None
     out = []
     for claim in CLAIMS:
         holds, evidence = claim.evaluate(cases)
@@ -743,6 +786,15 @@ def claims_markdown(claims: list[dict], superseded: dict | None = None) -> str:
              "Every criterion below was written after the verdicts of earlier criteria had been seen (post hoc, "
              "SPEC section 8)" + ("; the confirmation column is the same test on MD ensembles with a fresh "
                                   "seed base." if confirmed else "."), ""]
+    def gate(c):
+        cases = c.get("evidence", {}).get("cases") if isinstance(c.get("evidence"), dict) else None
+        row = cases.get("cont2d") if isinstance(cases, dict) else None
+        return row.get("gate") if isinstance(row, dict) else None
+
+    gates = [g for g in map(gate, claims) if g]
+    if gates:
+        lines += [f"The 2D continuum in the instability claims: {'enters' if gates[0]['enters'] else 'no verdict'}; "
+                  f"{gates[0]['reason']}.", ""]
     if superseded:
         lines += [f"The `{superseded['profile']}` profile decides {', '.join(superseded['claims'])}: "
                   f"{superseded['reason']} (`results/{superseded['profile']}/claims.md`).", ""]

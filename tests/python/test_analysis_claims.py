@@ -371,3 +371,31 @@ def test_claims_markdown_says_which_claims_another_profile_decides(tmp_path):
     assert "The `extended` profile decides tau_plateau: the developed stage needs longer runs" in text
     assert "post hoc" in text and all(r["post_hoc"] for r in claims.read_claims(tmp_path / "c.json"))
     assert "decides" not in claims.claims_markdown(records)
+
+
+@pytest.fixture(scope="module")
+def md_unstable_cont2d_stable():
+    """Diagnostics of an MD case whose onset lies in the window and a 2D continuum one whose never comes."""
+    md = _case("pullback", 20.0, True, unstable_at=2.0)
+    cont = _case("pullback", 20.0, True, model="cont2d")
+    cont["instability_growth"] = xr.ones_like(md["instability_ratio"])
+    return [diagnostics.case_diagnostics(md), diagnostics.case_diagnostics(cont)]
+
+
+@pytest.mark.parametrize("gate, cont2d_enters", [(None, False), ({"converged": False, "reason": "moves"}, False),
+                                                 ({"converged": None, "reason": "no seeds"}, False),
+                                                 ({"converged": True, "reason": "within"}, True)])
+def test_the_2d_continuum_enters_the_instability_claims_only_if_its_onset_converges(md_unstable_cont2d_stable, gate,
+                                                                                    cont2d_enters):
+    # SPEC section 9: without the resolution study's convergence the continuum's verdict is null with
+    # the reason and the claim is MD's; with it, the continuum's failure decides the claim.
+    out = claims.evaluate_one("instability_window", claims.Cases(md_unstable_cont2d_stable, gate))
+    row = out["evidence"]["cases"]["cont2d"]
+    assert out["evidence"]["verdicts"]["md"] is True and row["ungated_verdict"] is False
+    assert row["gate"]["enters"] is cont2d_enters and row["gate"]["reason"]
+    assert out["evidence"]["verdicts"]["cont2d"] is (False if cont2d_enters else None)
+    assert out["holds"] is (False if cont2d_enters else True)
+    if gate is None:
+        assert "resolution study" in row["gate"]["reason"]
+    md_text = claims.claims_markdown([out | dict(statement="", paper_text="", criterion="", robustness=[])])
+    assert "The 2D continuum in the instability claims: " + ("enters" if cont2d_enters else "no verdict") in md_text

@@ -29,7 +29,7 @@ def refusal(config):
     return message
 
 
-@pytest.mark.parametrize("name", ["ci", "quick", "paper", "extended"])
+@pytest.mark.parametrize("name", ["ci", "quick", "paper", "extended", "resolution"])
 def test_shipped_profiles_pass_and_name_their_cases(name):
     cases = configuration.check_merged(profile(name), SCHEMA)
     assert set(cases) == set(configuration.SECTIONS)

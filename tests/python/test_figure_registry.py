@@ -10,7 +10,8 @@ CASES = figure_registry.Cases(
     main="up20_eps0.95", up_series=["up10_eps0.95", "up20_eps0.95"], eps_series=["up20_eps0.95", "up20_eps0.9"],
     md_cases=["up10_eps0.95", "up20_eps0.95", "up20_eps0.9"], cont2d_cases=["up20_eps0.95"],
     diag=lambda n: [f"R/analysis/{n}.json", f"R/analysis/{n}.nc"], reduced=lambda n: f"R/reduced/{n}.nc",
-    families=lambda n, kind="eos": f"R/analysis/{n}_characteristics_{kind}.nc", run=lambda p: f"R/runs/{p}")
+    families=lambda n, kind="eos": f"R/analysis/{n}_characteristics_{kind}.nc", run=lambda p: f"R/runs/{p}",
+    study=("R/resolution/study.nc", "R/resolution/convergence.json"), study_runs=("R/runs/res2d/a.h5",))
 # Distinct values, so that each one quoted can be found in the captions.
 CONFIG = dict(gas=dict(ustar=0.37, eta=0.123), md=dict(n=4321, members=7), continuum_1d=dict(dx=0.061),
               continuum_2d=dict(dx=0.52, perturb=0.0143), inelastic_1d=dict(eta_elastic=0.571),
@@ -21,7 +22,7 @@ def test_every_figure_has_its_inputs_in_the_form_the_script_reads():
     assert len(set(figure_registry.NAMES)) == len(figure_registry.FIGURES) > 0
     for f in figure_registry.FIGURES:
         inputs = f.inputs(CASES)
-        assert inputs and set(inputs) <= {"reduced", "diagnostics", "families", "runs"}, f.name
+        assert inputs and set(inputs) <= {"reduced", "diagnostics", "families", "runs", "study"}, f.name
         d = inputs.get("diagnostics", [])
         assert [p[-5:] for p in d[::2]] == [".json"] * (len(d) // 2) and len(d) % 2 == 0, f.name
         assert [p[:-3] for p in d[1::2]] == [p[:-5] for p in d[::2]], f.name
@@ -48,3 +49,10 @@ def test_captions_quote_the_run_parameters_in_balanced_latex():
             depth += {"{": 1, "}": -1}.get(ch, 0)
             assert depth >= 0, name
         assert depth == 0 and caption.count("$") % 2 == 0, name
+
+
+def test_figure_s2_is_drawn_only_where_the_profile_has_the_resolution_study():
+    s2 = figure_registry.BY_NAME["figS2_resolution"]
+    assert s2.inputs(CASES) == dict(study=list(CASES.study), runs=list(CASES.study_runs))
+    without = figure_registry.Cases(**{**CASES.__dict__, "study": (), "study_runs": ()})
+    assert s2.inputs(without) == {}

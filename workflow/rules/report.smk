@@ -21,12 +21,23 @@ CLAIMED = [n for n in DIAGNOSED if not n.startswith("inelastic1d")]
 CONFIRMATION = [f"md_confirmation_{c}" for c in MD_CASES] if "md_confirmation" in ENSEMBLES else []
 
 
+def continuum_convergence():
+    """The resolution study's convergence verdict the claims gate the 2D continuum with (SPEC section 9):
+    this profile's own study, else the file analysis.continuum_convergence names if it exists (a committed
+    results/resolution/convergence.json), else none (the claims then say what decides it)."""
+    if config.get("resolution"):
+        return [RESOLUTION_PRODUCTS[1]]
+    path = config["analysis"].get("continuum_convergence")
+    return [path] if path and Path(path).is_file() else []
+
+
 rule claims:
     input:
         diagnostics=diagnostics_files(CLAIMED),
         density_front=diagnostics_files(CLAIMED, front="density_front/"),
         confirmation=diagnostics_files(CONFIRMATION),
-        code=analysis_code("claims", "diagnostics", "products"),
+        convergence=continuum_convergence(),
+        code=analysis_code("claims", "diagnostics", "products", "resolution"),
     output:
         json=f"{R}/claims.json",
         md=f"{R}/claims.md",

@@ -250,6 +250,9 @@ properties:
           minItems: 2
           maxItems: 2
           items: {$ref: "#/definitions/non_negative"}
+      continuum_convergence:
+        description: "the resolution study's convergence.json (a path in the repository) that gates the 2D continuum in the instability claims (SPEC section 9); used if it exists"
+        type: string
       superseded_by:
         description: "claims this profile cannot decide and the profile whose claims supersede them (SPEC section 12)"
         type: object
