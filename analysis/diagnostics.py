@@ -119,6 +119,10 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
     for name in ("instability_ratio", "instability_growth"):
         if name in ds:
             out["instability"] = _instability(ds, name, stability_until)
+    if "seed_ratio" in ds:  # continuum 2D: the seed that reached the front (SPEC section 9)
+        r = ds["seed_ratio"].where(ds.time > 0, drop=True)
+        out["seed"] = dict(seeded_rms=float(ds.attrs.get("seeded_rms", np.nan)), reached=float(r.mean()),
+                           reached_min=float(r.min()))
     return out
 
 

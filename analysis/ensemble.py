@@ -314,6 +314,10 @@ def reduce_continuum(path: str | Path, bands=instability.DEFAULT_BANDS, threshol
         growth = instability.rms_growth(prof["density_rms"], bands=bands, planar_window=planar_window,
                                         threshold=threshold)
         out = out.assign(instability_growth=growth)
+    if "incoming_rms" in prof:  # the seed reaching the front over the seeded RMS (SPEC section 9)
+        ratio = prof["incoming_rms"] / float(prof.attrs["seeded_rms"])
+        ratio.attrs = {"units": "1", "long_name": "RMS of the incoming gas 1-3 lambda1 ahead of the front / seeded RMS"}
+        out = out.assign(seed_ratio=ratio, front=prof["front"])
     out.attrs = _netcdf_attrs({**case_attributes(prof.attrs), "model": f"cont{dim}d", "n_members": 1})
     return out
 

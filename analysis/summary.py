@@ -50,6 +50,8 @@ def case_summary(diag: dict) -> dict:
                                     for b, (lo, hi) in zip(sorted(inst["onset"]), inst["bands"])}
         out["instability_measure"] = inst["measure"]
         out["instability_threshold"] = inst["threshold"]
+    if "seed" in diag:  # continuum 2D: incoming RMS / seeded RMS, time mean and minimum over t > 0
+        out["seed_reached"] = {k: diag["seed"][k] for k in ("seeded_rms", "reached", "reached_min")}
     return out
 
 
