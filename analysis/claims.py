@@ -25,9 +25,9 @@ import numpy as np
 import xarray as xr
 
 from . import manifest, structure
-from .diagnostics import case_diagnostics, tau_summary
+from .diagnostics import NEAR_PISTON, STABILITY_UNTIL, case_diagnostics, onset_near_piston, tau_summary
 from .io import write_text
-from .products import flag as _check, plain
+from .records import flag as _check, plain
 
 TIME_TOLERANCE = 0.5
 ERRORS = 2.0  # differences are read at twice their standard error
@@ -36,8 +36,6 @@ PLATEAU_TOLERANCE = 0.25  # "tends to a constant": τ_R changes by at most 25 % 
 ONSET_TOLERANCE = 0.3  # "coincides": |onset - t_C-| within 0.3 time units
 WINDOW = (1.5, 2.7)  # "between t = 1.5 and t = 2.7"
 GROWTH_TIMES = (2.7, 3.9)  # "grow from there": the snapshots at 2.7 and 3.9
-NEAR_PISTON = 3.0  # bands within 3 λ1 of the piston
-STABILITY_UNTIL = 6.0
 RESOLUTION = 2.0  # the earlier criteria's resolution: two values differ beyond this many combined errors
 
 
@@ -90,21 +88,22 @@ def _near(t, target, tol=TIME_TOLERANCE):
 class _Diagnosed:
     """A case known by its diagnostics alone (analysis.products.load_diagnostics), with the attrs of a Dataset."""
 
-    def __init__(self, diag: dict):
+    def __init__(self, diag):
         self.attrs = {k: diag[k] for k in ("model", "up", "eps", "ustar")}
 
 
 class Cases:
     """Diagnostics of the cases, looked up by (model, u_p, ε): given as reduced Datasets (diagnostics
-    computed on first use) or as diagnostics dicts already computed."""
+    computed on first use) or as diagnostics already computed (analysis.records.CaseDiagnostics, or a
+    mapping of the same keys)."""
 
     def __init__(self, datasets: Iterable[xr.Dataset | dict] | Mapping[str, xr.Dataset | dict],
                  continuum_gate: dict | None = None):
         # continuum_gate: the 2D continuum's onset convergence (continuum_gate below)
         self.continuum_gate = continuum_gate
         values = list(datasets.values() if isinstance(datasets, Mapping) else datasets)
-        self.datasets = [_Diagnosed(v) if isinstance(v, dict) else v for v in values]
-        self._diag = {i: v for i, v in enumerate(values) if isinstance(v, dict)}
+        self.datasets = [v if isinstance(v, xr.Dataset) else _Diagnosed(v) for v in values]
+        self._diag = {i: v for i, v in enumerate(values) if not isinstance(v, xr.Dataset)}
 
     def _find(self, match) -> dict | None:
         for i, ds in enumerate(self.datasets):
@@ -448,21 +447,6 @@ def _entering(verdicts: dict, cases) -> dict:
     return {m: v for m, v in verdicts.items() if m != "cont2d" or continuum_gate(cases)["enters"]}
 
 
-def _onset_near_piston(d, level="main"):
-    """The earliest onset among the bands within NEAR_PISTON of the piston: (onset, its error, band)."""
-    ins = d.get("instability")
-    if ins is None:
-        return np.nan, np.nan, None
-    onsets = ins["onset"] if level == "main" else ins.get("onset_at_level", {}).get(level, {})
-    near = [b for b, (lo, hi) in enumerate(ins["bands"]) if hi <= NEAR_PISTON + 1e-9 and b in onsets]
-    found = [(onsets[b], b) for b in near if _finite(onsets[b])]
-    if not found:
-        return np.nan, np.nan, None
-    t, b = min(found)
-    se = ins.get("onset_se", {}).get(b, np.nan)
-    return t, (se if level == "main" else np.nan), b
-
-
 def _band_index(ins, lo, hi):
     for b, (a, c) in enumerate(ins["bands"]):
         if math.isclose(a, lo) and math.isclose(c, hi):
@@ -508,7 +492,7 @@ def eval_instability_window(cases: Cases, level="main", earlier=False):
             verdicts[m] = _gate_model(m, grows if _finite(t) and WINDOW[0] - TIME_TOLERANCE <= t <= WINDOW[1] else False,
                                       rows[m], cases)
             continue
-        t, se, band = _onset_near_piston(d, level)
+        t, se, band = onset_near_piston(d, level)
         delta = dt + (se if _finite(se) else 0.0)
         in_window = bool(WINDOW[0] - delta <= t <= WINDOW[1]) if _finite(t) else False
         grows, growth = _grows(d, dt)
@@ -541,7 +525,7 @@ def eval_onset_follows_c_minus(cases: Cases, tolerance=ONSET_TOLERANCE, sound_sp
         cm = d.get("c_minus_from_stop", {})
         if cm.get("stopped_by", "none") == "none":
             continue
-        onset, se, band = _onset_near_piston(d)
+        onset, se, band = onset_near_piston(d)
         t_c = cm.get(f"t_c_minus_{sound_speed}", np.nan)
         events = _event_evidence(d) or {}
         first_event = [t for t, e in zip(events.get("t_min", []), events.get("event", [])) if e]
@@ -729,7 +713,7 @@ def evaluate_one(claim_id: str, cases, **options) -> dict:
     """One claim's {id, holds, evidence} under its criterion, or under ``options`` (a robustness entry's)."""
     claim = next(c for c in CLAIMS if c.id == claim_id)
     holds, evidence = claim.evaluate(_as_cases(cases), **options)
-    return dict(id=claim_id, holds=_check(holds), evidence=_rounded(evidence))
+    return dict(id=claim_id, holds=_check(holds), evidence=plain(evidence, digits=4))
 
 
 def evaluate_claims(datasets, density_front=None, confirmation=None, continuum_convergence=None) -> list[dict]:
@@ -750,22 +734,13 @@ def evaluate_claims(datasets, density_front=None, confirmation=None, continuum_c
             robustness.append(dict(criterion="the density front (ρ/ρ1 ≥ 2) in place of the temperature front",
                                    holds=claim.evaluate(other)[0]))
         record = dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text, criterion=claim.criterion,
-                      holds=_check(holds), evidence=_rounded(evidence), robustness=robustness,
+                      holds=_check(holds), evidence=plain(evidence, digits=4), robustness=robustness,
                       robust=all(r["holds"] == _check(holds) for r in robustness), post_hoc=True)
         if fresh is not None:
             f_holds, f_evidence = claim.evaluate(fresh)
-            record["confirmation"] = dict(holds=_check(f_holds), evidence=_rounded(f_evidence))
+            record["confirmation"] = dict(holds=_check(f_holds), evidence=plain(f_evidence, digits=4))
         out.append(record)
     return out
-
-
-def _rounded(v):
-    v = plain(v)
-    if isinstance(v, dict):
-        return {k: _rounded(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [_rounded(x) for x in v]
-    return round(v, 4) if isinstance(v, float) else v
 
 
 MARK = {True: "holds", False: "does not hold", None: "not decided"}

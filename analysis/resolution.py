@@ -8,7 +8,7 @@ the first, on the others), so that every onset there has a seed-to-seed uncertai
 Per run (``run_summary``): the continuum instability measure of analysis.instability (the band RMS of
 ρ/ρ̄ - 1 over its planar-window mean) per band, its onset per band (the level and persistence of the
 instability claims, after the planar window's start), the earliest onset among the bands within
-``NEAR_PISTON`` λ1 of the piston (the instability claims' onset), the seed that reached the front
+``NEAR_PISTON`` λ1 of the piston (diagnostics.onset_near_piston, the instability claims' onset), the seed that reached the front
 (incoming RMS / seeded RMS, SPEC section 9) and, at each snapshot, the dominant transverse wavelength:
 the wavelength of the strongest transverse cosine mode (reflective walls) of the x-mean density
 over [0, 5) λ1.
@@ -32,9 +32,9 @@ import xarray as xr
 
 from . import instability
 from .config import case_tag
+from .diagnostics import NEAR_PISTON, onset_near_piston
 from .io import open_group, open_snapshots, provenance
 
-NEAR_PISTON = 3.0          # λ1: the bands whose onset counts (as in analysis.claims)
 WAVELENGTH_BAND = (0.0, 5.0)  # λ1: the x range whose mean density gives the dominant transverse wavelength
 SEED_REACHED = 0.5         # the seed reaching the front must be at least this fraction of the seeded RMS
 
@@ -74,13 +74,6 @@ def dominant_wavelength(density: xr.DataArray, band=WAVELENGTH_BAND, walls: str 
     return float(power["wavelength"].values[int(np.argmax(power.values))])
 
 
-def earliest_near_piston(onsets: dict, bands) -> tuple[float, int | None]:
-    """The earliest finite onset among the bands lying within NEAR_PISTON of the piston, and its band."""
-    found = [(t, b) for b, (lo, hi) in enumerate(bands) if hi <= NEAR_PISTON + 1e-9 and np.isfinite(onsets[b])
-             for t in [onsets[b]]]
-    return min(found) if found else (float("nan"), None)
-
-
 def run_summary(path: str | Path, bands, threshold: float = instability.THRESHOLD) -> xr.Dataset:
     """One run's measures (see the module docstring) as a Dataset: ``growth`` (time, band), ``onset``
     (band), ``dominant_wavelength`` (snapshot_time), ``seed_ratio`` (time), and attributes ``onset_near``,
@@ -91,7 +84,7 @@ def run_summary(path: str | Path, bands, threshold: float = instability.THRESHOL
     growth = instability.rms_growth(prof["density_rms"], bands=bands, threshold=threshold)
     after = float(growth.attrs["planar_window"][0])
     onsets = {b: instability.onset_time(growth.sel(band=b), threshold=threshold, after=after) for b in range(len(bands))}
-    near, band = earliest_near_piston(onsets, bands)
+    near, _, band = onset_near_piston(dict(instability=dict(onset=onsets, bands=bands)))
     seeded = float(attrs["seeded_rms"])
     ratio = (prof["incoming_rms"] / seeded).rename("seed_ratio")
     snaps = open_snapshots(path)

@@ -95,11 +95,11 @@ void declare_flags(Cli& cli, Flags& f) {
       .real("--perturb", f.perturb, "standard deviation of the 2D density perturbations", non_negative())
       .word("--perturb-mode", f.perturb_mode,
             "2D perturbations: density (rho x (1 + delta) at fixed T) or entropy (and T so that p is unchanged)",
-            {"entropy", "density"})
+            names(kPerturbModeNames))
       .real("--perturb-cell", f.perturb_cell, "side of the perturbation cells (lambda1)", positive())
       .integer("--seed", f.seed, "seed of the perturbations", non_negative())
       .times("--snapshots", f.snapshots, "times of the full 2D fields")
-      .word("--problem", f.problem, "problem", {"piston", "riemann"})
+      .word("--problem", f.problem, "problem", names(kProblemNames))
       .word("--eos", f.eos, "equation of state", names(kEosNames))
       .real("--gamma", f.gamma, "ideal-gas ratio of specific heats", {1.0, 10.0, true, false})
       .reals("--left", f.left, "Riemann problem: left state rho,u,p", any(), 3)
@@ -110,7 +110,7 @@ void declare_flags(Cli& cli, Flags& f) {
       .word("--riemann", f.riemann, "Riemann solver (hybrid: HLLC, HLLE across strong shocks)", names(kRiemannNames))
       .real("--eta-elastic", f.eta_elastic, "no cooling above this packing fraction (0: off)",
             {0.0, kCloseHexPacking, false, true})
-      .word("--walls", f.walls, "top/bottom boundaries (2D)", {"reflective", "periodic"})
+      .word("--walls", f.walls, "top/bottom boundaries (2D)", names(kWallNames))
       .integer("--threads", f.threads, "OpenMP threads over the grid (0: all cores; results identical for any)",
                {0.0, 4096.0, false, false})
       .word("--timing", f.timing, "record wall-clock values (off: zeros, for byte-identical files)", {"on", "off"})

@@ -14,8 +14,8 @@ namespace granular::euler {
 Options solver_options(const Flags& f) {
   Options opt;
   opt.eos = f.eos_kind();
-  opt.riemann = from_name(kRiemannNames, f.riemann);
-  opt.limiter = from_name(kLimiterNames, f.limiter);
+  opt.riemann = f.riemann_kind();
+  opt.limiter = f.limiter_kind();
   opt.cfl = f.cfl;
   opt.granular = {f.eta, f.eps};
   opt.ideal = {f.gamma};
@@ -33,7 +33,7 @@ Problem piston_problem(const Flags& f, const Grid& grid, const Options& opt) {
   const double dx = grid.dx, dy = grid.dy, up = f.up;
   // Entropy mode (SPEC section 9): T0 = T1 Z(η1) / (ρ Z(η1 ρ)), so that p = ρ T0 Z(η1 ρ) = p1 in
   // every cell (a pure entropy wave, advected without an acoustic part); density mode: T0 = T1.
-  const bool entropy = f.perturb_mode == "entropy";
+  const bool entropy = f.perturb_mode_kind() == PerturbModeKind::entropy;
   const GranularEos eos = opt.granular;
   auto gas = [perturbation, opt, eos, entropy, dx, dy, up](double x, double y, double t, double cooled_to) {
     const double rho = perturbation.factor(x - 0.5 * dx + up * t, x + 0.5 * dx + up * t, y - 0.5 * dy, y + 0.5 * dy);
@@ -42,7 +42,7 @@ Problem piston_problem(const Flags& f, const Grid& grid, const Options& opt) {
     return PrimState{rho, -up, 0.0, eos.pressure(rho, T)};
   };
   Boundaries& bc = problem.boundaries;
-  bc.y_lo = bc.y_hi = f.walls == "periodic" ? Bc::periodic : Bc::reflective;
+  bc.y_lo = bc.y_hi = f.wall_kind() == WallKind::periodic ? Bc::periodic : Bc::reflective;
   bc.x_lo = Bc::reflective;  // the piston face
   bc.x_hi = Bc::inflow;
   bc.inflow = gas;
