@@ -126,6 +126,8 @@ def test_planar_piston_shock_stays_planar_in_2d(bin_dir, tmp_path, riemann, plan
     (["--problem", "riemann", "--right", "1,0,-1"], "--right"),
     (["--out", "/nonexistent/x.h5"], "--out"),
     (["--dim", "2", "--perturb", "0.4"], "--perturb"),  # 1 - 3σ < 0
+    (["--dim", "2", "--perturb-mode", "acoustic"], "--perturb-mode"),
+    (["--threads", "-1"], "--threads"),
     (["--cells", "4294967396"], "--cells"),  # beyond 32-bit cell indices
     # (the next ones had hung, failed after the set-up with exit 1, or run doing nothing)
     (["--dim", "2", "--length", "5", "--dx", "0.1", "--height", "1e-9"], "--height"),  # no row of cells
