@@ -629,7 +629,9 @@ def figS2_resolution(study: xr.Dataset, convergence: dict, morphology_snapshots,
     grids = sorted({float(v) for v in study.dx.values}, reverse=True)
     colour = {g: plt.cm.viridis(i / max(len(grids) - 1, 1)) for i, g in enumerate(grids)}
     marker = {"hybrid": "o", "hllc": "s", "hlle": "^"}
-    times = (2.7, 3.9)
+    # the morphology at t = 2.7 and 3.9 (the paper's), or at the study's last two snapshots if it has not those
+    snap_times = [float(t) for t in study.snapshot_time.values]
+    times = [t for t in (2.7, 3.9) if any(abs(t - u) < 1e-6 for u in snap_times)] or snap_times[-2:]
     n_morph = max(len(morphology_snapshots), 1)
     data = {}
     with style(style_name):
