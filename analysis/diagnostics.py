@@ -21,7 +21,7 @@ import numpy as np
 import xarray as xr
 
 from . import characteristics, instability, products, relaxation, shock, structure
-from .records import CaseDiagnostics, CMinusFromStop, DevelopedStage, Instability
+from .records import CaseDiagnostics, CMinusFromStop, DevelopedStage, Instability, Seed
 from .statistics import jackknife_error
 
 N_PATHS = 16
@@ -121,6 +121,10 @@ def case_diagnostics(ds: xr.Dataset, xi=None, sound_speed: str = "eos", n_paths:
     for name in ("instability_ratio", "instability_growth"):
         if name in ds:
             out["instability"] = _instability(ds, name, stability_until)
+    if "seed_ratio" in ds:  # continuum 2D: the seed that reached the front (SPEC section 9)
+        r = ds["seed_ratio"].where(ds.time > 0, drop=True)
+        out["seed"] = Seed(seeded_rms=float(ds.attrs.get("seeded_rms", np.nan)), reached=float(r.mean()),
+                           reached_min=float(r.min()))
     return CaseDiagnostics(**out)
 
 

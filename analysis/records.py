@@ -140,6 +140,15 @@ class Instability(Record):
 
 
 @dataclass(frozen=True, eq=False)
+class Seed(Record):
+    """Continuum 2D: the seed that reached the front (SPEC section 9), the incoming RMS over the seeded
+    RMS (its time mean and minimum over t > 0)."""
+    seeded_rms: float = NAN
+    reached: float = NAN
+    reached_min: float = NAN
+
+
+@dataclass(frozen=True, eq=False)
 class CaseDiagnostics(Record):
     """Everything analysis.diagnostics.case_diagnostics reads off one reduced case."""
     model: str = ""
@@ -160,6 +169,7 @@ class CaseDiagnostics(Record):
     pullback_cells: dict[str, Pullback] | None = None  # deterministic fronts: by retreat depth in cells
     c_minus_from_stop: CMinusFromStop | None = None
     instability: Instability | None = None
+    seed: Seed | None = None
     # the curves (the netCDF product's groups)
     shock_front: xr.DataArray | None = None
     shock_front_density: xr.DataArray | None = None

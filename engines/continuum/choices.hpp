@@ -1,5 +1,6 @@
-// The run-time choices of granular-continuum (problem, model, EOS, Riemann solver, slope limiter, walls) as enums,
-// each with the one table of its flag names (--problem, --model, --eos, --riemann, --limiter, --walls): the flags
+// The run-time choices of granular-continuum (problem, model, EOS, Riemann solver, slope limiter, walls,
+// 2D seed mode) as enums, each with the one table of its flag names (--problem, --model, --eos, --riemann,
+// --limiter, --walls, --perturb-mode): the flags
 // are read into these once, and the solver dispatches on them to templates instantiated per choice
 // (simulation.cpp).
 #pragma once
@@ -17,6 +18,7 @@ enum class EosKind { granular, ideal };
 enum class RiemannKind { hybrid, hllc, hlle };
 enum class LimiterKind { none, central, minmod, vanleer, mc, superbee };
 enum class WallKind { reflective, periodic };
+enum class PerturbModeKind { entropy, density };  // SPEC section 9
 
 template <class Kind, std::size_t N>
 using NameTable = std::array<std::pair<const char*, Kind>, N>;
@@ -36,6 +38,8 @@ inline constexpr NameTable<LimiterKind, 6> kLimiterNames{{{"none", LimiterKind::
                                                           {"superbee", LimiterKind::superbee}}};
 inline constexpr NameTable<WallKind, 2> kWallNames{
     {{"reflective", WallKind::reflective}, {"periodic", WallKind::periodic}}};
+inline constexpr NameTable<PerturbModeKind, 2> kPerturbModeNames{
+    {{"entropy", PerturbModeKind::entropy}, {"density", PerturbModeKind::density}}};
 
 // The flag's accepted words, and the choice a word names (an unknown one throws: the flag parser
 // accepts only the table's words).

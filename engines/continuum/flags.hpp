@@ -27,6 +27,8 @@ struct Flags {
   std::vector<double> left{1.0, 0.0, 1.0}, right{0.125, 0.0, 0.1};
   double x0 = 0.5, cfl = 0.4, eta_elastic = 0.0;
   std::string limiter = "vanleer", riemann = "hybrid", walls = "reflective", out = "run.h5", timing = "on";
+  std::string perturb_mode = "entropy";
+  long threads = 0;  // 0: all cores
 
   // The words as the choices they name (the parser accepted only the tables' words).
   ProblemKind problem_kind() const { return from_name(kProblemNames, problem); }
@@ -36,6 +38,7 @@ struct Flags {
   RiemannKind riemann_kind() const { return from_name(kRiemannNames, riemann); }
   LimiterKind limiter_kind() const { return from_name(kLimiterNames, limiter); }
   WallKind wall_kind() const { return from_name(kWallNames, walls); }
+  PerturbModeKind perturb_mode_kind() const { return from_name(kPerturbModeNames, perturb_mode); }
   // Cells along x and y: nx from --cells or --dx (length/nx an integer), square cells in 2D (ny
   // rounded from height/dx); as doubles, so that absurd values are caught by the checks, not wrapped.
   std::pair<double, double> grid_cells() const;

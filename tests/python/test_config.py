@@ -12,7 +12,7 @@ import pytest
 
 from conftest import ROOT
 
-PROFILES = ["ci", "extended", "paper", "quick"]
+PROFILES = ["ci", "extended", "paper", "quick", "resolution"]
 SCHEMA = "workflow/schemas/config.schema.yaml"
 
 
@@ -60,7 +60,7 @@ def test_unknown_profile_names_the_valid_ones(tmp_path, value, shown):
     code, output = dry_run(tmp_path, f"profile={value}")
     assert_failed_before_planning(code, output)
     message = output.splitlines()[output.splitlines().index(error_line(output, "WorkflowError")) + 1]
-    assert message == f"--config profile={value}: {shown}; valid profiles: ci, extended, paper, quick " \
+    assert message == f"--config profile={value}: {shown}; valid profiles: ci, extended, paper, quick, resolution " \
                       "(the files of workflow/config/profiles/)"
     assert "None.yaml" not in output and "not present or accessible" not in output
 
@@ -107,7 +107,8 @@ def test_values_the_engines_would_refuse_fail_the_dry_run(tmp_path, override, ke
 def test_snapshot_lists_reach_the_jobs_sorted_and_once(tmp_path):
     code, output = dry_run(tmp_path, "profile=ci", "md={snapshots: [1.5, 0.3, 1.5]}", args=["-p"])
     assert code == 0, output[-3000:]
-    lists = re.findall(r"--snapshots (\S+) ", output)
+    lists = [m for line in output.splitlines() if "granular-md" in line or "runs/cont2d/" in line
+             for m in re.findall(r"--snapshots (\S+) ", line)]
     assert len(lists) == 22 and set(lists) == {"0.3,1.5"}  # 20 MD members (main and confirmation) and 2 continuum 2D runs
 
 

@@ -26,13 +26,18 @@ continuum_1d:
   dt_out: 0.05
   cases: *cases
 continuum_2d:
-  length: 60
+  # SPEC section 9: a short domain fed by the inflow (the front stays within 8 λ1 of the piston to
+  # t = 6), pressure-balanced (entropy) seeds, and the finest grid of the resolution study that fits
+  # the profile's budget (0.039 λ1 would add about 6 minutes on 2 cores; 0.086 adds about half a minute).
+  length: 20
   height: 17.2
-  dx: 0.343
+  dx: 0.086
   t_end: 6
   dt_out: 0.05
   perturb: 0.10
   perturb_cell: 0.5
+  perturb_mode: entropy
+  threads: 2
   seed: 1
   snapshots: [0.3, 1.5, 2.7, 3.9]
   cases:
@@ -55,4 +60,6 @@ analysis:
     profile: extended
     claims: [strong_pullback, tau_plateau]
     reason: "they read the developed stage (the constant late speed; the paths crossing the front after it has begun), which runs to t = 6 barely reach; the extended profile runs each case until its shock nears the far wall and adds the confirmation ensemble"
+  # The gate of the 2D continuum in the instability claims (SPEC section 9): the resolution profile's verdict.
+  continuum_convergence: results/resolution/convergence.json
   instability_threshold: 2.0  # onset level: the MD power ratio (at least its no-structure 99.9 % quantile for the member count: 7.1 for 4 members, 1.55 for 25) or the continuum RMS growth
