@@ -218,10 +218,10 @@ def test_editing_a_source_reruns_exactly_its_dependents(ci_run):
 
     assert job_counts(snakemake(ci_run.parent, "-n").stdout) == {}  # up to date
     engine = dry_run_after_editing("engines/continuum/main.cpp", "// edited by a test\n")
-    assert engine.get("build_engine") == 1 and engine.get("continuum") == 8
+    assert engine.get("build_engine") == 1 and engine.get("continuum") == 13  # (8 Euler, 5 Navier-Stokes)
     assert "md_member" not in engine
     analysis = dry_run_after_editing("analysis/relaxation.py", "# edited by a test\n")
-    assert analysis.get("diagnose") == 18, analysis  # 13 cases and the 5 of the confirmation ensemble
+    assert analysis.get("diagnose") == 23, analysis  # 18 cases (5 of them Navier-Stokes) and the 5 of the confirmation ensemble
     assert not {"md_member", "continuum", "reduce", "build_engine"} & set(analysis)
 
 
