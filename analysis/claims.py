@@ -494,7 +494,8 @@ def eval_onset_follows_c_minus(cases: Cases, tolerance=ONSET_TOLERANCE, sound_sp
         if _finite(onset):
             row["holds"] = equivalent(onset - t_c, se, tolerance) if _finite(t_c) else None
         else:  # no onset: the predicted instability did not come, if it was due inside the judged window
-            row["holds"] = False if _finite(t_c) and t_c + tolerance <= STABILITY_UNTIL else None
+            until = d["instability"].get("until", STABILITY_UNTIL) if d.get("instability") else STABILITY_UNTIL
+            row["holds"] = False if _finite(t_c) and t_c + tolerance <= until else None
         rows.append(row)
     if not rows:
         return None, dict(reason="no MD case whose front stops", cases=rows)
@@ -722,9 +723,12 @@ def claims_markdown(claims: list[dict], superseded: dict | None = None) -> str:
     """A table of the verdicts (main, confirmation, robustness), then each claim's test and evidence.
     ``superseded`` (a profile's analysis.superseded_by): the claims another profile decides, and why."""
     confirmed = all("confirmation" in c for c in claims)
+    pre_registered = all(not c.get("post_hoc", True) for c in claims)
     lines = ["# Claims of the paper, evaluated from the data", "",
-             "Every criterion below was written after the verdicts of earlier criteria had been seen (post hoc, "
-             "SPEC section 8)" + ("; the confirmation column is the same test on MD ensembles with a fresh "
+             ("Every criterion below was committed before the data it tests were read (pre-registered)"
+              if pre_registered else
+              "Every criterion below was written after the verdicts of earlier criteria had been seen (post hoc, "
+              "SPEC section 8)") + ("; the confirmation column is the same test on MD ensembles with a fresh "
                                   "seed base." if confirmed else "."), ""]
     if superseded:
         lines += [f"The `{superseded['profile']}` profile decides {', '.join(superseded['claims'])}: "
@@ -741,7 +745,8 @@ def claims_markdown(claims: list[dict], superseded: dict | None = None) -> str:
                      + f"{robust} |")
     lines.append("")
     for c in claims:
-        lines += [f"## {c['id']}: {MARK[c['holds']]} (post hoc criterion)", "", c["statement"], "",
+        kind = "post hoc" if c.get("post_hoc", True) else "pre-registered"
+        lines += [f"## {c['id']}: {MARK[c['holds']]} ({kind} criterion)", "", c["statement"], "",
                   f"> {c['paper_text']}", "", f"**Criterion.** {c['criterion']}", "", "**Robustness.**", ""]
         lines += [f"- {r['criterion']}: {MARK[r['holds']]}" for r in c["robustness"]]
         if "confirmation" in c:
@@ -761,3 +766,96 @@ def write_claims(claims: list[dict], json_path: str | Path, md_path: str | Path 
 
 def read_claims(json_path: str | Path) -> list[dict]:
     return json.loads(Path(json_path).read_text())["claims"]
+
+
+# ---- the instability map (SPEC section 11) ---------------------------------------------------------------
+# Each map case is its MD diagnostics (analysis.diagnostics) with "instability_map", the map's measure
+# (analysis.instability_map: long modes of wavelength 4-10 λ1 by DCT, against the no-structure level for
+# its member count and strip), judged over t ≤ min(6, t_end). These criteria were written from the SPEC's
+# and the paper's words before the map's verdicts were read (pre-registered, not post hoc).
+
+MAP_STABLE_RATIO = 1.0  # "u_p/u* ≲ 1": the cases at or below it
+
+
+def _map_measure(d: dict, measure: str) -> dict:
+    """The case with the measure the claim reads as its "instability": "map" (instability_map) or
+    "figure8" (the figure-8 measure of the same runs, long modes λ ≥ 4 λ1)."""
+    return {**d, "instability": d.get("instability_map")} if measure == "map" else d
+
+
+def _map_grid(cases: Cases, measure: str) -> list[dict]:
+    return [_map_measure(d, measure) for d in cases.of_model("md") if d.get("map_set", "md_map") == "md_map"]
+
+
+def eval_map_stable_below_threshold(cases: Cases, level="main", measure="map", ratio=MAP_STABLE_RATIO):
+    """Every map case with u_p/u* ≤ ``ratio`` (each ε): no onset in any band over its judged window."""
+    rows = []
+    for d in _map_grid(cases, measure):
+        if d["up_over_ustar"] > ratio + 1e-9:
+            continue
+        ins = d.get("instability")
+        if ins is None:
+            rows.append(dict(case=_name(d), onset=None, stable=None))
+            continue
+        onsets = ins["onset"] if level == "main" else ins["onset_at_level"][level]
+        rows.append(dict(case=_name(d), onset=onsets, until=ins.get("until"), threshold=ins.get("threshold"),
+                         stable=all(not _finite(t) for t in onsets.values())))
+    if not rows:
+        return None, dict(reason=f"no map case at u_p/u* ≤ {ratio:g}", cases=rows)
+    return all_of(r["stable"] for r in rows), dict(cases=rows)
+
+
+def eval_map_onset_follows_c_minus(cases: Cases, tolerance=ONSET_TOLERANCE, sound_speed="eos", measure="map"):
+    """SPEC section 8's onset_follows_c_minus over the map's grid (eval_onset_follows_c_minus on its cases)."""
+    grid = _map_grid(cases, measure)
+    if not grid:
+        return None, dict(reason="no map case")
+    return eval_onset_follows_c_minus(Cases(grid), tolerance=tolerance, sound_speed=sound_speed)
+
+
+MAP_CLAIMS = (
+    Claim("map_stable_below_threshold",
+          "Over the map, u_p/u* ≤ 1 stays stable at every ε (no onset of transverse structure at the piston).",
+          "Previous results have shown that for decreasing u_p the shocks become stable in the MD simulations "
+          "for u_p/u* ≲ 1.",
+          f"Every MD case of the map's grid with u_p/u* ≤ {MAP_STABLE_RATIO:g} (every ε): no onset in any band of "
+          "the map's measure (the pooled power of the transverse cosine modes of wavelength 4-10 λ1 over that of "
+          "the short modes; onset: at or above max(the profile's onset level, the 99.9 % no-structure quantile for "
+          "the member count and strip) for 3 consecutive samples) over t ≤ min(6, t_end).",
+          eval_map_stable_below_threshold,
+          (("the onset level halved (not below the no-structure quantile)", dict(level="half")),
+           ("the onset level doubled", dict(level="double")),
+           ("the figure-8 measure (long modes λ ≥ 4 λ1) of the same runs", dict(measure="figure8")))),
+    Claim("map_onset_follows_c_minus",
+          "Over the map, the instability sets in when the rear-running waves from the stopping front reach the "
+          "piston.",
+          "Interestingly, this re-pressurization coincides with the time that rear running pressure waves from "
+          "the pulling back shock front meet the piston, suggesting a possible relationship between these gas "
+          "dynamic events and the ensuing instability.",
+          "Every MD case of the map's grid whose front stops (pullback or stall): t_stop, t_C- (the C- launched "
+          "from the front at t_stop reaches the piston), the onset of the map's measure (earliest among the bands "
+          f"within {NEAR_PISTON:g} λ1); |onset - t_C-| equivalent to zero within {ONSET_TOLERANCE} (at {ERRORS:g} "
+          "jackknife errors of the onset) in every case, a case without onset failing if t_C- + the tolerance lies "
+          "inside its judged window t ≤ min(6, t_end); and t_C- closer to the onsets (RMS over the cases) than "
+          "t_stop and the equilibrium-zone start t_eq.",
+          eval_map_onset_follows_c_minus,
+          (("within 0.15", dict(tolerance=0.15)), ("within 0.5", dict(tolerance=0.5)),
+           ("C- with the printed sound speed", dict(sound_speed="paper")),
+           ("the figure-8 measure (long modes λ ≥ 4 λ1) of the same runs", dict(measure="figure8")))),
+)
+MAP_CLAIM_IDS = tuple(c.id for c in MAP_CLAIMS)
+
+
+def evaluate_map_claims(cases) -> list[dict]:
+    """The map's claims as evaluate_claims' records, marked pre-registered (post_hoc False)."""
+    cases = _as_cases(cases)
+    out = []
+    for claim in MAP_CLAIMS:
+        holds, evidence = claim.evaluate(cases)
+        robustness = [dict(criterion=text, holds=_check(claim.evaluate(cases, **opts)[0]))
+                      for text, opts in claim.robustness]
+        out.append(dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text,
+                        criterion=claim.criterion, holds=_check(holds), evidence=_rounded(evidence),
+                        robustness=robustness, robust=all(r["holds"] == _check(holds) for r in robustness),
+                        post_hoc=False))
+    return out

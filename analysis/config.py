@@ -139,7 +139,7 @@ def check_md_box(config: dict) -> None:
     wider than the box, and room for the piston (the gas ahead of it below η = 0.8 on average)."""
     md, eta = config["md"], config["gas"]["eta"]
     d = float(closures.diameter(eta))
-    lx = md["n"] / (float(closures.number_density(eta)) * md["ly"])
+    lx = box_length(md["n"], md["ly"], eta)
     if md["ly"] < 3 * d:
         raise invalid("md.ly", f"{md['ly']:g} is less than 3 disk diameters ({3 * d:.4g} at gas.eta = {eta:g})")
     if lx < 3 * d:
@@ -250,6 +250,73 @@ def member_seed(case: str, member: int, base: str = "md") -> int:
     """Seed of one MD member: the first 8 hex digits of SHA-256("<base>/<case>/<member>"), so seeds are
     deterministic, distinct across cases, members and ensembles, and independent of the profile."""
     return int(hashlib.sha256(f"{base}/{case}/{member}".encode()).hexdigest()[:8], 16)
+
+
+# -- the instability map (SPEC section 11) ------------------------------------------------------------
+
+MAP_ENSEMBLES = ("md_map", "md_wide")  # the grid's ensembles and the wide strips', each its own runs and seeds
+FAR_WALL_MARGIN = 5.0  # λ1: the shock stops this far from the far wall (SPEC section 8's run-length rule)
+
+
+def box_length(n: int, ly: float, eta: float) -> float:
+    """L_x of an MD box of n disks at packing eta and height ly (λ1)."""
+    return n / (float(closures.number_density(eta)) * ly)
+
+
+def map_run_end(up: float, front_reach: float, lx: float, dt_out: float, cap: float) -> float:
+    """SPEC section 8's run length, t_end = (L_x - x_s,max - 5)/u_p, rounded down to the output grid and
+    capped at ``cap``."""
+    t = min(cap, (lx - front_reach - FAR_WALL_MARGIN) / up)
+    return round(math.floor(t / dt_out + 1e-9) * dt_out, 10)
+
+
+def map_cases(config: dict) -> dict[str, dict[str, dict]]:
+    """The map's cases by ensemble (md_map: the grid; md_wide: the wide strips), each by file name:
+    {up, eps, ratio, t_end, n, ly}; {} without a map section."""
+    m = config.get("map")
+    if not m:
+        return {}
+    ustar, eta = config["gas"]["ustar"], config["gas"]["eta"]
+    if len(m["front_reach"]) != len(m["ratios"]):
+        raise invalid("map.front_reach", f"{len(m['front_reach'])} values for {len(m['ratios'])} map.ratios "
+                                         "(one x_s,max per u_p/u*)")
+    if not m["long_band"][0] < m["long_band"][1]:
+        raise invalid("map.long_band", f"[{m['long_band'][0]:g}, {m['long_band'][1]:g}] is empty")
+    if ustar <= 0:
+        raise invalid("gas.ustar", "0: the map's grid is in u_p/u*, which needs u* > 0")
+    lx = box_length(m["n"], m["ly"], eta)
+    reach = dict(zip(m["ratios"], m["front_reach"]))
+    grid = {}
+    for ratio in m["ratios"]:
+        for eps in m["eps"]:
+            up = round(ratio * ustar, 10)
+            t_end = map_run_end(up, reach[ratio], lx, m["dt_out"], m["t_end_cap"])
+            if t_end < 3 * m["dt_out"] or up * t_end >= lx * (1 - eta / 0.8):
+                raise invalid("map.front_reach", f"u_p/u* = {ratio:g} gives t_end = {t_end:g}: no room for the run "
+                                                 f"in a box of L_x = {lx:.4g}")
+            late = [t for t in m["snapshots"] if t > t_end]
+            if late:
+                raise invalid("map.snapshots", f"{late[0]:g} is after the t_end = {t_end:g} of u_p/u* = {ratio:g}")
+            grid[case_tag(up, eps)] = dict(up=up, eps=eps, ratio=ratio, t_end=t_end, n=m["n"], ly=m["ly"])
+    wide = {}
+    lx_wide = box_length(m["wide"]["n"], m["wide"]["ly"], eta)
+    if abs(lx_wide - lx) > 1e-6 * lx:
+        raise invalid("map.wide", f"n = {m['wide']['n']} at ly = {m['wide']['ly']:g} gives L_x = {lx_wide:.6g}, "
+                                  f"not the grid's {lx:.6g} (a wide strip is the same box, wider)")
+    for k, c in enumerate(m["wide"]["cases"]):
+        name = case_tag(round(c["ratio"] * ustar, 10), c["eps"])
+        if name not in grid:
+            raise invalid(f"map.wide.cases[{k}]", f"{{ratio: {c['ratio']:g}, eps: {c['eps']:g}}} is not a case of the grid")
+        wide[name] = {**grid[name], "n": m["wide"]["n"], "ly": m["wide"]["ly"]}
+    return {"md_map": grid, "md_wide": wide}
+
+
+def targets(config: dict) -> list[str]:
+    """What the default target builds: "paper" and/or "map" (a map target needs a map section)."""
+    out = list(config.get("targets", ["paper"]))
+    if "map" in out and not config.get("map"):
+        raise invalid("targets", "map without a map section")
+    return out
 
 
 def check_merged(config: dict, schema: dict, schema_path: str = SCHEMA) -> dict[str, dict]:

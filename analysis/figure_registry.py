@@ -31,19 +31,22 @@ class Cases:
     reduced: Callable[[str], str]
     families: Callable[..., str]
     run: Callable[[str], str]
+    map_table: Callable[[], str] = lambda: "map.nc"
 
 
 @dataclass(frozen=True)
 class Figure:
-    """One figure. inputs(cases) -> {"reduced", "diagnostics", "families", "runs": [paths]} (the keys it uses);
+    """One figure. inputs(cases) -> {"reduced", "diagnostics", "families", "runs": [paths], "map": [map.nc]} (the keys it
+    uses);
     draw(loaded, params) -> (matplotlib Figure, Dataset of the data drawn), where `loaded` holds the same keys
     opened (figure.py: reduced fields and families as Datasets, diagnostics as dicts, one per [json, nc] pair,
-    runs as paths) and `params` = {"style", "ly", "gas"}; caption: a template formatted with the run's
+    runs as paths, the map table as a Dataset) and `params` = {"style", "ly", "gas"}; caption: a template formatted with the run's
     parameters (analysis.manuscript.figure_captions)."""
     name: str
     inputs: Callable[[Cases], dict[str, list[str]]]
     draw: Callable[[dict, dict], tuple]
     caption: str
+    targets: str = "paper"  # the profile target (analysis.config.targets) that draws it: paper, or map (figure 10)
 
 
 def _diags(c: Cases, names) -> list[str]:
@@ -180,6 +183,23 @@ FIGURES = (
         "Forward and backward characteristics of the MD case $u_p={up}$, $\\varepsilon={eps}$ with the sound "
         "speed consistent with the equation of state (solid) and with the paper's printed formula (dashed), which "
         "is $\\sqrt{{2}}$ faster in the dilute limit."),
+)
+
+# The instability map (SPEC section 11), drawn from map.nc by the profiles whose targets include the map.
+FIGURES += (
+    Figure(
+        "fig10_instability_map",
+        lambda c: {"map": [c.map_table()]},
+        lambda x, p: figures.fig10_instability_map(x["map"][0], style_name=p["style"]),
+        "Instability map (beyond the paper): MD ensembles of $N={map_n}$ on a strip of $L_y={map_ly}\\,\\lambda_1$ "
+        "({map_members} members per case) over $u_p/u^*$ and $\\varepsilon$ ($u^*={ustar}$). Left: the onset time of "
+        "transverse structure near the piston (the earliest among the bands within $3\\,\\lambda_1$ of it; the power "
+        "of the modes of wavelength {map_long_lo}--{map_long_hi}$\\,\\lambda_1$ over that of the short modes, against "
+        "the no-structure level for the member count and strip), crosses where no onset comes over "
+        "$t \\le \\min(6, t_{{end}})$. Middle: the growth rate of that measure after onset. Right: the onset "
+        "against $t_{{C-}}$, the arrival at the piston of the backward characteristic launched from the front when it "
+        "stops, with the identity line; wide strips ($L_y={map_wide_ly}\\,\\lambda_1$) as open symbols.",
+        targets="map"),
 )
 
 BY_NAME = {f.name: f for f in FIGURES}

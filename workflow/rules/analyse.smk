@@ -18,7 +18,7 @@ rule diagnose:
         json=f"{R}/analysis/{{model}}_{{case}}.json",
         nc=f"{R}/analysis/{{model}}_{{case}}.nc",
     wildcard_constraints:
-        model="|".join([*ENSEMBLES, "cont1d", "cont2d", "inelastic1d"]),
+        model="|".join([*ENSEMBLES, *MAP_CASES, "cont1d", "cont2d", "inelastic1d"]),
     params:
         sound_speed=AN["sound_speed"],
         n_paths=AN["relaxation_paths"],

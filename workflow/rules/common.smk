@@ -70,6 +70,10 @@ MEMBERS = list(range(config["md"]["members"]))
 # asks for one (SPEC section 8): the same cases and member count, its own runs and reduced files.
 SEED_BASES = configuration.seed_bases(config)
 ENSEMBLES = list(SEED_BASES)
+# The instability map (SPEC section 11; rules/map.smk): its ensembles md_map (the grid) and md_wide (the wide
+# strips), each {case name: {up, eps, ratio, t_end, n, ly}}, empty without a map section.
+MAP_CASES = checked(configuration.map_cases, config)
+TARGETS = checked(configuration.targets, config)
 
 wildcard_constraints:
     case=r"up[0-9.]+_eps[0-9.]+",
@@ -108,6 +112,12 @@ def analysis_code(*modules):
 
 
 def final_targets():
-    """Everything `snakemake` with no target builds: figures, claims, summary, manifest, manuscript."""
-    return all_figures() + [f"{R}/{name}" for name in ("claims.json", "claims.md", "summary.json", "manifest.json",
-                                                       "manuscript/reproduction.pdf", "report/claims.html")]
+    """Everything `snakemake` with no target builds: for "paper", the figures, claims, summary, manifest,
+    manuscript; for "map", the map's products (map_targets of rules/map.smk)."""
+    out = []
+    if "paper" in TARGETS:
+        out += all_figures() + [f"{R}/{name}" for name in ("claims.json", "claims.md", "summary.json", "manifest.json",
+                                                          "manuscript/reproduction.pdf", "report/claims.html")]
+    if "map" in TARGETS:
+        out += map_targets()
+    return out

@@ -26,12 +26,15 @@ def run(path):
 
 FIGURE_CASES = figure_registry.Cases(main=MAIN, up_series=UP_SERIES, eps_series=EPS_SERIES, md_cases=list(MD_CASES),
                                      cont2d_cases=list(CONT2D_CASES), diag=diag, reduced=reduced, families=families,
-                                     run=run)
-FIGURE_INPUTS = {f.name: f.inputs(FIGURE_CASES) for f in figure_registry.FIGURES}
+                                     run=run, map_table=lambda: f"{R}/map.nc")
+# The figures of the profile's targets (analysis.config.targets): paper, map.
+FIGURE_INPUTS = {f.name: f.inputs(FIGURE_CASES) for f in figure_registry.FIGURES if f.targets in TARGETS}
+PAPER_FIGURES = [f.name for f in figure_registry.FIGURES if f.targets == "paper" and f.name in FIGURE_INPUTS]
 
 
 def all_figures():
-    return [f"{R}/figures/{name}.{ext}" for name in FIGURE_INPUTS for ext in ("png", "pdf", "nc")]
+    """The paper target's figures (the map's are map_targets', rules/map.smk)."""
+    return [f"{R}/figures/{name}.{ext}" for name in PAPER_FIGURES for ext in ("png", "pdf", "nc")]
 
 
 def figure_inputs(wc):

@@ -65,6 +65,13 @@ properties:
     description: one line saying what the profile is for
     type: string
 
+  targets:
+    description: "what `snakemake` with no target builds: paper (figures 1-9 and S1, claims, summary, manuscript) and/or map (the instability map of SPEC section 11: map.nc, map.md, figure 10, map_claims)"
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {enum: [paper, map]}
+
   gas:
     type: object
     additionalProperties: false
@@ -203,3 +210,69 @@ properties:
           claims: {type: array, minItems: 1, uniqueItems: true, items: {type: string}}
           reason: {type: string, minLength: 1}
       instability_threshold: {description: "onset level of the power ratio (MD: at least the no-structure 99.9 % quantile for the member count) or of the RMS growth (continuum)", $ref: "#/definitions/positive"}
+
+  map:
+    description: "the instability map (SPEC section 11): MD ensembles on a grid of u_p/u* and eps, and wide strips"
+    type: object
+    additionalProperties: false
+    required: [n, ly, t_therm, dt_out, dx, walls, snapshots, members, ratios, front_reach, eps, t_end_cap,
+               stability_until, long_band, common_delay, wide, resources]
+    properties:
+      n: {description: number of disks of the grid's runs, type: integer, minimum: 1, maximum: 536870912}
+      ly: {description: strip height in lambda1 of the grid's runs, $ref: "#/definitions/positive"}
+      t_therm: {$ref: "#/definitions/non_negative"}
+      dt_out: {$ref: "#/definitions/positive"}
+      dx: {description: strip width and 2D bin side in lambda1, $ref: "#/definitions/positive"}
+      walls: {enum: [reflective, periodic]}
+      snapshots: {$ref: "#/definitions/times"}
+      members: {description: ensemble members per map case, $ref: "#/definitions/count"}
+      ratios:
+        description: the grid's u_p/u* values
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/definitions/positive"}
+      front_reach:
+        description: "per ratio, the largest front distance from the piston x_s,max (lambda1) in the run-length rule t_end = (L_x - x_s,max - 5)/u_p (SPEC section 8); as long as ratios"
+        type: array
+        minItems: 1
+        items: {$ref: "#/definitions/non_negative"}
+      eps:
+        description: the grid's restitution coefficients
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0, exclusiveMinimum: true, maximum: 1}
+      t_end_cap: {description: no map run longer than this, $ref: "#/definitions/positive"}
+      stability_until: {description: "stability judged over t <= min(this, t_end)", $ref: "#/definitions/positive"}
+      long_band:
+        description: "the long transverse modes by wavelength, [lo, hi] lambda1"
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {$ref: "#/definitions/positive"}
+      common_delay: {description: "the dominant wavelength is read at t = t_onset + this (lambda1/u_rms1)", $ref: "#/definitions/non_negative"}
+      wide:
+        description: "wide strips: cases of the grid rerun at another height and N (the same L_x)"
+        type: object
+        additionalProperties: false
+        required: [n, ly, cases]
+        properties:
+          n: {type: integer, minimum: 1, maximum: 536870912}
+          ly: {$ref: "#/definitions/positive"}
+          cases:
+            type: array
+            items:
+              type: object
+              additionalProperties: false
+              required: [ratio, eps]
+              properties:
+                ratio: {$ref: "#/definitions/positive"}
+                eps: {type: number, minimum: 0, exclusiveMinimum: true, maximum: 1}
+      resources:
+        type: object
+        additionalProperties: false
+        required: [mem_mb, runtime]
+        properties:
+          mem_mb: {$ref: "#/definitions/count"}
+          runtime: {$ref: "#/definitions/count"}
