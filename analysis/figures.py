@@ -610,3 +610,96 @@ def figS1_sound_speed_characteristics(md, d_md, fam_eos, fam_paper, shift, style
     data = xr.merge([_prefixed(fam_eos, "eos"), _prefixed(fam_paper, "paper")])
     data.attrs.update({f"max_shift_{k}": v for k, v in shift.items()})
     return fig, data
+
+
+# --------------------------------------------------------------------------------------------------
+# Figure 10 (beyond the paper): the instability map (SPEC section 11)
+
+def _grid_panel(a, ds, name, label, fmt, cmap, none_text):
+    """One quantity of the map on (u_p/u*, ε) as coloured cells with their values; NaN cells say `none_text`."""
+    v = ds[name].transpose("eps", "ratio").values
+    finite = np.isfinite(v)
+    vmin, vmax = (np.nanmin(v), np.nanmax(v)) if finite.any() else (0.0, 1.0)
+    im = a.imshow(np.where(finite, v, np.nan), origin="lower", aspect="auto", cmap=cmap, vmin=vmin,
+                  vmax=vmax if vmax > vmin else vmin + 1.0)
+    for j in range(v.shape[0]):
+        for i in range(v.shape[1]):
+            if finite[j, i]:
+                a.text(i, j, fmt(v[j, i]), ha="center", va="center", fontsize="x-small",
+                       color="white" if (v[j, i] - vmin) < 0.5 * (vmax - vmin) else "black")
+            else:
+                a.add_patch(plt.Rectangle((i - 0.5, j - 0.5), 1, 1, fill=False, hatch="//", ec="0.6", lw=0))
+                a.text(i, j, none_text, ha="center", va="center", fontsize="x-small", color="0.3")
+    a.set_xticks(range(ds.sizes["ratio"]), [f"{r:g}" for r in ds.ratio.values])
+    a.set_yticks(range(ds.sizes["eps"]), [f"{e:g}" for e in ds.eps.values])
+    a.set_xlabel(r"$u_p/u^*$")
+    a.set_ylabel(r"$\varepsilon$")
+    plt.colorbar(im, ax=a, label=label, shrink=0.9)
+
+
+def fig10_instability_map(ds: xr.Dataset, style_name="screen"):
+    """The map (SPEC section 11): onset time over (u_p/u*, ε) with no onset marked; the growth rate after
+    onset; onset against t_C- for every case, with the identity line (wide strips open); the dominant
+    transverse wavelength, narrow and wide strips."""
+    with style(style_name):
+        fig, ax = panels(2, 2, style_name)
+        _grid_panel(ax[0, 0], ds, "onset", rf"onset [${TIME_UNIT}$]", lambda x: f"{x:.2f}", "viridis", "none")
+        ax[0, 0].set_title(r"onset of transverse structure (hatched: none over $t \leq \min(6, t_{end})$)")
+        _grid_panel(ax[0, 1], ds, "growth_rate", rf"growth rate of $\ln(R-1)$ [${SPEED_UNIT}/\lambda_1$]",
+                    lambda x: f"{x:.2f}", "magma", "—")
+        ax[0, 1].set_title("growth rate after onset")
+        a = ax[1, 0]
+        colours = dict(zip(ds.eps.values, plt.cm.plasma(np.linspace(0, 0.8, ds.sizes["eps"]))))
+        markers = dict(zip(ds.ratio.values, "v^<>osDph*"))
+        lim = [0.0, 1.0]
+        for q in ds.ratio.values:
+            for e in ds.eps.values:
+                c = ds.sel(ratio=q, eps=e)
+                if np.isfinite(c.onset) and np.isfinite(c.t_c_minus):
+                    a.errorbar(float(c.t_c_minus), float(c.onset), yerr=float(c.onset_se) if np.isfinite(c.onset_se) else None,
+                               fmt=markers[q], color=colours[e], ms=5, capsize=2, lw=0.8)
+                    lim[1] = max(lim[1], float(c.t_c_minus), float(c.onset))
+        for w in ds.wide.values:
+            c = ds.isel(wide=w)
+            if np.isfinite(c.wide_onset) and np.isfinite(c.wide_t_c_minus):
+                a.errorbar(float(c.wide_t_c_minus), float(c.wide_onset),
+                           yerr=float(c.wide_onset_se) if np.isfinite(c.wide_onset_se) else None,
+                           fmt=markers[float(c.wide_ratio)], mfc="none", color=colours[float(c.wide_eps)], ms=8, capsize=2, lw=0.8)
+                lim[1] = max(lim[1], float(c.wide_t_c_minus), float(c.wide_onset))
+        lim[1] += 0.5
+        a.plot(lim, lim, color="grey", lw=0.8)
+        a.fill_between(lim, np.array(lim) - 0.3, np.array(lim) + 0.3, color="grey", alpha=0.15, lw=0)
+        a.set_xlim(lim)
+        a.set_ylim(lim)
+        a.set_xlabel(rf"$t_{{C-}}$ [${TIME_UNIT}$]")
+        a.set_ylabel(rf"onset [${TIME_UNIT}$]")
+        a.set_title(r"onset against $t_{C-}$ (grey: identity $\pm 0.3$)")
+        handles = [Line2D([], [], color=colours[e], marker="o", ls="none", label=rf"$\varepsilon={e:g}$") for e in ds.eps.values]
+        handles += [Line2D([], [], color="grey", marker=markers[q], ls="none", label=rf"$u_p/u^*={q:g}$") for q in ds.ratio.values]
+        handles += [Line2D([], [], color="grey", marker="o", mfc="none", ms=8, ls="none",
+                           label=rf"$L_y={ds.attrs['wide_ly']:g}\,\lambda_1$")]
+        a.legend(handles=handles, fontsize="xx-small", loc="upper left", ncol=2)
+        a = ax[1, 1]
+        for e in ds.eps.values:
+            c = ds.sel(eps=e)
+            a.plot(ds.ratio, c.dominant_wavelength, "o-", color=colours[e], ms=4, label=rf"$\varepsilon={e:g}$")
+            a.plot(ds.ratio, c.dominant_wavelength_late, "x:", color=colours[e], ms=4)
+        for w in ds.wide.values:
+            c = ds.isel(wide=w)
+            for key, m in (("wide_dominant_wavelength", "o"), ("wide_dominant_wavelength_late", "x")):
+                a.plot(float(c.wide_ratio), float(c[key]), m, mfc="none", color=colours[float(c.wide_eps)], ms=9, mew=1.5)
+        for ly, ls in ((ds.attrs["ly"], "--"), (ds.attrs["wide_ly"], "-.")):
+            if np.isfinite(ly):
+                a.axhline(2 * ly, color="grey", ls=ls, lw=0.8)
+        lo, hi = (float(v) for v in ds.attrs["long_band"])
+        a.axhspan(lo, hi, color="grey", alpha=0.12, lw=0)
+        a.set_yscale("log")
+        a.set_xlabel(r"$u_p/u^*$")
+        a.set_ylabel(r"dominant wavelength [$\lambda_1$]")
+        a.set_title(r"dominant wavelength: $\circ$ onset + 1, $\times$ end of window; large open: wide strip")
+        a.legend(fontsize="xx-small", loc="lower right", title=r"grey lines: $2L_y$; band: long modes", title_fontsize="xx-small")
+    data = ds[["onset", "onset_se", "growth_rate", "growth_rate_se", "t_c_minus", "dominant_wavelength",
+               "dominant_wavelength_late", "wide_onset", "wide_t_c_minus", "wide_dominant_wavelength",
+               "wide_dominant_wavelength_late"]].copy()
+    data.attrs = {}
+    return fig, data

@@ -168,4 +168,10 @@ def figure_captions(config: dict) -> dict[str, str]:
                   members=config["md"]["members"], dx1=config["continuum_1d"]["dx"], dx2=config["continuum_2d"]["dx"],
                   perturb=config["continuum_2d"]["perturb"], eta_elastic=config["inelastic_1d"]["eta_elastic"],
                   sound_speed=config["analysis"]["sound_speed"])
-    return {f.name: f.caption.format(**values) for f in FIGURES}
+    m = config.get("map")
+    if m:  # (figure 10, the instability map)
+        values.update(map_n=f"{m['n']:,}", map_ly=f"{m['ly']:g}", map_members=m["members"],
+                      map_long_lo=f"{m['long_band'][0]:g}", map_long_hi=f"{m['long_band'][1]:g}",
+                      map_wide_ly=f"{m['wide']['ly']:g}")
+    targets = config.get("targets", ["paper"])
+    return {f.name: f.caption.format(**values) for f in FIGURES if f.targets in targets}

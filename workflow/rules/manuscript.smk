@@ -7,6 +7,7 @@ rule manuscript_tex:
     input:
         summary=f"{R}/summary.json",
         claims=f"{R}/claims.json",
+        map_claims=[f"{R}/map_claims.json"] if "map" in TARGETS else [],
         code=["analysis/manuscript.py", "analysis/figure_registry.py", "analysis/manifest.py", "analysis/closures.py"],
     output:
         numbers=f"{M}/numbers.tex",

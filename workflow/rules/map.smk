@@ -39,6 +39,26 @@ def map_targets():
         for ext in ("png", "pdf", "nc")]
 
 
+def map_products():
+    """Every product of the map (for the manifest), none without a map target."""
+    if "map" not in TARGETS:
+        return []
+    names = map_names("md_map") + map_names("md_wide")
+    return map_targets() + [f"{R}/{d}/{n}.{ext}" for n in names for d, ext in
+                            (("reduced", "nc"), ("analysis", "json"), ("analysis", "nc"), ("analysis/map", "json"),
+                             ("analysis/map", "nc"))]
+
+
+def map_runs():
+    if "map" not in TARGETS:
+        return []
+    return [f for mapset in MAP_CASES for case in MAP_CASES[mapset] for f in map_member_files(mapset, case)]
+
+
+# (on a cluster: the members are the batch jobs; the table is light)
+localrules: map_table
+
+
 rule map_member:
     input:
         engine="build/bin/granular-md",
@@ -66,7 +86,8 @@ rule map_case:
         diagnostics=[f"{R}/analysis/{{mapset}}_{{case}}.json", f"{R}/analysis/{{mapset}}_{{case}}.nc"],
         code=MAP_CODE,
     output:
-        f"{R}/analysis/map/{{mapset}}_{{case}}.nc",
+        json=f"{R}/analysis/map/{{mapset}}_{{case}}.json",
+        nc=f"{R}/analysis/map/{{mapset}}_{{case}}.nc",
     wildcard_constraints:
         mapset="md_map|md_wide",
     params:
@@ -86,7 +107,9 @@ rule map_case:
 
 rule map_table:
     input:
-        cases=[f"{R}/analysis/map/{n}.nc" for n in map_names("md_map") + map_names("md_wide")],
+        cases=[f"{R}/analysis/map/{n}.{ext}" for n in map_names("md_map") + map_names("md_wide") for ext in ("json", "nc")],
+        diagnostics=[f"{R}/analysis/{n}.{ext}" for n in map_names("md_map") + map_names("md_wide")
+                     for ext in ("json", "nc")],
         code=analysis_code("instability_map", "claims", "products"),
     output:
         nc=f"{R}/map.nc",

@@ -55,9 +55,11 @@ rule manifest:
                    *sorted({path for inputs in FIGURE_INPUTS.values() for path in inputs.get("families", [])}),
                    *(f"{R}/manuscript/{name}" for name in ("numbers.tex", "numbers_table.tex", "claims.tex",
                                                           "figures.tex", "reproduction.pdf")),
-                   *(f"{R}/manuscript/figures/{figure}.pdf" for figure in FIGURE_INPUTS)],
+                   *(f"{R}/manuscript/figures/{figure}.pdf" for figure in FIGURE_INPUTS),
+                   *map_products()],
         runs=[*expand(f"{R}/runs/{{ensemble}}/{{case}}/member{{m}}.h5", ensemble=ENSEMBLES, case=MD_CASES, m=MEMBERS),
-              *(f"{R}/runs/{model}/{c}.h5" for model, cases in CONTINUUM_CASES.items() for c in cases)],
+              *(f"{R}/runs/{model}/{c}.h5" for model, cases in CONTINUUM_CASES.items() for c in cases),
+              *map_runs()],
         code=["analysis/manifest.py"],
     output:
         f"{R}/manifest.json",

@@ -14,7 +14,8 @@ loaded = dict(
     diagnostics=[figures.paper_window(products.load_diagnostics(Path(p).with_suffix("")))
                  for p in sm.input.get("diagnostics", [])[::2]],
     families=[figures.paper_window(io.open_netcdf(p)) for p in sm.input.get("families", [])],
-    runs=list(sm.input.get("runs", [])))
+    runs=list(sm.input.get("runs", [])),
+    map=[io.open_netcdf(p) for p in sm.input.get("map", [])])
 if name not in figure_registry.BY_NAME:
     raise SystemExit(f"figure.py: unknown figure {name}")
 fig, data = figure_registry.BY_NAME[name].draw(loaded, dict(style=style, ly=sm.params.ly, gas=sm.config["gas"]))

@@ -9,6 +9,8 @@ sm = snakemake  # noqa: F821 (injected by Snakemake)
 config = sm.config
 summary = json.loads(Path(sm.input.summary).read_text())
 claims = claims_module.read_claims(sm.input.claims)
+for path in sm.input.get("map_claims", []):  # (the instability map's, where the profile builds it)
+    claims += claims_module.read_claims(path)
 commit = manifest.git_commit()
 head = manuscript.header(commit, config["profile"], manifest.config_digest(config))
 

@@ -1,5 +1,6 @@
 # The smallest run that still exercises every rule and figure (CI): tiny systems, short times.
 description: "CI: N = 1,200 on a 2 λ1 strip to t = 2, 2 members per case"
+targets: [paper, map]
 gas: {eta: 0.012, ustar: 10}
 md:
   n: 1200
@@ -51,3 +52,27 @@ analysis:
   characteristic_interval: 0.25
   instability_bands: [[0.0, 1.5], [1.5, 3.0], [3.0, 5.0], [0.0, 5.0]]   # [0, 5): the growth test of SPEC section 8
   instability_threshold: 2.0  # onset level: the MD power ratio (at least its no-structure 99.9 % quantile for the member count: 7.1 for 4 members, 1.55 for 25) or the continuum RMS growth
+# The instability map (SPEC section 11) on a 2 x 2 mini grid of tiny systems, and one wider strip: every map
+# rule, figure 10 and the map's claims. An 8 λ1 strip holds 3 cosine modes of 4-10 λ1 (16 at L_y = 16, 6).
+map:
+  n: 2400
+  ly: 8.0
+  t_therm: 3
+  dt_out: 0.1
+  dx: 0.5
+  walls: reflective
+  snapshots: [0.5]
+  members: 3
+  ratios: [1.0, 2.0]
+  front_reach: [5, 4]
+  eps: [0.95, 0.80]
+  t_end_cap: 2
+  stability_until: 6
+  long_band: [4, 10]
+  common_delay: 0.3
+  wide:
+    n: 4800
+    ly: 16.0
+    cases:
+      - {ratio: 2.0, eps: 0.95}
+  resources: {mem_mb: 500, runtime: 10}
