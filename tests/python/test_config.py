@@ -12,7 +12,7 @@ import pytest
 
 from conftest import ROOT
 
-PROFILES = ["ci", "extended", "paper", "quick"]
+PROFILES = ["ci", "extended", "map", "paper", "quick"]
 SCHEMA = "workflow/schemas/config.schema.yaml"
 
 
@@ -60,7 +60,7 @@ def test_unknown_profile_names_the_valid_ones(tmp_path, value, shown):
     code, output = dry_run(tmp_path, f"profile={value}")
     assert_failed_before_planning(code, output)
     message = output.splitlines()[output.splitlines().index(error_line(output, "WorkflowError")) + 1]
-    assert message == f"--config profile={value}: {shown}; valid profiles: ci, extended, paper, quick " \
+    assert message == f"--config profile={value}: {shown}; valid profiles: ci, extended, map, paper, quick " \
                       "(the files of workflow/config/profiles/)"
     assert "None.yaml" not in output and "not present or accessible" not in output
 

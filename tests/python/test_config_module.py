@@ -29,7 +29,7 @@ def refusal(config):
     return message
 
 
-@pytest.mark.parametrize("name", ["ci", "quick", "paper", "extended"])
+@pytest.mark.parametrize("name", ["ci", "quick", "paper", "extended", "map"])
 def test_shipped_profiles_pass_and_name_their_cases(name):
     cases = configuration.check_merged(profile(name), SCHEMA)
     assert set(cases) == set(configuration.SECTIONS)
@@ -79,7 +79,7 @@ def test_case_lists_and_unknown_profile():
     assert "md.cases[1]: {up: 20, eps: 0.951} is not spelt exactly" in refusal(copy.deepcopy(config))
     config["md"]["cases"] = [{"up": 10, "eps": 0.95}]
     assert refusal(config).startswith("invalid configuration, md.cases: no {up: 20, eps: 0.95}")
-    with pytest.raises(configuration.ConfigError, match="unknown profile 'nosuch'; valid profiles: ci, extended, paper, quick"):
+    with pytest.raises(configuration.ConfigError, match="unknown profile 'nosuch'; valid profiles: ci, extended, map, paper, quick"):
         configuration.check_profile("nosuch", ROOT / configuration.PROFILES_DIR)
 
 
@@ -154,3 +154,33 @@ def test_the_confirmation_ensemble_has_seeds_of_its_own():
     main = {configuration.member_seed("up20_eps0.95", m) for m in range(25)}
     fresh = {configuration.member_seed("up20_eps0.95", m, bases["md_confirmation"]) for m in range(25)}
     assert len(main) == len(fresh) == 25 and not main & fresh
+
+
+def test_map_cases_follow_the_run_length_rule():
+    # SPEC section 8: t_end = (L_x - x_s,max - 5)/u_p on the output grid, capped; the wide strips are the
+    # same box (same L_x), so they keep their narrow twin's t_end.
+    config = profile("map")
+    cases = configuration.map_cases(config)
+    grid, wide = cases["md_map"], cases["md_wide"]
+    assert len(grid) == 32 and sorted(wide) == ["up15_eps0.95", "up20_eps0.95"]
+    lx = configuration.box_length(30000, 17.2, 0.012)
+    assert lx == pytest.approx(173.886, abs=1e-3)
+    assert grid["up20_eps0.70"]["t_end"] == 8.0  # (173.886 - 8 - 5)/20 = 8.04
+    assert grid["up30_eps0.95"]["t_end"] == 5.3 and grid["up25_eps0.95"]["t_end"] == 6.35
+    assert {grid[f"up{u:g}_eps0.95"]["t_end"] for u in (7.5, 10, 12.5, 15)} == {10.0}  # the cap
+    assert wide["up20_eps0.95"] == {**grid["up20_eps0.95"], "n": 120000, "ly": 68.8}
+    assert configuration.map_cases(profile("paper")) == {}
+
+
+@pytest.mark.parametrize("change, start", [
+    (dict(front_reach=[1.0]), "invalid configuration, map.front_reach: 1 values for 2 map.ratios"),
+    (dict(wide={"n": 4000, "ly": 16.0, "cases": [{"ratio": 2.0, "eps": 0.95}]}), "invalid configuration, map.wide: n = 4000"),
+    (dict(wide={"n": 4800, "ly": 16.0, "cases": [{"ratio": 1.5, "eps": 0.95}]}), "invalid configuration, map.wide.cases[0]"),
+    (dict(long_band=[10, 4]), "invalid configuration, map.long_band: [10, 4] is empty"),
+])
+def test_map_refusals_name_the_key(change, start):
+    config = profile("ci")
+    config["map"].update(change)
+    with pytest.raises(configuration.ConfigError) as e:
+        configuration.map_cases(config)
+    assert str(e.value).startswith(start) and "\n" not in str(e.value)

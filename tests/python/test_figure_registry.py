@@ -10,18 +10,22 @@ CASES = figure_registry.Cases(
     main="up20_eps0.95", up_series=["up10_eps0.95", "up20_eps0.95"], eps_series=["up20_eps0.95", "up20_eps0.9"],
     md_cases=["up10_eps0.95", "up20_eps0.95", "up20_eps0.9"], cont2d_cases=["up20_eps0.95"],
     diag=lambda n: [f"R/analysis/{n}.json", f"R/analysis/{n}.nc"], reduced=lambda n: f"R/reduced/{n}.nc",
-    families=lambda n, kind="eos": f"R/analysis/{n}_characteristics_{kind}.nc", run=lambda p: f"R/runs/{p}")
+    families=lambda n, kind="eos": f"R/analysis/{n}_characteristics_{kind}.nc", run=lambda p: f"R/runs/{p}",
+    map_table=lambda: "R/map.nc")
 # Distinct values, so that each one quoted can be found in the captions.
 CONFIG = dict(gas=dict(ustar=0.37, eta=0.123), md=dict(n=4321, members=7), continuum_1d=dict(dx=0.061),
               continuum_2d=dict(dx=0.52, perturb=0.0143), inelastic_1d=dict(eta_elastic=0.571),
               analysis=dict(sound_speed="eos-consistent"))
+MAP_CONFIG = dict(CONFIG, targets=["paper", "map"], map=dict(n=31234, ly=9.3, members=6, long_band=[3.5, 11],
+                                                             wide=dict(ly=44.1)))
 
 
 def test_every_figure_has_its_inputs_in_the_form_the_script_reads():
     assert len(set(figure_registry.NAMES)) == len(figure_registry.FIGURES) > 0
     for f in figure_registry.FIGURES:
         inputs = f.inputs(CASES)
-        assert inputs and set(inputs) <= {"reduced", "diagnostics", "families", "runs"}, f.name
+        assert inputs and set(inputs) <= {"reduced", "diagnostics", "families", "runs", "map"}, f.name
+        assert f.targets in ("paper", "map"), f.name
         d = inputs.get("diagnostics", [])
         assert [p[-5:] for p in d[::2]] == [".json"] * (len(d) // 2) and len(d) % 2 == 0, f.name
         assert [p[:-3] for p in d[1::2]] == [p[:-5] for p in d[::2]], f.name
@@ -37,9 +41,12 @@ def test_series_figures_take_every_case_of_their_series_md_then_continuum():
 
 
 def test_captions_quote_the_run_parameters_in_balanced_latex():
-    captions = manuscript.figure_captions(CONFIG)
+    assert list(manuscript.figure_captions(CONFIG)) == [f.name for f in figure_registry.FIGURES if f.targets == "paper"]
+    captions = manuscript.figure_captions(MAP_CONFIG)
     assert list(captions) == figure_registry.NAMES
     text = " ".join(captions.values())
+    for value in ("31,234", "9.3", "6 members", "3.5--11", "44.1"):  # the map's (figure 10)
+        assert value in text, value
     for value in ("0.37", "0.123", "4321", "7 members", "0.061", "0.52", "0.0143", "0.571", "eos-consistent"):
         assert value in text, value
     for name, caption in captions.items():

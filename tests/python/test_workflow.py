@@ -74,6 +74,24 @@ def test_claims_are_records_computed_from_data(ci_run):
         assert c["evidence"], c["id"]  # every verdict quotes the numbers it was read from
 
 
+def test_the_map_products(ci_run):
+    import xarray as xr
+    ds = xr.open_dataset(ci_run / "map.nc", engine="h5netcdf")
+    assert list(ds.ratio.values) == [1.0, 2.0] and list(ds.eps.values) == [0.95, 0.8] and ds.sizes["wide"] == 1
+    assert ds.attrs["dof_long"] == 3 and ds.attrs["wide_dof_long"] == 5  # modes of 4-10 λ1 at L_y = 8 and 16
+    # the no-structure level for 3 members and those modes; the onset level at least that
+    assert (ds.no_structure_level > 1).all() and (ds.threshold >= ds.no_structure_level - 1e-12).all()
+    assert float(ds.wide_no_structure_level[0]) < float(ds.no_structure_level.max())
+    assert (ds.far_wall_margin >= 5).all()
+    rows = [line for line in (ci_run / "map.md").read_text().splitlines() if line.startswith("| 1 |") or line.startswith("| 2 |")]
+    assert len(rows) == 4 + 2  # the grid's cases, and the wide strip beside its narrow twin
+    claims = json.loads((ci_run / "map_claims.json").read_text())["claims"]
+    assert [c["id"] for c in claims] == ["map_stable_below_threshold", "map_onset_follows_c_minus"]
+    assert all(c["post_hoc"] is False and len(c["robustness"]) >= 3 for c in claims)
+    assert "pre-registered criterion" in (ci_run / "map_claims.md").read_text()
+    assert "Over the map" in (ci_run / "manuscript" / "claims.tex").read_text()
+
+
 def test_artifacts_come_from_this_runs_outputs(ci_run):
     manifest = json.loads((ci_run / "manifest.json").read_text())
     # Every artifact and every raw run is listed with the checksum it has now.
@@ -221,7 +239,7 @@ def test_editing_a_source_reruns_exactly_its_dependents(ci_run):
     assert engine.get("build_engine") == 1 and engine.get("continuum") == 8
     assert "md_member" not in engine
     analysis = dry_run_after_editing("analysis/relaxation.py", "# edited by a test\n")
-    assert analysis.get("diagnose") == 18, analysis  # 13 cases and the 5 of the confirmation ensemble
+    assert analysis.get("diagnose") == 23, analysis  # 13 cases, the 5 of the confirmation ensemble, the map's 5
     assert not {"md_member", "continuum", "reduce", "build_engine"} & set(analysis)
 
 
@@ -289,6 +307,7 @@ def test_slurm_profile_plans_one_job_per_member(tmp_path):
     assert r.returncode == 0, r.stderr[-2000:]
     counts = job_counts(r.stdout)
     assert counts["md_member"] == 20 and counts["continuum"] == 8  # (main and confirmation ensembles)
+    assert counts["map_member"] == 15  # the mini map's 4 cases and 1 wide strip, 3 members each
 
 
 def test_rerun_gives_the_same_bytes(ci_run):
@@ -303,6 +322,6 @@ def test_rerun_gives_the_same_bytes(ci_run):
     after = json.loads((ci_run / "manifest.json").read_text())
     differences = manifest.differences(before, after)
     assert differences == [], "\n".join(differences)
-    assert len(after["inputs"]) == 28 and len(after["artifacts"]) > 100  # 20 MD members, 8 continuum runs
+    assert len(after["inputs"]) == 43 and len(after["artifacts"]) > 100  # 20 + 15 MD members, 8 continuum runs
     timed = {e["path"] for e in after["artifacts"] if e.get("timed")}
     assert {str(ci_run / name) for name in manifest.TIMED} == timed
