@@ -191,16 +191,16 @@ FIGURES += (
         "fig10_instability_map",
         lambda c: {"map": [c.map_table()]},
         lambda x, p: figures.fig10_instability_map(x["map"][0], style_name=p["style"]),
-        "Instability map (beyond the paper): MD ensembles of $N={map_n}$ on a strip of $L_y={map_ly}\,\lambda_1$ "
-        "({map_members} members per case) over $u_p/u^*$ and $\varepsilon$ ($u^*={ustar}$). Top left: the onset time of "
-        "transverse structure near the piston (the earliest among the bands within $3\,\lambda_1$ of it; the power "
-        "of the cosine modes of wavelength {map_long_lo}--{map_long_hi}$\,\lambda_1$ over that of the short modes, "
+        "Instability map (beyond the paper): MD ensembles of $N={map_n}$ on a strip of $L_y={map_ly}\\,\\lambda_1$ "
+        "({map_members} members per case) over $u_p/u^*$ and $\\varepsilon$ ($u^*={ustar}$). Top left: the onset time of "
+        "transverse structure near the piston (the earliest among the bands within $3\\,\\lambda_1$ of it; the power "
+        "of the cosine modes of wavelength {map_long_lo}--{map_long_hi}$\\,\\lambda_1$ over that of the short modes, "
         "against the larger of the onset level and the no-structure quantile for the member count and strip), "
-        "hatched where no onset comes over $t \le \min(6, t_{{end}})$. Top right: the growth rate of $\ln(R-1)$ over "
+        "hatched where no onset comes over $t \\le \\min(6, t_{{end}})$. Top right: the growth rate of $\\ln(R-1)$ over "
         "one time unit after onset. Bottom left: the onset against $t_{{C-}}$, the arrival at the piston of the "
         "backward characteristic launched from the front when it stops, with the identity line; wide strips "
-        "($L_y={map_wide_ly}\,\lambda_1$) open. Bottom right: the dominant transverse wavelength one time unit after "
-        "onset (circles) and at the end of the judged window (crosses), wide strips as large open symbols; grey "
+        "($L_y={map_wide_ly}\\,\\lambda_1$) open. Bottom right: the dominant transverse wavelength {map_delay} time "
+        "units after onset (circles) and at the end of the judged window (crosses), wide strips as large open symbols; grey "
         "lines: twice the strip heights, the longest cosine mode of each.",
         targets="map"),
 )

@@ -644,7 +644,7 @@ def fig10_instability_map(ds: xr.Dataset, style_name="screen"):
     with style(style_name):
         fig, ax = panels(2, 2, style_name)
         _grid_panel(ax[0, 0], ds, "onset", rf"onset [${TIME_UNIT}$]", lambda x: f"{x:.2f}", "viridis", "none")
-        ax[0, 0].set_title(r"onset of transverse structure (hatched: none over $t \leq \min(6, t_{end})$)")
+        ax[0, 0].set_title(r"onset (hatched: none for $t \leq \min(6, t_{end})$)")
         _grid_panel(ax[0, 1], ds, "growth_rate", rf"growth rate of $\ln(R-1)$ [${SPEED_UNIT}/\lambda_1$]",
                     lambda x: f"{x:.2f}", "magma", "—")
         ax[0, 1].set_title("growth rate after onset")
@@ -673,7 +673,7 @@ def fig10_instability_map(ds: xr.Dataset, style_name="screen"):
         a.set_ylim(lim)
         a.set_xlabel(rf"$t_{{C-}}$ [${TIME_UNIT}$]")
         a.set_ylabel(rf"onset [${TIME_UNIT}$]")
-        a.set_title(r"onset against $t_{C-}$ (grey: identity $\pm 0.3$)")
+        a.set_title(r"onset against $t_{C-}$ (identity $\pm 0.3$)")
         handles = [Line2D([], [], color=colours[e], marker="o", ls="none", label=rf"$\varepsilon={e:g}$") for e in ds.eps.values]
         handles += [Line2D([], [], color="grey", marker=markers[q], ls="none", label=rf"$u_p/u^*={q:g}$") for q in ds.ratio.values]
         handles += [Line2D([], [], color="grey", marker="o", mfc="none", ms=8, ls="none",
@@ -696,7 +696,7 @@ def fig10_instability_map(ds: xr.Dataset, style_name="screen"):
         a.set_yscale("log")
         a.set_xlabel(r"$u_p/u^*$")
         a.set_ylabel(r"dominant wavelength [$\lambda_1$]")
-        a.set_title(r"dominant wavelength: $\circ$ onset + 1, $\times$ end of window; large open: wide strip")
+        a.set_title(r"dominant wavelength ($\circ$ after onset, $\times$ late)")
         a.legend(fontsize="xx-small", loc="lower right", title=r"grey lines: $2L_y$; band: long modes", title_fontsize="xx-small")
     data = ds[["onset", "onset_se", "growth_rate", "growth_rate_se", "t_c_minus", "dominant_wavelength",
                "dominant_wavelength_late", "wide_onset", "wide_t_c_minus", "wide_dominant_wavelength",

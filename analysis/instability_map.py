@@ -309,7 +309,39 @@ def map_markdown(ds: xr.Dataset) -> str:
                 lines.append(f"| {q:g} | {e:g} | {ly:g} | {get('threshold'):.2f} | {_fmt(get('onset'), get('onset_se'))} | "
                              f"{_fmt(get('growth_rate'), get('growth_rate_se'))} | {_fmt(get('dominant_wavelength'), digits=1)} | "
                              f"{_fmt(get('dominant_wavelength_late'), digits=1)} |")
+    lines += ["", "## What the map shows (read off the table)", ""] + [f"- {x}" for x in map_summary(ds)]
     margin = ds["far_wall_margin"]
     lines += ["", f"Run length: the front's furthest reach plus the piston's travel stays at least "
                   f"{float(margin.min()):.1f} λ1 from the far wall in every case (SPEC section 8 asks for 5)."]
     return "\n".join(lines) + "\n"
+
+
+def _rms(a, b) -> tuple[float, int]:
+    d = np.asarray(a, float) - np.asarray(b, float)
+    d = d[np.isfinite(d)]
+    return (float(np.sqrt(np.mean(d ** 2))) if d.size else np.nan), int(d.size)
+
+
+def map_summary(ds: xr.Dataset) -> list[str]:
+    """Sentences computed from the map: the stability boundary per ε, the onset's trend, how well t_C-,
+    t_stop and t_eq predict it, and the dominant wavelengths of the wide strips against their narrow twins."""
+    out = []
+    for e in ds.eps.values:
+        c = ds.sel(eps=e)
+        unstable = [float(q) for q in ds.ratio.values if np.isfinite(c.onset.sel(ratio=q))]
+        stable = [float(q) for q in ds.ratio.values if not np.isfinite(c.onset.sel(ratio=q))]
+        onsets = ", ".join(f"{float(q):g}: {float(c.onset.sel(ratio=q)):.2f}" for q in unstable)
+        out.append(f"ε = {e:g}: no onset at u_p/u* = {', '.join(f'{q:g}' for q in stable) or 'none'}; onsets "
+                   f"(u_p/u*: t) {onsets or 'none'}.")
+    rows = {k: _rms(ds.onset, ds[k]) for k in ("t_c_minus", "t_stop", "t_eq")}
+    out.append("onset against the gas-dynamic events, RMS over the cases with both: " + ", ".join(
+        f"{k} {v:.2f} ({n} cases)" for k, (v, n) in rows.items()) + ".")
+    for w in ds.wide.values:
+        c = ds.isel(wide=w)
+        q, e = float(c.wide_ratio), float(c.wide_eps)
+        n = ds.sel(ratio=q, eps=e)
+        out.append(f"u_p/u* = {q:g}, ε = {e:g}: dominant wavelength {float(n.dominant_wavelength):.3g} "
+                   f"(late {float(n.dominant_wavelength_late):.3g}) λ1 at L_y = {ds.attrs['ly']:g}, "
+                   f"{float(c.wide_dominant_wavelength):.3g} (late {float(c.wide_dominant_wavelength_late):.3g}) λ1 at "
+                   f"L_y = {ds.attrs['wide_ly']:g}; onset {float(n.onset):.2f} and {float(c.wide_onset):.2f}.")
+    return out

@@ -17,7 +17,7 @@ CONFIG = dict(gas=dict(ustar=0.37, eta=0.123), md=dict(n=4321, members=7), conti
               continuum_2d=dict(dx=0.52, perturb=0.0143), inelastic_1d=dict(eta_elastic=0.571),
               analysis=dict(sound_speed="eos-consistent"))
 MAP_CONFIG = dict(CONFIG, targets=["paper", "map"], map=dict(n=31234, ly=9.3, members=6, long_band=[3.5, 11],
-                                                             wide=dict(ly=44.1)))
+                                                             wide=dict(ly=44.1), common_delay=0.7))
 
 
 def test_every_figure_has_its_inputs_in_the_form_the_script_reads():
@@ -45,7 +45,7 @@ def test_captions_quote_the_run_parameters_in_balanced_latex():
     captions = manuscript.figure_captions(MAP_CONFIG)
     assert list(captions) == figure_registry.NAMES
     text = " ".join(captions.values())
-    for value in ("31,234", "9.3", "6 members", "3.5--11", "44.1"):  # the map's (figure 10)
+    for value in ("31,234", "9.3", "6 members", "3.5--11", "44.1", "0.7 time units"):  # the map's (figure 10)
         assert value in text, value
     for value in ("0.37", "0.123", "4321", "7 members", "0.061", "0.52", "0.0143", "0.571", "eos-consistent"):
         assert value in text, value

@@ -64,7 +64,7 @@ map:
   snapshots: [0.5]
   members: 3
   ratios: [1.0, 2.0]
-  front_reach: [5, 4]
+  front_reach: [9, 8]
   eps: [0.95, 0.80]
   t_end_cap: 2
   stability_until: 6
