@@ -8,7 +8,8 @@ Modules (one concept each): ``io`` (engine outputs), ``closures`` (SPEC section 
 (member reduction, reduced files), ``shock`` (front x_s(t), dx_s/dt), ``characteristics`` (P, C+, C-),
 ``relaxation`` (τ_R fits), ``structure`` (pullback, stall, re-pressurisation, equilibrium zone,
 developed speed), ``instability`` (transverse power ratio, density-RMS growth, onset),
-``diagnostics`` (all of these for one case) and ``claims`` (SPEC section 6).
+``diagnostics`` (all of these for one case), ``instability_map`` (the map of SPEC section 11: a measure
+that compares across cases and strip widths) and ``claims`` (SPEC sections 6, 8 and 11).
 """
 from .io import open_group, open_members, open_snapshots, provenance
 

@@ -170,7 +170,7 @@ def figure_captions(config: dict) -> dict[str, str]:
                   sound_speed=config["analysis"]["sound_speed"])
     m = config.get("map")
     if m:  # (figure 10, the instability map)
-        values.update(map_n=f"{m['n']:,}", map_ly=f"{m['ly']:g}", map_members=m["members"],
+        values.update(map_n=m['n'], map_ly=f"{m['ly']:g}", map_members=m["members"],
                       map_long_lo=f"{m['long_band'][0]:g}", map_long_hi=f"{m['long_band'][1]:g}",
                       map_wide_ly=f"{m['wide']['ly']:g}", map_delay=f"{m['common_delay']:g}")
     targets = config.get("targets", ["paper"])

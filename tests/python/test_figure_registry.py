@@ -45,7 +45,7 @@ def test_captions_quote_the_run_parameters_in_balanced_latex():
     captions = manuscript.figure_captions(MAP_CONFIG)
     assert list(captions) == figure_registry.NAMES
     text = " ".join(captions.values())
-    for value in ("31,234", "9.3", "6 members", "3.5--11", "44.1", "0.7 time units"):  # the map's (figure 10)
+    for value in ("31234", "9.3", "6 members", "3.5--11", "44.1", "0.7 time units"):  # the map's (figure 10)
         assert value in text, value
     for value in ("0.37", "0.123", "4321", "7 members", "0.061", "0.52", "0.0143", "0.571", "eos-consistent"):
         assert value in text, value
