@@ -152,7 +152,8 @@ def case_map(spectra: xr.DataArray, diag: dict, t_end: float, stability_until: f
     loo = _leave_one_out(m)
     out = dict(onset=onset, onset_se=onset_se, onset_band=band if band is not None else -1, until=until,
                threshold=ins["threshold"], no_structure_level=ins["no_structure_level"],
-               members=int(spectra.sizes["member"]), dof_long=ins["dof_long"], dof_short=ins["dof_short"])
+               members=int(spectra.sizes["member"]), dof_long=ins["dof_long"], dof_short=ins["dof_short"],
+               common_delay=common_delay, growth_window=growth_window)
     b = band if band is not None else 0
     g = growth_rate(ratio.sel(band=b), onset, growth_window, None if loo is None else loo.sel(band=b))
     out.update(growth_rate=g["rate"], growth_rate_se=g["rate_se"], growth_samples=g["samples"])
@@ -259,6 +260,8 @@ def map_dataset(records: list[dict]) -> xr.Dataset:
                 "dof_long": int(first.get("dof_long", 0)), "dof_short": int(first.get("dof_short", 0)),
                 "wide_ly": float(wide[0]["ly"]) if wide else np.nan, "wide_n": int(wide[0]["n"]) if wide else 0,
                 "wide_dof_long": int(wide[0]["dof_long"]) if wide else 0,
+                "common_delay": float(first.get("common_delay", COMMON_DELAY)),
+                "growth_window": float(first.get("growth_window", GROWTH_WINDOW)),
                 "description": "the instability map (SPEC section 11): per case onset (earliest band within 3 λ1 of the "
                                "piston; NaN: none over t <= until), growth rate of ln(R - 1) after it, the dominant "
                                "transverse wavelength at onset + common delay, and the gas-dynamic events"}
@@ -281,9 +284,9 @@ def map_markdown(ds: xr.Dataset) -> str:
              f"({ds.attrs['dof_long']} modes) over that of the {ds.attrs['dof_short']} shortest, per band of distance "
              "from the piston; onset: the earliest band within 3 λ1 at or above the onset level (the larger of the "
              "profile's level and the 99.9 % no-structure quantile for the member count and strip) for 3 samples, "
-             "over t ≤ min(6, t_end); errors: jackknife over members. Growth: slope of ln(R - 1) over one time unit "
-             "after onset. λ_dom: the mode of largest power in the onset band at onset + 1 (λ_late: in band "
-             "[0, 1.5) at the end of the judged window). Times in λ1/u_rms1; '—': none or undefined.", "",
+             "over t ≤ min(6, t_end); errors: jackknife over members. Growth: slope of ln(R - 1) over "
+             f"{ds.attrs['growth_window']:g} time unit after onset. λ_dom: the mode of largest power in the onset band "
+             f"at onset + {ds.attrs['common_delay']:g} (λ_late: in band [0, 1.5) at the end of the judged window). Times in λ1/u_rms1; '—': none or undefined.", "",
              "| u_p/u* | ε | t_end | level | onset (band) | growth | λ_dom | λ_late | t_stop | t_C- | t_eq | "
              "pullback depth | t_rep | fig. 8 onset |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
