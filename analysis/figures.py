@@ -678,7 +678,7 @@ def fig10_instability_map(ds: xr.Dataset, style_name="screen"):
         handles += [Line2D([], [], color="grey", marker=markers[q], ls="none", label=rf"$u_p/u^*={q:g}$") for q in ds.ratio.values]
         handles += [Line2D([], [], color="grey", marker="o", mfc="none", ms=8, ls="none",
                            label=rf"$L_y={ds.attrs['wide_ly']:g}\,\lambda_1$")]
-        a.legend(handles=handles, fontsize="xx-small", loc="upper left", ncol=2)
+        a.legend(handles=handles, fontsize="xx-small", loc="lower right", ncol=2)
         a = ax[1, 1]
         for e in ds.eps.values:
             c = ds.sel(eps=e)
