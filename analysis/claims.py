@@ -27,7 +27,7 @@ import xarray as xr
 from . import manifest, structure
 from .diagnostics import NEAR_PISTON, STABILITY_UNTIL, case_diagnostics, onset_near_piston, tau_summary
 from .io import write_text
-from .products import flag as _check, plain
+from .records import flag as _check, plain
 
 TIME_TOLERANCE = 0.5
 ERRORS = 2.0  # differences are read at twice their standard error
@@ -88,18 +88,19 @@ def _near(t, target, tol=TIME_TOLERANCE):
 class _Diagnosed:
     """A case known by its diagnostics alone (analysis.products.load_diagnostics), with the attrs of a Dataset."""
 
-    def __init__(self, diag: dict):
+    def __init__(self, diag):
         self.attrs = {k: diag[k] for k in ("model", "up", "eps", "ustar")}
 
 
 class Cases:
     """Diagnostics of the cases, looked up by (model, u_p, ε): given as reduced Datasets (diagnostics
-    computed on first use) or as diagnostics dicts already computed."""
+    computed on first use) or as diagnostics already computed (analysis.records.CaseDiagnostics, or a
+    mapping of the same keys)."""
 
     def __init__(self, datasets: Iterable[xr.Dataset | dict] | Mapping[str, xr.Dataset | dict]):
         values = list(datasets.values() if isinstance(datasets, Mapping) else datasets)
-        self.datasets = [_Diagnosed(v) if isinstance(v, dict) else v for v in values]
-        self._diag = {i: v for i, v in enumerate(values) if isinstance(v, dict)}
+        self.datasets = [v if isinstance(v, xr.Dataset) else _Diagnosed(v) for v in values]
+        self._diag = {i: v for i, v in enumerate(values) if not isinstance(v, xr.Dataset)}
 
     def _find(self, match) -> dict | None:
         for i, ds in enumerate(self.datasets):
@@ -511,6 +512,62 @@ def eval_onset_follows_c_minus(cases: Cases, tolerance=ONSET_TOLERANCE, sound_sp
     return all_of([all_of(r["holds"] for r in rows), best]), dict(cases=rows, rms=rival, c_minus_best=best)
 
 
+# ---- the Navier–Stokes model (SPEC section 10) ---------------------------------------------------------
+
+FRONT_WINDOW = (0.0, 6.0)  # x_s compared over t in [0, 6], the paper's window
+
+
+def _front_gap(md, cont, t_from=FRONT_WINDOW[0], stat="rms"):
+    """RMS (or max |.|) over t in [t_from, 6] of the model's x_s minus MD's, on MD's output times."""
+    a = md["shock_front"]
+    b = cont["shock_front"].interp(time=a.time)
+    window = (a.time >= t_from) & (a.time <= FRONT_WINDOW[1])
+    gap = (b - a).where(window, drop=True).dropna("time")
+    if not gap.sizes["time"]:
+        return np.nan
+    return float(np.sqrt(np.mean(np.square(gap.values)))) if stat == "rms" else float(np.abs(gap.values).max())
+
+
+def _pullback_depth(d):
+    """The front's retreat (λ1): MD by its smoothed drawdown, a continuum run by its 2-cell criterion; 0 if none."""
+    pb = d["pullback"] if d["model"] == "md" else d.get("pullback_cells", {}).get(f"cells{structure.PULLBACK_CELLS:g}", {})
+    return float(pb["drop"]) if pb and _check(pb.get("occurred")) else 0.0
+
+
+def _early_tau(md, cont):
+    """Mean τ_R over MD's early paths (as continuum_tau_lower_early), of MD and of the model."""
+    if "relaxation" not in md or "relaxation" not in cont:
+        return np.nan, np.nan
+    _, ev = _lower_early(md, cont)
+    if "md" not in ev:
+        return np.nan, np.nan
+    return float(np.mean(ev["md"])), float(np.mean(ev["cont"]))
+
+
+def eval_navier_stokes_closer(cases: Cases, t_from=FRONT_WINDOW[0], stat="rms", x_s_max=False):
+    rows = []
+    for md in cases.of_model("md"):
+        up, eps = md["up"], md["eps"]
+        euler, ns = cases.get("cont1d", up, eps), cases.get("cont1d_ns", up, eps)
+        if euler is None or ns is None:
+            continue
+        if x_s_max:  # the largest x_s nearer MD's
+            e, n = (abs(m["x_s_max"] - md["x_s_max"]) for m in (euler, ns))
+        else:
+            e, n = _front_gap(md, euler, t_from, stat), _front_gap(md, ns, t_from, stat)
+        tau_md, tau_e = _early_tau(md, euler)
+        _, tau_n = _early_tau(md, ns)
+        rows.append(dict(up=up, eps=eps, euler=e, navier_stokes=n, holds=bool(n < e) if _finite(e, n) else None,
+                         pullback_md=_pullback_depth(md), pullback_euler=_pullback_depth(euler),
+                         pullback_navier_stokes=_pullback_depth(ns), x_s_max_md=md["x_s_max"],
+                         x_s_max_euler=euler["x_s_max"], x_s_max_navier_stokes=ns["x_s_max"],
+                         tau_early_md=tau_md, tau_early_euler=tau_e, tau_early_navier_stokes=tau_n))
+    if not rows:
+        return _missing("MD case with both its Euler and its Navier-Stokes 1D twin")
+    return all_of(r["holds"] for r in rows), dict(cases=rows, statistic="max |gap|" if stat != "rms" else "rms",
+                                                  window=[t_from, FRONT_WINDOW[1]])
+
+
 # ---- the registry -------------------------------------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -522,6 +579,7 @@ class Claim:
     criterion: str
     evaluate: Callable
     robustness: tuple = field(default_factory=tuple)  # (criterion, options of evaluate)
+    post_hoc: bool = True  # written after earlier verdicts were seen (SPEC section 8); False: before its first run
 
 
 EARLIER = "the criterion used before SPEC section 8"
@@ -659,6 +717,21 @@ CLAIMS = (
           eval_onset_follows_c_minus,
           (("within 0.15", dict(tolerance=0.15)), ("within 0.5", dict(tolerance=0.5)),
            ("C- with the printed sound speed", dict(sound_speed="paper")))),
+    Claim("navier_stokes_closer",
+          "The Navier-Stokes continuum (Enskog viscosity and heat conduction, SPEC section 10) puts the front "
+          "nearer the MD front than the Euler continuum does.",
+          "For decreasing ε, discrepancies between the two models are more evident. This may be due to a "
+          "combination of the equation of state that was used in the continuum model, and an increasing role "
+          "that viscosity has for decreasing ε, with our continuum model unable to capture that.",
+          f"Per MD case with both 1D twins (Euler and Navier-Stokes, the same grid): the RMS over t in "
+          f"[{FRONT_WINDOW[0]:g}, {FRONT_WINDOW[1]:g}] (MD's output times, the model interpolated) of x_s - x_s,MD "
+          "is smaller for Navier-Stokes than for Euler, in every case; the evidence gives both RMS values, the "
+          "pullback depths and the early τ_R (MD's early paths, as continuum_tau_lower_early) of MD and both models.",
+          eval_navier_stokes_closer,
+          (("over t in [1, 6] (the first time unit left out)", dict(t_from=1.0)),
+           ("the largest |x_s - x_s,MD| over [0, 6] in place of the RMS", dict(stat="max")),
+           ("the largest x_s nearer MD's", dict(x_s_max=True))),
+          post_hoc=False),
 )
 CLAIM_IDS = tuple(c.id for c in CLAIMS)
 
@@ -671,7 +744,7 @@ def evaluate_one(claim_id: str, cases, **options) -> dict:
     """One claim's {id, holds, evidence} under its criterion, or under ``options`` (a robustness entry's)."""
     claim = next(c for c in CLAIMS if c.id == claim_id)
     holds, evidence = claim.evaluate(_as_cases(cases), **options)
-    return dict(id=claim_id, holds=_check(holds), evidence=_rounded(evidence))
+    return dict(id=claim_id, holds=_check(holds), evidence=plain(evidence, digits=4))
 
 
 def evaluate_claims(datasets, density_front=None, confirmation=None) -> list[dict]:
@@ -691,22 +764,13 @@ def evaluate_claims(datasets, density_front=None, confirmation=None) -> list[dic
             robustness.append(dict(criterion="the density front (ρ/ρ1 ≥ 2) in place of the temperature front",
                                    holds=claim.evaluate(other)[0]))
         record = dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text, criterion=claim.criterion,
-                      holds=_check(holds), evidence=_rounded(evidence), robustness=robustness,
-                      robust=all(r["holds"] == _check(holds) for r in robustness), post_hoc=True)
+                      holds=_check(holds), evidence=plain(evidence, digits=4), robustness=robustness,
+                      robust=all(r["holds"] == _check(holds) for r in robustness), post_hoc=claim.post_hoc)
         if fresh is not None:
             f_holds, f_evidence = claim.evaluate(fresh)
-            record["confirmation"] = dict(holds=_check(f_holds), evidence=_rounded(f_evidence))
+            record["confirmation"] = dict(holds=_check(f_holds), evidence=plain(f_evidence, digits=4))
         out.append(record)
     return out
-
-
-def _rounded(v):
-    v = plain(v)
-    if isinstance(v, dict):
-        return {k: _rounded(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [_rounded(x) for x in v]
-    return round(v, 4) if isinstance(v, float) else v
 
 
 MARK = {True: "holds", False: "does not hold", None: "not decided"}
@@ -723,12 +787,9 @@ def claims_markdown(claims: list[dict], superseded: dict | None = None) -> str:
     """A table of the verdicts (main, confirmation, robustness), then each claim's test and evidence.
     ``superseded`` (a profile's analysis.superseded_by): the claims another profile decides, and why."""
     confirmed = all("confirmation" in c for c in claims)
-    pre_registered = all(not c.get("post_hoc", True) for c in claims)
     lines = ["# Claims of the paper, evaluated from the data", "",
-             ("Every criterion below was committed before the data it tests were read (pre-registered)"
-              if pre_registered else
-              "Every criterion below was written after the verdicts of earlier criteria had been seen (post hoc, "
-              "SPEC section 8)") + ("; the confirmation column is the same test on MD ensembles with a fresh "
+             "Every criterion below was written after the verdicts of earlier criteria had been seen (post hoc, "
+             "SPEC section 8), except those marked pre-registered, written before their first run" + ("; the confirmation column is the same test on MD ensembles with a fresh "
                                   "seed base." if confirmed else "."), ""]
     if superseded:
         lines += [f"The `{superseded['profile']}` profile decides {', '.join(superseded['claims'])}: "

@@ -144,16 +144,13 @@ def case_map(spectra: xr.DataArray, diag: dict, t_end: float, stability_until: f
     m = measure(spectra, long_band, threshold)
     until = min(stability_until, t_end)
     ins = diagnostics._instability(m, "instability_ratio", until)
-    ins["no_structure_level"] = m.attrs["no_structure_level"]
-    ins["long_band"] = list(long_band)
-    ins["dof_long"], ins["dof_short"] = m.attrs["dof_long"], m.attrs["dof_short"]
     onset, onset_se, band = diagnostics.onset_near_piston({"instability": ins})
     ratio = m["instability_ratio"]
     loo = _leave_one_out(m)
     out = dict(onset=onset, onset_se=onset_se, onset_band=band if band is not None else -1, until=until,
-               threshold=ins["threshold"], no_structure_level=ins["no_structure_level"],
-               members=int(spectra.sizes["member"]), dof_long=ins["dof_long"], dof_short=ins["dof_short"],
-               common_delay=common_delay, growth_window=growth_window)
+               threshold=ins["threshold"], no_structure_level=m.attrs["no_structure_level"],
+               members=int(spectra.sizes["member"]), dof_long=m.attrs["dof_long"], dof_short=m.attrs["dof_short"],
+               common_delay=common_delay, growth_window=growth_window, long_band=[float(v) for v in long_band])
     b = band if band is not None else 0
     g = growth_rate(ratio.sel(band=b), onset, growth_window, None if loo is None else loo.sel(band=b))
     out.update(growth_rate=g["rate"], growth_rate_se=g["rate_se"], growth_samples=g["samples"])
@@ -218,8 +215,8 @@ def map_dataset(records: list[dict]) -> xr.Dataset:
     wide = [r for r in records if r.get("map_set") == "md_wide"]
     ratios = sorted({float(r["up_over_ustar"]) for r in grid})
     eps = sorted({float(r["eps"]) for r in grid}, reverse=True)
-    bands = grid[0]["instability"]["bands"] if grid else []
-    times = sorted({float(t) for r in grid for t in r["instability"]["series"].time.values})
+    bands = grid[0]["instability_map"]["bands"] if grid else []
+    times = sorted({float(t) for r in grid for t in r["instability_map"]["series"].time.values})
     shape = (len(ratios), len(eps))
     data = {k: np.full(shape, np.nan) for k in (*SCALARS, *FLAGS)}
     band_onset = np.full((*shape, len(bands)), np.nan)
@@ -232,14 +229,14 @@ def map_dataset(records: list[dict]) -> xr.Dataset:
             data[k][i, j] = float(r.get(k, np.nan))
         for k in FLAGS:
             data[k][i, j] = _flag_number(r.get(k))
-        ins = r["instability"]
+        ins = r["instability_map"]
         for b in range(len(bands)):
             band_onset[i, j, b] = ins["onset"].get(b, np.nan)
             band_onset_se[i, j, b] = ins["onset_se"].get(b, np.nan)
         s = ins["series"]
         idx = [times.index(float(t)) for t in s.time.values]
         series[i, j][:, idx] = s.transpose("band", "time").values
-        if "series_se" in ins:
+        if ins.get("series_se") is not None:
             series_se[i, j][:, idx] = ins["series_se"].transpose("band", "time").values
     dims = ("ratio", "eps")
     ds = xr.Dataset({k: (dims, v) for k, v in data.items()},
@@ -256,7 +253,7 @@ def map_dataset(records: list[dict]) -> xr.Dataset:
                           wide_eps=("wide", [float(r["eps"]) for r in wide]))
     first = grid[0] if grid else {}
     ds.attrs = {"ly": float(first.get("ly", np.nan)), "n": int(first.get("n", 0)), "members": int(first.get("members", 0)),
-                "long_band": np.array(first.get("instability", {}).get("long_band", LONG_BAND), float),
+                "long_band": np.array(first.get("long_band", LONG_BAND), float),
                 "dof_long": int(first.get("dof_long", 0)), "dof_short": int(first.get("dof_short", 0)),
                 "wide_ly": float(wide[0]["ly"]) if wide else np.nan, "wide_n": int(wide[0]["n"]) if wide else 0,
                 "wide_dof_long": int(wide[0]["dof_long"]) if wide else 0,

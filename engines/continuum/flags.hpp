@@ -22,7 +22,7 @@ struct Flags {
   double t_end = 6.0, dt_out = 0.05, perturb = 0.10, perturb_cell = 0.5;
   long seed = 1;
   std::vector<double> snapshots{0.3, 1.5, 2.7, 3.9};
-  std::string problem = "piston", eos = "granular";
+  std::string problem = "piston", eos = "granular", model = "euler";
   double gamma = 1.4;
   std::vector<double> left{1.0, 0.0, 1.0}, right{0.125, 0.0, 0.1};
   double x0 = 0.5, cfl = 0.4, eta_elastic = 0.0;
@@ -32,6 +32,7 @@ struct Flags {
   ProblemKind problem_kind() const { return from_name(kProblemNames, problem); }
   bool piston() const { return problem_kind() == ProblemKind::piston; }
   EosKind eos_kind() const { return from_name(kEosNames, eos); }
+  ModelKind model_kind() const { return from_name(kModelNames, model); }
   RiemannKind riemann_kind() const { return from_name(kRiemannNames, riemann); }
   LimiterKind limiter_kind() const { return from_name(kLimiterNames, limiter); }
   WallKind wall_kind() const { return from_name(kWallNames, walls); }

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import xarray as xr
 
-from analysis import config, instability_map, io, manifest, products
+from analysis import config, instability_map, io, manifest, products, records
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 sys.stderr = open(sm.log[0], "w")
@@ -29,5 +29,5 @@ out.update(model="md", up=float(case["up"]), eps=float(case["eps"]), ustar=float
            # SPEC section 8's rule checked on the data: the front's furthest reach plus the piston's travel
            # against the far wall (at least 5 λ1 to spare)
            far_wall_margin=lx - (out["x_s_max"] + float(case["up"]) * float(case["t_end"])))
-products.save_diagnostics(out, Path(sm.output.json).with_suffix(""),
+products.save_diagnostics(records.MapCase(**out), Path(sm.output.json).with_suffix(""),
                           provenance=manifest.stamp(sm.input, sm.config, "workflow/scripts/map_case.py"))

@@ -2,12 +2,13 @@
 import sys
 from pathlib import Path
 
-from analysis import claims, instability_map, io, manifest, products
+from analysis import claims, instability_map, io, manifest, products, records
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 sys.stderr = open(sm.log[0], "w")
 diags = products.load_case_diagnostics(sm.input.diagnostics)
-mapped = products.load_case_diagnostics(sm.input.cases)
+mapped = {s.name: products.load_diagnostics(s, kind=records.MapCase)
+          for s in sorted({Path(p).with_suffix("") for p in sm.input.cases})}
 records = [instability_map.case_record(diags[name], mapped[name]) for name in mapped]
 provenance = manifest.stamp([*sm.input.cases, *sm.input.diagnostics], sm.config, "workflow/scripts/map_table.py")
 ds = instability_map.map_dataset(records)
