@@ -916,7 +916,7 @@ def evaluate_map_claims(cases) -> list[dict]:
         robustness = [dict(criterion=text, holds=_check(claim.evaluate(cases, **opts)[0]))
                       for text, opts in claim.robustness]
         out.append(dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text,
-                        criterion=claim.criterion, holds=_check(holds), evidence=_rounded(evidence),
+                        criterion=claim.criterion, holds=_check(holds), evidence=plain(evidence, digits=4),
                         robustness=robustness, robust=all(r["holds"] == _check(holds) for r in robustness),
                         post_hoc=False))
     return out
