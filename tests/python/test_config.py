@@ -108,7 +108,8 @@ def test_snapshot_lists_reach_the_jobs_sorted_and_once(tmp_path):
     code, output = dry_run(tmp_path, "profile=ci", "md={snapshots: [1.5, 0.3, 1.5]}", args=["-p"])
     assert code == 0, output[-3000:]
     lists = re.findall(r"--snapshots (\S+) ", output)
-    assert len(lists) == 22 and set(lists) == {"0.3,1.5"}  # 20 MD members (main and confirmation) and 2 continuum 2D runs
+    # 20 MD members (main and confirmation) and 2 continuum 2D runs; the mini map's 15 members keep map.snapshots
+    assert lists.count("0.3,1.5") == 22 and lists.count("0.5") == 15 and len(lists) == 37
 
 
 @pytest.mark.parametrize("override, key, problem", [

@@ -5,6 +5,7 @@
 # (MAP_CASES: common.smk, from analysis.config.map_cases)
 MAP = config.get("map") or {}
 MAP_MEMBERS = list(range(MAP.get("members", 0)))
+MAP_RESOURCES = MAP.get("resources", {"mem_mb": 1000, "runtime": 10})  # (without a map section no member runs)
 MAP_CODE = analysis_code("instability_map", "diagnostics", "products")
 
 
@@ -74,8 +75,8 @@ rule map_member:
         f"{R}/benchmarks/{{mapset}}/{{case}}/member{{member}}.tsv"
     threads: 1
     resources:
-        mem_mb=MAP.get("resources", {}).get("mem_mb"),
-        runtime=MAP.get("resources", {}).get("runtime"),
+        mem_mb=MAP_RESOURCES["mem_mb"],
+        runtime=MAP_RESOURCES["runtime"],
     shell:
         "rm -f {output:q}.tmp-*; {input.engine:q} {params.flags} --out {output:q} 2> {log:q}"
 
