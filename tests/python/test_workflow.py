@@ -239,7 +239,7 @@ def test_editing_a_source_reruns_exactly_its_dependents(ci_run):
     assert engine.get("build_engine") == 1 and engine.get("continuum") == 8
     assert "md_member" not in engine
     analysis = dry_run_after_editing("analysis/relaxation.py", "# edited by a test\n")
-    assert analysis.get("diagnose") == 23, analysis  # 13 cases, the 5 of the confirmation ensemble, the map's 5
+    assert analysis.get("diagnose") == 28, analysis  # 18 cases (5 Navier-Stokes), 5 of the confirmation ensemble, the map's 5
     assert not {"md_member", "continuum", "reduce", "build_engine"} & set(analysis)
 
 
@@ -322,6 +322,6 @@ def test_rerun_gives_the_same_bytes(ci_run):
     after = json.loads((ci_run / "manifest.json").read_text())
     differences = manifest.differences(before, after)
     assert differences == [], "\n".join(differences)
-    assert len(after["inputs"]) == 43 and len(after["artifacts"]) > 100  # 20 + 15 MD members, 8 continuum runs
+    assert len(after["inputs"]) == 48 and len(after["artifacts"]) > 100  # 20 + 15 MD members, 13 continuum runs
     timed = {e["path"] for e in after["artifacts"] if e.get("timed")}
     assert {str(ci_run / name) for name in manifest.TIMED} == timed
