@@ -37,19 +37,22 @@ class Cases:
     # shows; empty where the profile has no study (the figure is then not drawn).
     study: tuple = ()
     study_runs: tuple = ()
+    map_table: Callable[[], str] = lambda: "map.nc"
 
 
 @dataclass(frozen=True)
 class Figure:
-    """One figure. inputs(cases) -> {"reduced", "diagnostics", "families", "runs": [paths]} (the keys it uses);
+    """One figure. inputs(cases) -> {"reduced", "diagnostics", "families", "runs": [paths], "map": [map.nc]} (the keys it
+    uses);
     draw(loaded, params) -> (matplotlib Figure, Dataset of the data drawn), where `loaded` holds the same keys
     opened (figure.py: reduced fields and families as Datasets, diagnostics as dicts, one per [json, nc] pair,
-    runs as paths) and `params` = {"style", "ly", "gas"}; caption: a template formatted with the run's
+    runs as paths, the map table as a Dataset) and `params` = {"style", "ly", "gas"}; caption: a template formatted with the run's
     parameters (analysis.manuscript.figure_captions)."""
     name: str
     inputs: Callable[[Cases], dict[str, list[str]]]
     draw: Callable[[dict, dict], tuple]
     caption: str
+    targets: str = "paper"  # the profile target (analysis.config.targets) that draws it: paper, or map (figure 10)
 
 
 def _diags(c: Cases, names) -> list[str]:
@@ -232,6 +235,26 @@ FIGURES = (
         "to its mean across the strip near the piston at $t = 2.7$ and $3.9$ (bottom). The continuum model enters "
         "the instability claims only if its onset changes by less than its seed-to-seed uncertainty between the "
         "two finest grids."),
+)
+
+# The instability map (SPEC section 11), drawn from map.nc by the profiles whose targets include the map.
+FIGURES += (
+    Figure(
+        "fig10_instability_map",
+        lambda c: {"map": [c.map_table()]},
+        lambda x, p: figures.fig10_instability_map(x["map"][0], style_name=p["style"]),
+        "Instability map (beyond the paper): MD ensembles of $N={map_n}$ on a strip of $L_y={map_ly}\\,\\lambda_1$ "
+        "({map_members} members per case) over $u_p/u^*$ and $\\varepsilon$ ($u^*={ustar}$). Top left: the onset time of "
+        "transverse structure near the piston (the earliest among the bands within $3\\,\\lambda_1$ of it; the power "
+        "of the cosine modes of wavelength {map_long_lo}--{map_long_hi}$\\,\\lambda_1$ over that of the short modes, "
+        "against the larger of the onset level and the no-structure quantile for the member count and strip), "
+        "hatched where no onset comes over $t \\le \\min(6, t_{{end}})$. Top right: the growth rate of $\\ln(R-1)$ over "
+        "one time unit after onset. Bottom left: the onset against $t_{{C-}}$, the arrival at the piston of the "
+        "backward characteristic launched from the front when it stops, with the identity line; wide strips "
+        "($L_y={map_wide_ly}\\,\\lambda_1$) open. Bottom right: the dominant transverse wavelength {map_delay} time "
+        "units after onset (circles) and at the end of the judged window (crosses), wide strips as large open symbols; grey "
+        "lines: twice the strip heights, the longest cosine mode of each.",
+        targets="map"),
 )
 
 BY_NAME = {f.name: f for f in FIGURES}

@@ -76,9 +76,10 @@ def load_case_diagnostics(files) -> dict:
     return {s.name: load_diagnostics(s) for s in sorted({Path(p).with_suffix("") for p in files})}
 
 
-def load_diagnostics(stem: str | Path) -> CaseDiagnostics:
+def load_diagnostics(stem: str | Path, kind=CaseDiagnostics) -> CaseDiagnostics:
+    """The product <stem>.json/.nc as the record ``kind`` (a case's diagnostics; records.MapCase for the map's)."""
     stem = Path(stem)
-    diag = records.from_plain(CaseDiagnostics, json.loads(_with(stem, ".json").read_text()))
+    diag = records.from_plain(kind, json.loads(_with(stem, ".json").read_text()))
     nc = _with(stem, ".nc")
     import h5py
     with h5py.File(nc, "r") as f:

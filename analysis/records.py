@@ -182,6 +182,53 @@ class CaseDiagnostics(Record):
     provenance: dict | None = None  # (manifest.stamp) where the product came from
 
 
+@dataclass(frozen=True, eq=False)
+class MapCase(Record):
+    """One case of the instability map (analysis.instability_map.case_map; SPEC section 11)."""
+    model: str = "md"
+    up: float = NAN
+    eps: float = NAN
+    ustar: float = NAN
+    up_over_ustar: float = NAN
+    map_set: str = "md_map"  # md_map (the grid) or md_wide (the wide strips)
+    ly: float = NAN
+    n: int | None = None
+    t_end: float = NAN
+    lx: float = NAN
+    far_wall_margin: float = NAN  # λ1 between the front's furthest reach plus the piston's travel and the far wall
+    onset: float = NAN  # the earliest onset among the bands within 3 λ1 of the piston
+    onset_se: float = NAN
+    onset_band: int | None = None
+    until: float = NAN
+    threshold: float = NAN
+    no_structure_level: float = NAN
+    long_band: list[float] = field(default_factory=list)  # λ1: the long modes by wavelength
+    members: int | None = None
+    dof_long: int | None = None
+    dof_short: int | None = None
+    common_delay: float = NAN
+    growth_window: float = NAN
+    growth_rate: float = NAN
+    growth_rate_se: float = NAN
+    growth_samples: int | None = None
+    dominant_wavelength: float = NAN
+    dominant_time: float = NAN
+    dominant_wavelength_late: float = NAN
+    spectrum_at_dominant: dict[str, list[float]] | None = None
+    t_stop: float = NAN
+    stopped_by: str = "none"
+    t_c_minus: float = NAN
+    t_c_minus_paper: float = NAN
+    t_eq: float = NAN
+    pullback: bool | None = None
+    pullback_depth: float = NAN
+    stalled: bool | None = None
+    x_s_max: float = NAN
+    t_repressurisation: float = NAN
+    instability: Instability | None = None  # the map's measure (long modes by wavelength)
+    provenance: dict | None = None
+
+
 def flag(value):
     """A yes/no diagnostic as True, False or None (undefined); NaN does not pass for True."""
     if value is None or (np.ndim(value) == 0 and isinstance(value, (float, np.floating)) and not np.isfinite(value)):

@@ -31,13 +31,17 @@ STUDY_RUNS = [r for r in RESOLUTION_PLAN if r["case"] == RESOLUTION_PLAN[0]["cas
 FIGURE_CASES = figure_registry.Cases(main=MAIN, up_series=UP_SERIES, eps_series=EPS_SERIES, md_cases=list(MD_CASES),
                                      cont2d_cases=list(CONT2D_CASES), diag=diag, reduced=reduced, families=families,
                                      run=run, study=tuple(RESOLUTION_PRODUCTS[:2]) if RS else (),
-                                     study_runs=tuple(run(f"res2d/{r['name']}.h5") for r in STUDY_RUNS))
-# (a figure without inputs in this profile, as S2 without a resolution study, is not drawn)
-FIGURE_INPUTS = {f.name: ins for f in figure_registry.FIGURES if (ins := f.inputs(FIGURE_CASES))}
+                                     study_runs=tuple(run(f"res2d/{r['name']}.h5") for r in STUDY_RUNS),
+                                     map_table=lambda: f"{R}/map.nc")
+# The figures of the profile's targets (analysis.config.targets: paper, map) that have inputs in it (a figure
+# without inputs in this profile, as S2 without a resolution study, is not drawn).
+FIGURE_INPUTS = {f.name: ins for f in figure_registry.FIGURES if f.targets in TARGETS and (ins := f.inputs(FIGURE_CASES))}
+PAPER_FIGURES = [f.name for f in figure_registry.FIGURES if f.targets == "paper" and f.name in FIGURE_INPUTS]
 
 
 def all_figures():
-    return [f"{R}/figures/{name}.{ext}" for name in FIGURE_INPUTS for ext in ("png", "pdf", "nc")]
+    """The paper target's figures (the map's are map_targets', rules/map.smk)."""
+    return [f"{R}/figures/{name}.{ext}" for name in PAPER_FIGURES for ext in ("png", "pdf", "nc")]
 
 
 def figure_inputs(wc):

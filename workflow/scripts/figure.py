@@ -16,7 +16,8 @@ loaded = dict(
                  for p in sm.input.get("diagnostics", [])[::2]],
     families=[figures.paper_window(io.open_netcdf(p)) for p in sm.input.get("families", [])],
     runs=list(sm.input.get("runs", [])),
-    study=[io.open_netcdf(p) if p.endswith(".nc") else json.loads(Path(p).read_text()) for p in sm.input.get("study", [])])
+    study=[io.open_netcdf(p) if p.endswith(".nc") else json.loads(Path(p).read_text()) for p in sm.input.get("study", [])],
+    map=[io.open_netcdf(p) for p in sm.input.get("map", [])])
 if name not in figure_registry.BY_NAME:
     raise SystemExit(f"figure.py: unknown figure {name}")
 fig, data = figure_registry.BY_NAME[name].draw(loaded, dict(style=style, ly=sm.params.ly, gas=sm.config["gas"]))
