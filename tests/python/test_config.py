@@ -107,7 +107,8 @@ def test_values_the_engines_would_refuse_fail_the_dry_run(tmp_path, override, ke
 def test_snapshot_lists_reach_the_jobs_sorted_and_once(tmp_path):
     code, output = dry_run(tmp_path, "profile=ci", "md={snapshots: [1.5, 0.3, 1.5]}", args=["-p"])
     assert code == 0, output[-3000:]
-    lists = re.findall(r"--snapshots (\S+) ", output)
+    # (the resolution study's runs, runs/res2d/, take the snapshots of their own section)
+    lists = [m for line in output.splitlines() if "/res2d/" not in line for m in re.findall(r"--snapshots (\S+) ", line)]
     assert len(lists) == 22 and set(lists) == {"0.3,1.5"}  # 20 MD members (main and confirmation) and 2 continuum 2D runs
 
 
