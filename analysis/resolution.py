@@ -129,9 +129,10 @@ def _mean_se(values) -> tuple[float, float, int]:
     return float(v.mean()), se, int(v.size)
 
 
-def convergence(ds: xr.Dataset, default_solver: str) -> dict:
-    """The convergence test of SPEC section 9 (module docstring): {converged, reason, cases}."""
-    grids = sorted({float(v) for v in ds.dx.values})
+def convergence(ds: xr.Dataset, default_solver: str, grids=None) -> dict:
+    """The convergence test of SPEC section 9 (module docstring): {converged, reason, cases}, between the
+    two finest of ``grids`` (the study's; default: those of ``ds``)."""
+    grids = sorted(float(v) for v in (grids if grids is not None else set(ds.dx.values.tolist())))
     rows, verdicts = [], []
     if len(grids) < 2:
         return dict(converged=None, reason="fewer than two grids", cases=[])
@@ -144,7 +145,10 @@ def convergence(ds: xr.Dataset, default_solver: str) -> dict:
             row[tag] = dict(dx=dx, onset=m, se=se, seeds=n, onsets=[float(v) for v in sel["onset_near"].values])
         a, b = row["finest"], row["next"]
         none_a, none_b = (not np.isfinite(g["onsets"]).any() for g in (a, b))
-        if none_a and none_b:
+        if a["seeds"] == 0 or b["seeds"] == 0:
+            row["converged"] = None
+            row["why"] = f"no finished run on Δx = {fine if a['seeds'] == 0 else next_:g} λ1"
+        elif none_a and none_b:
             row["converged"] = True
             row["why"] = "no onset in any seed on either grid"
         elif (none_a and np.isfinite(b["onset"])) or (none_b and np.isfinite(a["onset"])):

@@ -60,9 +60,10 @@ def _study(onsets_fine, onsets_next, case="up20_eps0.95"):
     ([2.0, np.nan, 1.9], [2.05, 1.95, 2.1], None),  # a seed without onset: unknown
     ([np.nan] * 3, [np.nan] * 3, True),             # no onset on either grid
     ([np.nan] * 3, [2.0, 2.1, 2.05], False),        # an onset on one grid only
+    ([], [2.0, 2.1, 2.05], None),                   # no run on the finest grid
 ])
 def test_onset_convergence_between_the_two_finest_grids(fine, coarse, converged):
-    result = resolution.convergence(_study(fine, coarse), "hybrid")
+    result = resolution.convergence(_study(fine, coarse), "hybrid", grids=[0.343, 0.172, 0.086, 0.039])
     assert result["converged"] is converged
     row = result["cases"][0]
     assert row["grids"] == [0.039, 0.086] and row["why"]

@@ -56,6 +56,7 @@ if RS:
             bands=config["analysis"]["instability_bands"],
             threshold=config["analysis"]["instability_threshold"],
             default_solver=RS["solvers"][0],
+            grids=RS["grids"],
         log:
             f"{R}/logs/resolution/summary.log",
         script:

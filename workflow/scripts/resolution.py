@@ -18,7 +18,7 @@ def wall_seconds(tsv):
 
 ds = resolution.study(sm.input.runs, sm.params.plan, sm.params.bands, float(sm.params.threshold),
                       wall_seconds=[wall_seconds(p) for p in sm.input.benchmarks])
-result = resolution.convergence(ds, sm.params.default_solver)
+result = resolution.convergence(ds, sm.params.default_solver, sm.params.grids)
 stamp = manifest.stamp(sm.input.runs, sm.config, "workflow/scripts/resolution.py")
 ds.attrs.update(stamp, converged=str(result["converged"]), reason=result["reason"])
 io.write_netcdf(ds, sm.output.study)
