@@ -417,7 +417,7 @@ def eval_continuum_tau_lower_early(cases: Cases, n=None, earlier=False):
 # SPEC section 9: the 2D continuum enters the instability claims only if its onset converges (changes
 # by less than its seed-to-seed uncertainty between the two finest grids of the resolution study,
 # analysis.resolution.convergence); otherwise its verdict is null, with the reason.
-GATE_UNDECIDED = ("the resolution study (profile resolution, results/resolution/convergence.md) decides: the 2D "
+GATE_UNDECIDED = ("the resolution study (profile resolution, results/resolution/resolution/convergence.md) decides: the 2D "
                   "continuum enters when its onset changes by less than its seed-to-seed uncertainty between the "
                   "two finest grids (Δx = 0.086 and 0.039 λ1); no study result was given to this profile")
 

@@ -24,7 +24,7 @@ CONFIRMATION = [f"md_confirmation_{c}" for c in MD_CASES] if "md_confirmation" i
 def continuum_convergence():
     """The resolution study's convergence verdict the claims gate the 2D continuum with (SPEC section 9):
     this profile's own study, else the file analysis.continuum_convergence names if it exists (a committed
-    results/resolution/convergence.json), else none (the claims then say what decides it)."""
+    results/resolution/resolution/convergence.json), else none (the claims then say what decides it)."""
     if config.get("resolution"):
         return [RESOLUTION_PRODUCTS[1]]
     path = config["analysis"].get("continuum_convergence")

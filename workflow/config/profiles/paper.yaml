@@ -61,5 +61,5 @@ analysis:
     claims: [strong_pullback, tau_plateau]
     reason: "they read the developed stage (the constant late speed; the paths crossing the front after it has begun), which runs to t = 6 barely reach; the extended profile runs each case until its shock nears the far wall and adds the confirmation ensemble"
   # The gate of the 2D continuum in the instability claims (SPEC section 9): the resolution profile's verdict.
-  continuum_convergence: results/resolution/convergence.json
+  continuum_convergence: results/resolution/resolution/convergence.json
   instability_threshold: 2.0  # onset level: the MD power ratio (at least its no-structure 99.9 % quantile for the member count: 7.1 for 4 members, 1.55 for 25) or the continuum RMS growth
