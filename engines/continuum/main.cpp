@@ -116,6 +116,10 @@ int main(int argc, char** argv) {
                             {"seeded_rms", grid.dim == 2 ? profiles.seeded_rms : 0.0},  // (SPEC section 9)
                             {"snapshots_written", snapshot_times(f)},  // (/snapshots/<i> in this order; none in 1D)
                             {"steps", static_cast<std::int64_t>(sim.steps())},
+                            {"transport", std::string(opt.model == ModelKind::navier_stokes
+                                                          ? "Enskog, smooth elastic hard disks (Gass 1971; Garzo & Dufty 1999, d = 2)"
+                                                          : "none")},
+                            {"diffusion_stages", static_cast<std::int64_t>(sim.diffusion_stages())},
                             {"threads_used", static_cast<std::int64_t>(threads())},
                             {"cell_updates", updates},
                             {"wall_seconds", wall},
