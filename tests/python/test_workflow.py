@@ -288,7 +288,7 @@ def test_slurm_profile_plans_one_job_per_member(tmp_path):
                         f"results={tmp_path}"], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-2000:]
     counts = job_counts(r.stdout)
-    assert counts["md_member"] == 20 and counts["continuum"] == 8  # (main and confirmation ensembles)
+    assert counts["md_member"] == 20 and counts["continuum"] == 13  # (main and confirmation ensembles; 8 Euler, 5 Navier-Stokes)
 
 
 def test_rerun_gives_the_same_bytes(ci_run):
