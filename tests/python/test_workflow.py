@@ -236,7 +236,7 @@ def test_editing_a_source_reruns_exactly_its_dependents(ci_run):
 
     assert job_counts(snakemake(ci_run.parent, "-n").stdout) == {}  # up to date
     engine = dry_run_after_editing("engines/continuum/main.cpp", "// edited by a test\n")
-    assert engine.get("build_engine") == 1 and engine.get("continuum") == 8
+    assert engine.get("build_engine") == 1 and engine.get("continuum") == 13
     assert "md_member" not in engine
     analysis = dry_run_after_editing("analysis/relaxation.py", "# edited by a test\n")
     assert analysis.get("diagnose") == 28, analysis  # 18 cases (5 Navier-Stokes), 5 of the confirmation ensemble, the map's 5
