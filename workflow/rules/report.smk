@@ -68,10 +68,10 @@ rule manifest:
                    *(f"{R}/manuscript/{name}" for name in ("numbers.tex", "numbers_table.tex", "claims.tex",
                                                           "figures.tex", "reproduction.pdf")),
                    *(f"{R}/manuscript/figures/{figure}.pdf" for figure in FIGURE_INPUTS),
-                   *map_products()],
+                   *map_products(), *(RESOLUTION_PRODUCTS if RS else [])],
         runs=[*expand(f"{R}/runs/{{ensemble}}/{{case}}/member{{m}}.h5", ensemble=ENSEMBLES, case=MD_CASES, m=MEMBERS),
               *(f"{R}/runs/{model}/{c}.h5" for model, cases in CONTINUUM_CASES.items() for c in cases),
-              *map_runs()],
+              *map_runs(), *(f"{R}/runs/res2d/{name}.h5" for name in RESOLUTION_RUNS)],
         code=["analysis/manifest.py"],
     output:
         f"{R}/manifest.json",
