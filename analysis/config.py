@@ -200,6 +200,14 @@ def case_tag(up: float, eps: float) -> str:
     return f"up{float(up):g}_eps{float(eps):.2f}"
 
 
+def check_navier_stokes_2d(config: dict, cases: dict) -> None:
+    """continuum_2d.navier_stokes_cases: each one of the 2D cases (the Navier-Stokes run shares its grid and seed)."""
+    for k, c in enumerate(config["continuum_2d"].get("navier_stokes_cases", [])):
+        if case_tag(c["up"], c["eps"]) not in cases["continuum_2d"]:
+            raise invalid(f"continuum_2d.navier_stokes_cases[{k}]",
+                          f"{{up: {c['up']}, eps: {c['eps']}}} is not one of continuum_2d.cases")
+
+
 def cases_by_name(config: dict, section: str) -> dict:
     """The cases of a section by file name. A name keeps u_p as %g and ε to two decimals, so a case it
     does not spell exactly (ε = 0.951 as eps0.95), or one given twice, would overwrite another's files."""
@@ -330,6 +338,7 @@ def check_merged(config: dict, schema: dict, schema_path: str = SCHEMA) -> dict[
     check_analysis_ranges(config)
     cases = {section: cases_by_name(config, section) for section in SECTIONS}
     check_case_lists(cases)
+    check_navier_stokes_2d(config, cases)
     normalise(config)
     return cases
 

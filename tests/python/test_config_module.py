@@ -49,6 +49,8 @@ def test_shipped_profiles_pass_and_name_their_cases(name):
     ("continuum_1d", "dx", 20.0, "invalid configuration, continuum_1d.dx: 20 gives 3 cells along continuum_1d.length = 55"),
     ("continuum_2d", "height", 0.2, "invalid configuration, continuum_2d.height: 0.2 is below half a cell side (0.5)"),
     ("continuum_2d", "perturb_cell", 0.01, "invalid configuration, continuum_2d.perturb_cell: 0.01 is below a tenth"),
+    ("continuum_2d", "navier_stokes_cases", [{"up": 15, "eps": 0.95}],
+     "invalid configuration, continuum_2d.navier_stokes_cases[0]: {up: 15, eps: 0.95} is not one of continuum_2d.cases"),
 ])
 def test_values_the_engines_would_refuse_are_refused_naming_the_key(section, key, value, start):
     config = profile()

@@ -18,7 +18,7 @@ rule diagnose:
         json=f"{R}/analysis/{{model}}_{{case}}.json",
         nc=f"{R}/analysis/{{model}}_{{case}}.nc",
     wildcard_constraints:
-        model="|".join([*ENSEMBLES, *MAP_CASES, "cont1d", "cont2d", "inelastic1d", "cont1d_ns"]),
+        model="|".join([*ENSEMBLES, *MAP_CASES, "cont1d", "cont2d", "inelastic1d", "cont1d_ns", "cont2d_ns"]),
     params:
         sound_speed=AN["sound_speed"],
         n_paths=AN["relaxation_paths"],

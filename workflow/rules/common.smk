@@ -62,6 +62,7 @@ def case_name(case):
 
 
 MD_CASES, CONT1D_CASES, CONT2D_CASES, INELASTIC_CASES = (CASES[s] for s in configuration.SECTIONS)
+CONT2D_NS_CASES = {configuration.case_tag(c["up"], c["eps"]): c for c in config["continuum_2d"].get("navier_stokes_cases", [])}
 # The cases the figures draw (figures.smk): the paper's main case, the MD series by u_p and by ε.
 MAIN = case_name(configuration.MAIN_CASE)
 UP_SERIES, EPS_SERIES = configuration.series(MD_CASES)

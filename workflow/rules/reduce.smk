@@ -17,7 +17,7 @@ rule reduce:
     output:
         f"{R}/reduced/{{model}}_{{case}}.nc",
     wildcard_constraints:
-        model="|".join([*ENSEMBLES, *MAP_CASES, "cont1d", "cont2d", "inelastic1d", "cont1d_ns"]),
+        model="|".join([*ENSEMBLES, *MAP_CASES, "cont1d", "cont2d", "inelastic1d", "cont1d_ns", "cont2d_ns"]),
     params:
         bands=BANDS,
         threshold=config["analysis"]["instability_threshold"],

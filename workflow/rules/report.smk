@@ -3,7 +3,7 @@
 # run by scripts/reproduce after the workflow.)
 DIAGNOSED = ([f"md_{c}" for c in MD_CASES] + [f"cont1d_{c}" for c in CONT1D_CASES] +
              [f"cont2d_{c}" for c in CONT2D_CASES] + [f"inelastic1d_{c}" for c in INELASTIC_CASES] +
-             [f"cont1d_ns_{c}" for c in CONT1D_CASES])
+             [f"cont1d_ns_{c}" for c in CONT1D_CASES] + [f"cont2d_ns_{c}" for c in CONT2D_NS_CASES])
 
 
 def diagnostics_files(names=DIAGNOSED, front=""):

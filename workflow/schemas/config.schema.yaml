@@ -159,6 +159,9 @@ properties:
       seed: {description: seed of the perturbations, type: integer, minimum: 0}
       snapshots: {$ref: "#/definitions/times"}
       cases: {$ref: "#/definitions/cases"}
+      navier_stokes_cases:
+        description: "SPEC section 10: cases of continuum_2d.cases also run with the Navier-Stokes model (cont2d_ns)"
+        $ref: "#/definitions/cases"
 
   resolution:
     description: "the resolution and solver study of the 2D continuum (SPEC section 9; analysis/resolution.py): grids, solvers and seeds"

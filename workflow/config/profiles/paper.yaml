@@ -43,6 +43,9 @@ continuum_2d:
   cases:
     - {up: 20, eps: 0.95}
     - {up: 10, eps: 0.95}
+  # SPEC section 10: the main case also with the Navier-Stokes model on the same grid and seed (cont2d_ns).
+  navier_stokes_cases:
+    - {up: 20, eps: 0.95}
 # Figure 1: the purely inelastic gas (u* = 0) against the viscoelastic one, both continuum 1D.
 # Kamenetsky et al. (2000) make collisions elastic above a packing threshold; this is ours.
 inelastic_1d:
