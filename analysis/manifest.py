@@ -118,7 +118,8 @@ def package_versions(packages=PACKAGES) -> dict[str, str]:
 # Products that quote the compute time of the run's engine jobs (summary's core hours, and the
 # manuscript's numbers from it): they differ between two runs of the same inputs.
 TIMED = ("summary.json", "summary.md", "manuscript/numbers.tex", "manuscript/numbers_table.tex",
-         "manuscript/reproduction.pdf")
+         "manuscript/reproduction.pdf",
+         "resolution/study.nc", "resolution/convergence.json", "resolution/convergence.md")  # (the runs' wall times)
 
 
 def timed(path: str | Path) -> bool:
