@@ -322,6 +322,6 @@ def test_rerun_gives_the_same_bytes(ci_run):
     after = json.loads((ci_run / "manifest.json").read_text())
     differences = manifest.differences(before, after)
     assert differences == [], "\n".join(differences)
-    assert len(after["inputs"]) == 48 and len(after["artifacts"]) > 100  # 20 + 15 MD members, 13 continuum runs
+    assert len(after["inputs"]) == 66 and len(after["artifacts"]) > 100  # 20 + 15 MD members, 13 continuum runs, 18 of the resolution study
     timed = {e["path"] for e in after["artifacts"] if e.get("timed")}
     assert {str(ci_run / name) for name in manifest.TIMED} == timed
