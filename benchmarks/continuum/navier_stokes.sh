@@ -6,15 +6,7 @@
 # RKL2 stages per step. Writes NAVIER_STOKES.md next to this script.
 # Usage: benchmarks/continuum/navier_stokes.sh
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-cd "$root"
-[ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build build --target granular-continuum -j2 > /dev/null
-bin=build/bin/granular-continuum
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-attr() { /usr/bin/python3 -c "import h5py,sys; print(h5py.File(sys.argv[1]).attrs[sys.argv[2]])" "$1" "$2"; }
+source "$(dirname "$0")/setup.sh"
 paper=(--eps 0.95 --ustar 10 --up 20 --eta 0.012 --t-end 6 --dt-out 0.05)
 best() {  # output, command...: the best cell-update rate of three runs
   local out=$1; shift

@@ -4,15 +4,7 @@
 # paper-scale runs (SPEC section 4) to t = 6 at u_p = 20, eps = 0.95, u* = 10; writes RESULTS.md
 # and the figures next to this script. Usage: benchmarks/continuum/run.sh [--skip-fine]
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-cd "$root"
-[ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build build --target granular-continuum -j2 > /dev/null
-bin=build/bin/granular-continuum
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-attr() { /usr/bin/python3 -c "import h5py,sys; print(h5py.File(sys.argv[1]).attrs[sys.argv[2]])" "$1" "$2"; }
+source "$(dirname "$0")/setup.sh"
 
 # 1. Throughput: 256 x 256 cells (60 x 60 lambda1), piston problem, 2D perturbations, to t = 1.
 bench=(--dim 2 --length 60 --height 60 --cells 256 --t-end 1 --dt-out 0.5 --snapshots 1)
