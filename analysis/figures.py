@@ -535,6 +535,14 @@ def fig9_navier_stokes(up_series, eps_series, style_name="screen"):
     return fig, xr.Dataset(data)
 
 
+def _identity_band(a, lim, band=0.3):
+    """The identity line with the onset claims' ±``band`` tolerance, on square limits ``lim``."""
+    a.plot(lim, lim, color="grey", lw=0.8)
+    a.fill_between(lim, np.array(lim) - band, np.array(lim) + band, color="grey", alpha=0.15, lw=0)
+    a.set_xlim(lim)
+    a.set_ylim(lim)
+
+
 def fig8_instability(md_diags, cont_diags, style_name="screen"):
     """Instability measure near the piston versus time for every case, per band: MD long/short-mode power
     ratio with its standard error (left), continuum 2D RMS growth (right); onsets marked. A case has the
@@ -630,10 +638,7 @@ def _onset_against_events(a, md_diags, colour_of) -> dict:
                            capsize=2, lw=0.8)
         rows.append([events["t_c_minus"], events["t_stop"], events["t_eq"], onset, se])
     lim = [0.0, max([max(filter(np.isfinite, r), default=1.0) for r in rows] or [1.0]) + 0.5]
-    a.plot(lim, lim, color="grey", lw=0.8)
-    a.fill_between(lim, np.array(lim) - 0.3, np.array(lim) + 0.3, color="grey", alpha=0.15, lw=0)
-    a.set_xlim(lim)
-    a.set_ylim(lim)
+    _identity_band(a, lim)
     a.set_xlabel(r"event time [$\lambda_1/u_{rms,1}$]")
     a.set_ylabel(r"MD onset [$\lambda_1/u_{rms,1}$]")
     a.set_title(r"MD onset against $t_{C-}$, $t_{stop}$, $t_{eq}$ (band: $\pm 0.3$)")
@@ -837,10 +842,7 @@ def fig10_instability_map(ds: xr.Dataset, style_name="screen"):
                            fmt=markers[float(c.wide_ratio)], mfc="none", color=colours[float(c.wide_eps)], ms=8, capsize=2, lw=0.8)
                 lim[1] = max(lim[1], float(c.wide_t_c_minus), float(c.wide_onset))
         lim[1] += 0.5
-        a.plot(lim, lim, color="grey", lw=0.8)
-        a.fill_between(lim, np.array(lim) - 0.3, np.array(lim) + 0.3, color="grey", alpha=0.15, lw=0)
-        a.set_xlim(lim)
-        a.set_ylim(lim)
+        _identity_band(a, lim)
         a.set_xlabel(rf"$t_{{C-}}$ [${TIME_UNIT}$]")
         a.set_ylabel(rf"onset [${TIME_UNIT}$]")
         a.set_title(r"onset against $t_{C-}$ (identity $\pm 0.3$)")
