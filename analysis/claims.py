@@ -105,13 +105,13 @@ class Cases:
         self.datasets = [v if isinstance(v, xr.Dataset) else _Diagnosed(v) for v in values]
         self._diag = {i: v for i, v in enumerate(values) if not isinstance(v, xr.Dataset)}
 
+    def _diagnostics(self, i: int) -> dict:
+        if i not in self._diag:
+            self._diag[i] = case_diagnostics(self.datasets[i])
+        return self._diag[i]
+
     def _find(self, match) -> dict | None:
-        for i, ds in enumerate(self.datasets):
-            if match(ds.attrs):
-                if i not in self._diag:
-                    self._diag[i] = case_diagnostics(ds)
-                return self._diag[i]
-        return None
+        return next((self._diagnostics(i) for i, ds in enumerate(self.datasets) if match(ds.attrs)), None)
 
     def get(self, model: str, up: float, eps: float) -> dict | None:
         return self._find(lambda a: str(a.get("model")) == model and math.isclose(float(a["up"]), up)
@@ -122,8 +122,8 @@ class Cases:
                           and math.isclose(float(a["up"]) / float(a["ustar"]), up_over_ustar))
 
     def of_model(self, model: str) -> list[dict]:
-        return [self.get(model, float(ds.attrs["up"]), float(ds.attrs["eps"]))
-                for ds in self.datasets if str(ds.attrs.get("model")) == model]
+        """Every case of ``model``, each once (two cases may share u_p and ε: the map's wide strips)."""
+        return [self._diagnostics(i) for i, ds in enumerate(self.datasets) if str(ds.attrs.get("model")) == model]
 
     def md_continuum_pairs(self):
         """(u_p, ε, MD diagnostics, continuum-1D diagnostics) of every MD case that has its 1D twin."""

@@ -453,3 +453,17 @@ def test_the_2d_continuum_enters_the_instability_claims_only_if_its_onset_conver
         assert "resolution study" in row["gate"]["reason"]
     md_text = claims.claims_markdown([out | dict(statement="", paper_text="", criterion="", robustness=[])])
     assert "The 2D continuum in the instability claims: " + ("enters" if cont2d_enters else "no verdict") in md_text
+
+
+def test_map_claims_read_each_grid_case_once_beside_a_wide_strip_of_the_same_up_and_eps():
+    # The map's wide strip shares model, u_p and ε with its grid case: the map's claims must read the grid
+    # case once and the strip not at all (a lookup by (model, u_p, ε) would give the grid case twice).
+    md = diagnostics.case_diagnostics(_case("pullback", 20.0, True, unstable_at=2.0))
+    narrow = {**md, "map_set": "md_map", "up_over_ustar": 2.0, "instability_map": md["instability"]}
+    late = {**md["instability"], "onset": {band: 5.0 for band in md["instability"]["onset"]}}
+    wide = {**md, "map_set": "md_wide", "up_over_ustar": 2.0, "instability_map": late}
+    cases = claims.Cases([narrow, wide])
+    assert [d["map_set"] for d in cases.of_model("md")] == ["md_map", "md_wide"]
+    for order in ([narrow, wide], [wide, narrow]):
+        _, evidence = claims.eval_map_onset_follows_c_minus(claims.Cases(order))
+        assert len(evidence["cases"]) == 1 and evidence["cases"][0]["onset"] < 5.0
