@@ -316,10 +316,17 @@ def map_markdown(ds: xr.Dataset) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _rms(a, b) -> tuple[float, int]:
-    d = np.asarray(a, float) - np.asarray(b, float)
-    d = d[np.isfinite(d)]
-    return (float(np.sqrt(np.mean(d ** 2))) if d.size else np.nan), int(d.size)
+EVENTS = ("t_c_minus", "t_stop", "t_eq")  # the gas-dynamic events the onset is compared with (SPEC section 8)
+
+
+def event_rms(ds: xr.Dataset) -> tuple[dict, int]:
+    """RMS of onset − event for each of EVENTS over the same cases: those with an onset and every event
+    (a front that never stops has t_eq but no t_stop or t_C-), and how many they are."""
+    both = np.isfinite(ds.onset)
+    for k in EVENTS:
+        both = both & np.isfinite(ds[k])
+    rms = {k: float(np.sqrt(((ds.onset - ds[k]) ** 2).where(both).mean())) for k in EVENTS}
+    return rms, int(both.sum())
 
 
 def map_summary(ds: xr.Dataset) -> list[str]:
@@ -333,9 +340,9 @@ def map_summary(ds: xr.Dataset) -> list[str]:
         onsets = ", ".join(f"{float(q):g}: {float(c.onset.sel(ratio=q)):.2f}" for q in unstable)
         out.append(f"ε = {e:g}: no onset at u_p/u* = {', '.join(f'{q:g}' for q in stable) or 'none'}; onsets "
                    f"(u_p/u*: t) {onsets or 'none'}.")
-    rows = {k: _rms(ds.onset, ds[k]) for k in ("t_c_minus", "t_stop", "t_eq")}
-    out.append("onset against the gas-dynamic events, RMS over the cases with both: " + ", ".join(
-        f"{k} {v:.2f} ({n} cases)" for k, (v, n) in rows.items()) + ".")
+    rms, n = event_rms(ds)
+    out.append(f"onset against the gas-dynamic events, RMS over the {n} cases with an onset and every event: "
+               + ", ".join(f"{k} {v:.2f}" for k, v in rms.items()) + ".")
     for w in ds.wide.values:
         c = ds.isel(wide=w)
         q, e = float(c.wide_ratio), float(c.wide_eps)

@@ -131,3 +131,16 @@ def test_no_structure_level_against_monte_carlo(ly, members):
     # the level falls with more members and with the wider strip's more modes
     assert instability_map.no_structure_level(5, 8, 10) < instability_map.no_structure_level(5, 8, 3)
     assert instability_map.no_structure_level(21, 8, 10) < instability_map.no_structure_level(5, 8, 10)
+
+
+def test_the_events_are_compared_with_the_onset_over_the_same_cases():
+    # A front that never stops has t_eq but no t_stop or t_C-: it must not enter t_eq's RMS alone.
+    nan = np.nan
+    ds = xr.Dataset({"onset": (("ratio", "eps"), [[2.0], [4.0], [nan]]),
+                     "t_c_minus": (("ratio", "eps"), [[2.0], [nan], [1.0]]),
+                     "t_stop": (("ratio", "eps"), [[1.5], [nan], [0.5]]),
+                     "t_eq": (("ratio", "eps"), [[2.5], [1.0], [1.2]])},
+                    coords={"ratio": [1.5, 1.0, 2.0], "eps": [0.95]})
+    rms, n = instability_map.event_rms(ds)
+    assert n == 1
+    assert rms == pytest.approx({"t_c_minus": 0.0, "t_stop": 0.5, "t_eq": 0.5})

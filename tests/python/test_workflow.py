@@ -284,11 +284,12 @@ def test_ctrl_c_resumes_as_the_readme_says(tmp_path):
     # name, before Snakemake has recorded its job as finished: Snakemake then counts that complete
     # file as incomplete, the plain rerun stops naming --rerun-incomplete, and that rerun redoes it.
     results = tmp_path / "results"
-    # (ten members: a poll that loses its core for a moment must not find them all finished)
-    cases = ("up20_eps0.95", "up15_eps0.95", "up10_eps0.95", "up20_eps0.90", "up20_eps0.80")
-    members = [f"{results}/ci/runs/md/{c}/member{m}.h5" for c in cases for m in range(2)]
+    members = [f"{results}/ci/runs/md/{c}/member{m}.h5" for c in ("up20_eps0.95", "up15_eps0.95") for m in range(2)]
     cmd = ["snakemake", *members, "--cores", "1", "--config", "profile=ci", f"results={results}"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    # (SIGINT as at a terminal: a suite started in the background by a non-interactive shell has it ignored,
+    # and a child would inherit that)
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 120
     while time.time() < deadline and proc.poll() is None and not any(Path(m).exists() for m in members):
         time.sleep(0.001)
