@@ -789,6 +789,18 @@ def evaluate_one(claim_id: str, cases, **options) -> dict:
     return dict(id=claim_id, holds=_check(holds), evidence=plain(evidence, digits=4))
 
 
+def _claim_record(claim: Claim, cases: Cases, extra_robustness=()) -> dict:
+    """One claim as {id, statement, paper_text, criterion, holds, evidence, robustness, robust, post_hoc}:
+    its verdict, and its robustness entries' (then ``extra_robustness``: (criterion, verdict) pairs decided
+    on other cases)."""
+    holds, evidence = claim.evaluate(cases)
+    robustness = [dict(criterion=text, holds=claim.evaluate(cases, **opts)[0]) for text, opts in claim.robustness]
+    robustness += [dict(criterion=text, holds=verdict) for text, verdict in extra_robustness]
+    return dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text, criterion=claim.criterion,
+                holds=_check(holds), evidence=plain(evidence, digits=4), robustness=robustness,
+                robust=all(r["holds"] == _check(holds) for r in robustness), post_hoc=claim.post_hoc)
+
+
 def evaluate_claims(datasets, density_front=None, confirmation=None, continuum_convergence=None) -> list[dict]:
     """Every claim as {id, statement, paper_text, criterion, holds, evidence, robustness, robust, post_hoc}.
 
@@ -801,14 +813,9 @@ def evaluate_claims(datasets, density_front=None, confirmation=None, continuum_c
     fresh = _as_cases(confirmation, continuum_convergence) if confirmation is not None else None
     out = []
     for claim in CLAIMS:
-        holds, evidence = claim.evaluate(cases)
-        robustness = [dict(criterion=text, holds=claim.evaluate(cases, **opts)[0]) for text, opts in claim.robustness]
-        if other is not None:
-            robustness.append(dict(criterion="the density front (ρ/ρ1 ≥ 2) in place of the temperature front",
-                                   holds=claim.evaluate(other)[0]))
-        record = dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text, criterion=claim.criterion,
-                      holds=_check(holds), evidence=plain(evidence, digits=4), robustness=robustness,
-                      robust=all(r["holds"] == _check(holds) for r in robustness), post_hoc=claim.post_hoc)
+        extra = ((("the density front (ρ/ρ1 ≥ 2) in place of the temperature front", claim.evaluate(other)[0]),)
+                 if other is not None else ())
+        record = _claim_record(claim, cases, extra)
         if fresh is not None:
             f_holds, f_evidence = claim.evaluate(fresh)
             record["confirmation"] = dict(holds=_check(f_holds), evidence=plain(f_evidence, digits=4))
@@ -938,7 +945,8 @@ MAP_CLAIMS = (
           eval_map_stable_below_threshold,
           (("the onset level halved (not below the no-structure quantile)", dict(level="half")),
            ("the onset level doubled", dict(level="double")),
-           ("the figure-8 measure (long modes λ ≥ 4 λ1) of the same runs", dict(measure="figure8")))),
+           ("the figure-8 measure (long modes λ ≥ 4 λ1) of the same runs", dict(measure="figure8"))),
+          post_hoc=False),
     Claim("map_onset_follows_c_minus",
           "Over the map, the instability sets in when the rear-running waves from the stopping front reach the "
           "piston.",
@@ -954,21 +962,13 @@ MAP_CLAIMS = (
           eval_map_onset_follows_c_minus,
           (("within 0.15", dict(tolerance=0.15)), ("within 0.5", dict(tolerance=0.5)),
            ("C- with the printed sound speed", dict(sound_speed="paper")),
-           ("the figure-8 measure (long modes λ ≥ 4 λ1) of the same runs", dict(measure="figure8")))),
+           ("the figure-8 measure (long modes λ ≥ 4 λ1) of the same runs", dict(measure="figure8"))),
+          post_hoc=False),
 )
 MAP_CLAIM_IDS = tuple(c.id for c in MAP_CLAIMS)
 
 
 def evaluate_map_claims(cases) -> list[dict]:
-    """The map's claims as evaluate_claims' records, marked pre-registered (post_hoc False)."""
+    """The map's claims as evaluate_claims' records (pre-registered: post_hoc False)."""
     cases = _as_cases(cases)
-    out = []
-    for claim in MAP_CLAIMS:
-        holds, evidence = claim.evaluate(cases)
-        robustness = [dict(criterion=text, holds=_check(claim.evaluate(cases, **opts)[0]))
-                      for text, opts in claim.robustness]
-        out.append(dict(id=claim.id, statement=claim.statement, paper_text=claim.paper_text,
-                        criterion=claim.criterion, holds=_check(holds), evidence=plain(evidence, digits=4),
-                        robustness=robustness, robust=all(r["holds"] == _check(holds) for r in robustness),
-                        post_hoc=False))
-    return out
+    return [_claim_record(claim, cases) for claim in MAP_CLAIMS]
